@@ -1,0 +1,60 @@
+# SPDX-License-Identifier: MIT
+# libiwsim: the deterministic world behind a C API. Built once as objects, then as a shared
+# library (installed, what consumers link) and a static one (firmware tests and the project's
+# own tools link it, so nothing depends on a library path at run time).
+set(IWSIM_SOURCES
+  src/xml_doc.cpp
+  src/map.cpp
+  src/sensor_model.cpp
+  src/robot_def.cpp
+  src/spatial_index.cpp
+  src/world.cpp
+  src/world_step.cpp
+  src/world_state_io.cpp)
+
+add_library(iwsim_objects OBJECT ${IWSIM_SOURCES})
+set_target_properties(iwsim_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(iwsim_objects PRIVATE ${IWSIM_FP_FLAGS})
+target_compile_definitions(iwsim_objects PRIVATE IWSIM_BUILDING)
+target_include_directories(iwsim_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(iwsim_objects PRIVATE Eigen3::Eigen pugixml::static)
+
+add_library(iwsim SHARED $<TARGET_OBJECTS:iwsim_objects>)
+add_library(iwsim_static STATIC $<TARGET_OBJECTS:iwsim_objects>)
+set_target_properties(iwsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+set_target_properties(iwsim_static PROPERTIES OUTPUT_NAME iwsim)
+foreach(t iwsim iwsim_static)
+  target_include_directories(${t} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${t} PRIVATE pugixml::static)
+endforeach()
+target_link_libraries(iwsim_static INTERFACE m)
+add_library(iwsim::iwsim ALIAS iwsim)
+add_library(iwsim::iwsim_static ALIAS iwsim_static)
+
+# Internal headers for the project's own tests and tools (not installed).
+add_library(iwsim_internal INTERFACE)
+target_include_directories(iwsim_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(iwsim_internal INTERFACE iwsim_static Eigen3::Eigen)
+
+# ---- install: library, headers, CMake package, pkg-config file ----
+include(CMakePackageConfigHelpers)
+install(TARGETS iwsim iwsim_static EXPORT iwsimTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/iwsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT iwsimTargets NAMESPACE iwsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/iwsim)
+configure_package_config_file(iwsimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/iwsimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/iwsim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/iwsimConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/iwsimConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/iwsimConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/iwsim)
+configure_file(iwsim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/iwsim.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/iwsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// Filling the caller's iws_error: one place, printf-style.
+#pragma once
+#include <cstdarg>
+#include <cstdio>
+
+#include "iwsim/base.h"
+
+namespace iws {
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+inline iws_status fail(iws_error* err, iws_status status, const char* fmt, ...) {
+  if (err) {
+    err->status = status;
+    va_list ap;
+    va_start(ap, fmt);
+    std::vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+inline double deg2rad(double d) { return d * (kPi / 180.0); }
+inline double rad2deg(double r) { return r * (180.0 / kPi); }
+
+}  // namespace iws

@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: MIT
+// Plane geometry for bodies, walls and sensors. Everything closed: touching counts as contact.
+// Eigen's fixed-size Vector2d holds points; all operations are plain IEEE double arithmetic
+// (the build forbids FMA contraction), so results are identical across compilers and -O levels.
+#pragma once
+#include <Eigen/Core>
+#include <cmath>
+
+namespace iws {
+
+using Vec = Eigen::Vector2d;
+
+inline double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double dot(const Vec& a, const Vec& b) { return a.x() * b.x() + a.y() * b.y(); }
+
+struct Aabb {
+  double x0, y0, x1, y1;
+  bool overlaps(const Aabb& o) const {
+    return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1;
+  }
+  bool contains(const Vec& p) const {
+    return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1;
+  }
+};
+
+// A robot body: the rectangle of seed Table 4.1 at a pose.
+struct Obb {
+  Vec centre;        // centre of the rectangle (not the centre of movement)
+  Vec u, v;          // unit axes: u along the heading, v to the left
+  double hx, hy;     // half extents along u and v
+  Vec corner[4];     // Table 4.1 order: front-left, front-right, rear-left, rear-right
+  Aabb box;
+
+  // width W along the heading, height H across, centre of movement `com*W` behind the front.
+  static Obb at(double x, double y, double dir, double width, double height, double com) {
+    Obb o;
+    double c = std::cos(dir), s = std::sin(dir);
+    o.u = Vec(c, s);
+    o.v = Vec(-s, c);
+    const double front = com * width, rear = -(1.0 - com) * width, half = height * 0.5;
+    const Vec p(x, y);
+    o.corner[0] = p + o.u * front + o.v * half;
+    o.corner[1] = p + o.u * front - o.v * half;
+    o.corner[2] = p + o.u * rear + o.v * half;
+    o.corner[3] = p + o.u * rear - o.v * half;
+    o.centre = p + o.u * ((front + rear) * 0.5);
+    o.hx = width * 0.5;
+    o.hy = half;
+    o.box = Aabb{o.corner[0].x(), o.corner[0].y(), o.corner[0].x(), o.corner[0].y()};
+    for (int k = 1; k < 4; ++k) {
+      o.box.x0 = std::fmin(o.box.x0, o.corner[k].x());
+      o.box.x1 = std::fmax(o.box.x1, o.corner[k].x());
+      o.box.y0 = std::fmin(o.box.y0, o.corner[k].y());
+      o.box.y1 = std::fmax(o.box.y1, o.corner[k].y());
+    }
+    return o;
+  }
+  // The four edges in order around the rectangle.
+  void edge(int k, Vec* a, Vec* b) const {
+    static const int order[4] = {0, 1, 3, 2};
+    *a = corner[order[k]];
+    *b = corner[order[(k + 1) & 3]];
+  }
+};
+
+// Separating-axis test between two rectangles (closed: touching overlaps).
+inline bool obb_overlap(const Obb& a, const Obb& b) {
+  if (!a.box.overlaps(b.box)) return false;
+  const Vec d = b.centre - a.centre;
+  const Vec* axes[4] = {&a.u, &a.v, &b.u, &b.v};
+  for (const Vec* ax : axes) {
+    double ra = a.hx * std::fabs(dot(a.u, *ax)) + a.hy * std::fabs(dot(a.v, *ax));
+    double rb = b.hx * std::fabs(dot(b.u, *ax)) + b.hy * std::fabs(dot(b.v, *ax));
+    if (std::fabs(dot(d, *ax)) > ra + rb) return false;
+  }
+  return true;
+}
+
+// Does segment [p, q] touch the rectangle? (closed; covers crossing and endpoint containment)
+inline bool segment_touches_obb(const Vec& p, const Vec& q, const Obb& o) {
+  const Vec dp = p - o.centre, dq = q - o.centre;
+  double pu = dot(dp, o.u), qu = dot(dq, o.u);
+  if (std::fmin(pu, qu) > o.hx || std::fmax(pu, qu) < -o.hx) return false;
+  double pv = dot(dp, o.v), qv = dot(dq, o.v);
+  if (std::fmin(pv, qv) > o.hy || std::fmax(pv, qv) < -o.hy) return false;
+  const Vec e = q - p;
+  const Vec n(-e.y(), e.x());  // not normalised: both sides scale alike
+  double r = o.hx * std::fabs(dot(o.u, n)) + o.hy * std::fabs(dot(o.v, n));
+  return std::fabs(dot(dp, n)) <= r;
+}
+
+// Even-odd point-in-polygon test (concave allowed).
+inline bool point_in_polygon(const Vec& p, const Vec* pts, int n) {
+  bool inside = false;
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    const Vec& a = pts[i];
+    const Vec& b = pts[j];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      if (p.x() < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+// Distance from p to segment [a, b].
+inline double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
+  const Vec e = b - a;
+  double len2 = dot(e, e);
+  double t = len2 > 0 ? dot(p - a, e) / len2 : 0.0;
+  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+  const Vec c = a + e * t;
+  return (p - c).norm();
+}
+
+// A sensor's cone: apex p, boundary rays r (clockwise edge) and l (counter-clockwise edge).
+// Valid for full apertures below pi, where the cone is the intersection of two half-planes.
+struct Wedge {
+  Vec p, r, l;
+};
+
+// Exact minimum distance from the apex to the part of [a, b] inside the wedge; +inf when the
+// segment misses the wedge. The part inside is a sub-segment (both are convex), so this is a
+// clip followed by a point-to-segment distance.
+inline double wedge_segment_distance(const Wedge& w, const Vec& a, const Vec& b) {
+  const Vec da = a - w.p, db = b - w.p;
+  // f1 >= 0: left of r; f2 >= 0: right of l. Both are linear along the segment.
+  double f1a = cross(w.r, da), f1b = cross(w.r, db);
+  double f2a = cross(da, w.l), f2b = cross(db, w.l);
+  if ((f1a < 0 && f1b < 0) || (f2a < 0 && f2b < 0)) return INFINITY;
+  double t0 = 0, t1 = 1;
+  if (f1a < 0) t0 = std::fmax(t0, f1a / (f1a - f1b));
+  else if (f1b < 0) t1 = std::fmin(t1, f1a / (f1a - f1b));
+  if (f2a < 0) t0 = std::fmax(t0, f2a / (f2a - f2b));
+  else if (f2b < 0) t1 = std::fmin(t1, f2a / (f2a - f2b));
+  if (t0 > t1) return INFINITY;
+  const Vec e = b - a;
+  return point_segment_distance(w.p, a + e * t0, a + e * t1);
+}
+
+// Ray from o along unit d against [a, b]: the distance to the hit, or +inf.
+inline double ray_segment_distance(const Vec& o, const Vec& d, const Vec& a, const Vec& b) {
+  const Vec e = b - a;
+  double den = cross(d, e);
+  const Vec ao = a - o;
+  if (den == 0) {  // parallel: a hit only when collinear; then the nearer endpoint in front
+    if (cross(ao, d) != 0) return INFINITY;
+    double ta = dot(ao, d), tb = dot(b - o, d);
+    if (ta < 0 && tb < 0) return INFINITY;
+    if (ta < 0 || tb < 0) return 0.0;
+    return std::fmin(ta, tb);
+  }
+  double t = cross(ao, e) / den;
+  double s = cross(ao, d) / den;
+  if (t < 0 || s < 0 || s > 1) return INFINITY;
+  return t;
+}
+
+// Do the closed segments [a, b] and [c, d] touch?
+inline bool segments_touch(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
+  auto orient = [](const Vec& p, const Vec& q, const Vec& r) {
+    double v = cross(q - p, r - p);
+    return (v > 0) - (v < 0);
+  };
+  auto on_seg = [](const Vec& p, const Vec& q, const Vec& r) {  // r on [p,q], given collinear
+    return std::fmin(p.x(), q.x()) <= r.x() && r.x() <= std::fmax(p.x(), q.x()) &&
+           std::fmin(p.y(), q.y()) <= r.y() && r.y() <= std::fmax(p.y(), q.y());
+  };
+  int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o1 != o2 && o3 != o4) return true;
+  if (o1 == 0 && on_seg(a, b, c)) return true;
+  if (o2 == 0 && on_seg(a, b, d)) return true;
+  if (o3 == 0 && on_seg(c, d, a)) return true;
+  if (o4 == 0 && on_seg(c, d, b)) return true;
+  return false;
+}
+
+inline double normalize_angle(double a) {  // into ]-pi, pi]
+  const double pi = 3.14159265358979323846, two_pi = 6.28318530717958647692;
+  if (!(std::fabs(a) < 1e6)) return std::isfinite(a) ? std::remainder(a, two_pi) : 0.0;
+  while (a > pi) a -= two_pi;
+  while (a <= -pi) a += two_pi;
+  return a;
+}
+
+}  // namespace iws

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+#include "spatial_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace iws {
+
+GridShape GridShape::over(double width, double height, double cell) {
+  GridShape g;
+  g.cell = cell;
+  g.x0 = -cell;
+  g.y0 = -cell;
+  g.nx = std::max(1, (int)std::ceil((width + 2 * cell) / cell));
+  g.ny = std::max(1, (int)std::ceil((height + 2 * cell) / cell));
+  return g;
+}
+
+static int clamp_cell(double v, int n) {
+  if (!(v > 0)) return 0;  // also NaN
+  if (v >= n - 1) return n - 1;
+  return (int)v;
+}
+
+void GridShape::range(const Aabb& b, int* ix0, int* iy0, int* ix1, int* iy1) const {
+  const double inv = 1.0 / cell;
+  *ix0 = clamp_cell((b.x0 - x0) * inv, nx);
+  *ix1 = clamp_cell((b.x1 - x0) * inv, nx);
+  *iy0 = clamp_cell((b.y0 - y0) * inv, ny);
+  *iy1 = clamp_cell((b.y1 - y0) * inv, ny);
+}
+
+template <class BoxOf>
+static void fill_lists(const GridShape& g, int n, BoxOf box_of, CellLists* out) {
+  out->start.assign((size_t)g.ncells() + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<int32_t> cursor;
+    if (pass == 1) {
+      for (int c = 0; c < g.ncells(); ++c) out->start[(size_t)c + 1] += out->start[(size_t)c];
+      out->items.assign((size_t)out->start.back(), 0);
+      cursor.assign(out->start.begin(), out->start.end() - 1);
+    }
+    for (int i = 0; i < n; ++i) {
+      int ix0, iy0, ix1, iy1;
+      g.range(box_of(i), &ix0, &iy0, &ix1, &iy1);
+      for (int iy = iy0; iy <= iy1; ++iy)
+        for (int ix = ix0; ix <= ix1; ++ix) {
+          int c = iy * g.nx + ix;
+          if (pass == 0) ++out->start[(size_t)c + 1];
+          else out->items[(size_t)cursor[(size_t)c]++] = i;
+        }
+    }
+  }
+}
+
+void StaticIndex::build(double width, double height, double cell) {
+  shape = GridShape::over(width, height, cell);
+  fill_lists(shape, (int)edges.size(), [&](int i) {
+    const Edge& e = edges[(size_t)i];
+    return Aabb{std::fmin(e.a.x(), e.b.x()), std::fmin(e.a.y(), e.b.y()),
+                std::fmax(e.a.x(), e.b.x()), std::fmax(e.a.y(), e.b.y())};
+  }, &edge_cells);
+  fill_lists(shape, (int)polygons.size(), [&](int i) { return polygons[(size_t)i].box; },
+             &polygon_cells);
+}
+
+void DynamicIndex::reset(const GridShape& shape) {
+  shape_ = shape;
+  start_.assign((size_t)shape.ncells() + 1, 0);
+  fill_.assign((size_t)shape.ncells(), 0);
+}
+
+void DynamicIndex::begin() {
+  std::fill(start_.begin(), start_.end(), 0);
+  std::fill(fill_.begin(), fill_.end(), 0);
+}
+
+void DynamicIndex::count(const Aabb& b) {
+  int ix0, iy0, ix1, iy1;
+  shape_.range(b, &ix0, &iy0, &ix1, &iy1);
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) ++start_[(size_t)(iy * shape_.nx + ix) + 1];
+}
+
+void DynamicIndex::commit_counts() {
+  for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  // Capacity was reserved for the worst case when robots were added: resize never reallocates.
+  items_.resize((size_t)start_.back());
+}
+
+void DynamicIndex::add(const Aabb& b, int32_t robot) {
+  int ix0, iy0, ix1, iy1;
+  shape_.range(b, &ix0, &iy0, &ix1, &iy1);
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      size_t c = (size_t)(iy * shape_.nx + ix);
+      items_[(size_t)start_[c] + (size_t)fill_[c]++] = robot;
+    }
+}
+
+}  // namespace iws

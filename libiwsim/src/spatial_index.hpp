@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+// Uniform-grid spatial indexes over the lab. Cells cover the lab plus one cell of margin; anything
+// outside maps to the nearest border cell (monotonic clamping keeps every overlap).
+//
+//  - StaticIndex: wall edges and wall polygons, built once when the world is created.
+//  - DynamicIndex: robot bodies, rebuilt every step by a counting sort into storage reserved when
+//    robots are added, so a step never allocates.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "geometry.hpp"
+
+namespace iws {
+
+struct GridShape {
+  double x0 = 0, y0 = 0, cell = 1;  // origin (m) and cell size (m)
+  int nx = 1, ny = 1;
+
+  static GridShape over(double width, double height, double cell);
+  int ncells() const { return nx * ny; }
+  // Inclusive cell ranges overlapped by a box, clamped to the grid.
+  void range(const Aabb& b, int* ix0, int* iy0, int* ix1, int* iy1) const;
+};
+
+// A CSR list of item indices per cell.
+struct CellLists {
+  std::vector<int32_t> start;  // ncells + 1
+  std::vector<int32_t> items;
+  const int32_t* begin(int c) const { return items.data() + start[(size_t)c]; }
+  const int32_t* end(int c) const { return items.data() + start[(size_t)c + 1]; }
+};
+
+struct Edge {
+  Vec a, b;
+  int32_t wall;   // index of its wall polygon, or -1 for the lab's outer limits
+  double height;  // m (the limits are infinitely high)
+};
+
+struct Polygon {
+  int32_t first, count;  // range in StaticIndex::points
+  double height;         // m
+  Aabb box;
+};
+
+class StaticIndex {
+ public:
+  GridShape shape;
+  std::vector<Edge> edges;
+  std::vector<Polygon> polygons;
+  std::vector<Vec> points;
+  CellLists edge_cells, polygon_cells;
+
+  void build(double width, double height, double cell);  // after edges/polygons are filled
+};
+
+class DynamicIndex {
+ public:
+  void reset(const GridShape& shape);
+  void reserve_items(size_t n) { items_.reserve(n); }
+  // Bodies: a count pass then a fill pass over the same boxes.
+  void begin();
+  void count(const Aabb& b);
+  void commit_counts();
+  void add(const Aabb& b, int32_t robot);
+  const int32_t* begin(int c) const { return items_.data() + start_[(size_t)c]; }
+  const int32_t* end(int c) const { return items_.data() + start_[(size_t)c] + fill_[(size_t)c]; }
+  const GridShape& shape() const { return shape_; }
+
+ private:
+  GridShape shape_;
+  std::vector<int32_t> start_, fill_, items_;
+};
+
+// Dedupe stamps: one per item; a query bumps the epoch, so "seen" needs no clearing.
+class Stamps {
+ public:
+  void resize(size_t n) { stamp_.assign(n, 0); }
+  void next() {
+    if (++epoch_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0u);
+      epoch_ = 1;
+    }
+  }
+  bool first_visit(int32_t i) {
+    if (stamp_[(size_t)i] == epoch_) return false;
+    stamp_[(size_t)i] = epoch_;
+    return true;
+  }
+
+ private:
+  std::vector<uint32_t> stamp_;
+  uint32_t epoch_ = 0;
+};
+
+}  // namespace iws

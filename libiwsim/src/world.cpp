@@ -1,0 +1,322 @@
+// SPDX-License-Identifier: MIT
+// The world's API outside the step: creation, robots, inputs and queries.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <new>
+
+#include "error.hpp"
+#include "map_impl.hpp"
+#include "world_impl.hpp"
+
+using iws::fail;
+using iws::Vec;
+
+int iws_world::index_of(int id) const {
+  auto it = std::lower_bound(models.begin(), models.end(), id,
+                             [](const iws::RobotModel& m, int v) { return m.def.id < v; });
+  if (it == models.end() || it->def.id != id) return -1;
+  return (int)(it - models.begin());
+}
+
+namespace {
+
+void add_polygon(iws_world* w, const iws_map::Wall& wall, int32_t index) {
+  iws::Polygon p;
+  p.first = (int32_t)w->statics.points.size();
+  p.count = (int32_t)wall.corners.size();
+  p.height = wall.height;
+  p.box = iws::Aabb{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  for (const iws_vec2& c : wall.corners) {
+    w->statics.points.emplace_back(c.x, c.y);
+    p.box.x0 = std::fmin(p.box.x0, c.x);
+    p.box.y0 = std::fmin(p.box.y0, c.y);
+    p.box.x1 = std::fmax(p.box.x1, c.x);
+    p.box.y1 = std::fmax(p.box.y1, c.y);
+  }
+  for (int k = 0; k < p.count; ++k) {
+    const iws_vec2& a = wall.corners[(size_t)k];
+    const iws_vec2& b = wall.corners[(size_t)((k + 1) % p.count)];
+    w->statics.edges.push_back(iws::Edge{Vec(a.x, a.y), Vec(b.x, b.y), index, wall.height});
+  }
+  w->statics.polygons.push_back(p);
+}
+
+void build_statics(iws_world* w, const iws_map* map) {
+  for (size_t i = 0; i < map->walls.size(); ++i) add_polygon(w, map->walls[i], (int32_t)i);
+  const double W = map->width, H = map->height;
+  const Vec c[4] = {Vec(0, 0), Vec(W, 0), Vec(W, H), Vec(0, H)};
+  for (int k = 0; k < 4; ++k)
+    w->statics.edges.push_back(iws::Edge{c[k], c[(k + 1) & 3], -1, INFINITY});
+  w->statics.build(W, H, w->def.cell_size);
+  w->edge_seen.resize(w->statics.edges.size());
+  w->polygon_seen.resize(w->statics.polygons.size());
+  w->near_edges.reserve(w->statics.edges.size());
+  w->beacon_occluders.resize(w->beacons.size());
+  for (size_t b = 0; b < w->beacons.size(); ++b)
+    for (size_t e = 0; e < w->statics.edges.size(); ++e) {
+      const iws::Edge& edge = w->statics.edges[e];
+      // Ciber-Rato hides a beacon behind walls at least as tall as it.
+      if (edge.wall >= 0 && edge.height >= w->beacons[b].height)
+        w->beacon_occluders[b].push_back((int32_t)e);
+    }
+}
+
+double sense_radius(const iws_robot_def& d) {
+  double r = 0;
+  for (int i = 0; i < d.sensor_count; ++i) {
+    const iws_proximity_def& s = d.sensors[i];
+    r = std::fmax(r, std::hypot(s.x, s.y) + s.model.max_range);
+  }
+  return r;
+}
+
+size_t cells_bound(const iws_robot_def& d, double cell) {
+  double diag = std::hypot(d.width, d.height);
+  size_t per_axis = (size_t)std::floor(diag / cell) + 2;
+  return per_axis * per_axis;
+}
+
+iws_robot_state initial_state(const iws_robot_def& d) {
+  iws_robot_state s;
+  std::memset(&s, 0, sizeof s);
+  s.id = d.id;
+  s.type = d.type;
+  s.x = d.x;
+  s.y = d.y;
+  s.dir = iws::normalize_angle(d.dir);
+  s.ground = -1;
+  s.proximity_count = d.sensor_count;
+  for (int i = 0; i < d.sensor_count; ++i) {
+    s.proximity[i].id = d.sensors[i].id;
+    s.proximity[i].status = IWS_PROX_NO_RETURN;
+    s.proximity[i].value = d.sensors[i].model.no_return;
+    s.proximity[i].distance = -1;
+  }
+  s.compass = s.dir;
+  s.gps_x = s.x;
+  s.gps_y = s.y;
+  s.gps_dir = s.dir;
+  return s;
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* iws_version(void) { return "0.1.0"; }
+
+const char* iws_status_name(iws_status s) {
+  switch (s) {
+    case IWS_OK: return "ok";
+    case IWS_ERR_ARGUMENT: return "bad argument";
+    case IWS_ERR_IO: return "i/o error";
+    case IWS_ERR_PARSE: return "parse error";
+    case IWS_ERR_VALUE: return "bad value";
+    case IWS_ERR_LIMIT: return "limit exceeded";
+    case IWS_ERR_STATE: return "state mismatch";
+    case IWS_ERR_MEMORY: return "out of memory";
+  }
+  return "unknown status";
+}
+
+iws_world_def iws_world_def_default(void) {
+  iws_world_def d;
+  std::memset(&d, 0, sizeof d);
+  d.dt = 0.1;
+  d.seed = 1;
+  d.noise = 1;
+  d.message_range = 8.0;
+  d.max_robots = 64;
+  d.cell_size = 2.0;
+  return d;
+}
+
+iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_world** out,
+                            iws_error* err) {
+  if (!def || !map || !out) return fail(err, IWS_ERR_ARGUMENT, "iws_world_create: NULL argument");
+  if (!(def->dt > 0) || !std::isfinite(def->dt))
+    return fail(err, IWS_ERR_VALUE, "dt %g must be > 0 s", def->dt);
+  if (!(def->message_range >= 0) || !std::isfinite(def->message_range))
+    return fail(err, IWS_ERR_VALUE, "message_range %g must be >= 0 m", def->message_range);
+  if (def->max_robots < 1 || def->max_robots > 65535)
+    return fail(err, IWS_ERR_VALUE, "max_robots %d is outside [1, 65535]", def->max_robots);
+  if (!(def->cell_size > 0) || !std::isfinite(def->cell_size))
+    return fail(err, IWS_ERR_VALUE, "cell_size %g must be > 0 m", def->cell_size);
+  if (map->width / def->cell_size * (map->height / def->cell_size) > 64e6)
+    return fail(err, IWS_ERR_LIMIT, "a %g m grid cell makes too many cells for a %g x %g lab",
+                def->cell_size, map->width, map->height);
+  try {
+    iws_world* w = new iws_world();
+    w->def = *def;
+    w->width = map->width;
+    w->height = map->height;
+    w->beacons = map->beacons;
+    w->targets = map->targets;
+    build_statics(w, map);
+    w->bodies.reset(w->statics.shape);
+    w->models.reserve((size_t)def->max_robots);
+    w->state.robots.reserve((size_t)def->max_robots);
+    w->scratch.reserve((size_t)def->max_robots);
+    w->near_robots.reserve((size_t)def->max_robots);
+    w->speakers.reserve((size_t)def->max_robots);
+    w->robot_seen.resize((size_t)def->max_robots);
+    *out = w;
+    return IWS_OK;
+  } catch (const std::bad_alloc&) {
+    return fail(err, IWS_ERR_MEMORY, "out of memory building the world");
+  }
+}
+
+void iws_world_destroy(iws_world* w) { delete w; }
+
+iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_id,
+                               iws_error* err) {
+  if (!w || !def) return fail(err, IWS_ERR_ARGUMENT, "iws_world_add_robot: NULL argument");
+  iws_robot_def d = *def;
+  if (d.sensor_count == 0) iws_robot_def_default_sensors(&d);
+  iws_status st = iws_robot_def_check(&d, err);
+  if (st != IWS_OK) return st;
+  if ((int)w->models.size() >= w->def.max_robots)
+    return fail(err, IWS_ERR_LIMIT, "the world is full (%d robots)", w->def.max_robots);
+  if (d.id == 0) {
+    d.id = 1;
+    for (const iws::RobotModel& m : w->models) {  // ascending: the first gap
+      if (m.def.id != d.id) break;
+      ++d.id;
+    }
+  } else if (w->index_of(d.id) >= 0) {
+    return fail(err, IWS_ERR_VALUE, "robot Id %d is taken", d.id);
+  }
+  try {
+    iws::RobotModel m;
+    m.def = d;
+    m.sense_radius = sense_radius(d);
+    m.cells_bound = cells_bound(d, w->def.cell_size);
+    iws::RobotState s;
+    std::memset(&s, 0, sizeof s);
+    s.pub = initial_state(d);
+    s.rng = iws::Rng::seeded(w->def.seed, (uint64_t)d.id);
+    size_t at = 0;
+    while (at < w->models.size() && w->models[at].def.id < d.id) ++at;
+    w->body_cells_reserved += 2 * m.cells_bound;  // current and next body
+    w->bodies.reserve_items(w->body_cells_reserved);
+    w->models.insert(w->models.begin() + (long)at, m);
+    w->state.robots.insert(w->state.robots.begin() + (long)at, s);
+    w->scratch.resize(w->models.size());
+  } catch (const std::bad_alloc&) {
+    return fail(err, IWS_ERR_MEMORY, "out of memory adding a robot");
+  }
+  if (out_id) *out_id = d.id;
+  return IWS_OK;
+}
+
+iws_status iws_world_remove_robot(iws_world* w, int id) {
+  int i = w ? w->index_of(id) : -1;
+  if (i < 0) return IWS_ERR_ARGUMENT;
+  w->body_cells_reserved -= 2 * w->models[(size_t)i].cells_bound;
+  w->models.erase(w->models.begin() + i);
+  w->state.robots.erase(w->state.robots.begin() + i);
+  w->scratch.resize(w->models.size());
+  return IWS_OK;
+}
+
+int iws_world_robot_count(const iws_world* w) { return w ? (int)w->models.size() : 0; }
+
+int iws_world_robot_ids(const iws_world* w, int* ids, int cap) {
+  if (!w) return 0;
+  int n = (int)w->models.size();
+  for (int i = 0; ids && i < n && i < cap; ++i) ids[i] = w->models[(size_t)i].def.id;
+  return n;
+}
+
+const iws_robot_def* iws_world_robot_def(const iws_world* w, int id) {
+  int i = w ? w->index_of(id) : -1;
+  return i < 0 ? nullptr : &w->models[(size_t)i].def;
+}
+
+static double clamp_power(double p) {
+  if (!(p == p)) return 0.0;  // NaN commands stop the wheel
+  return p > IWS_MOTOR_MAX_POWER ? IWS_MOTOR_MAX_POWER
+                                 : (p < -IWS_MOTOR_MAX_POWER ? -IWS_MOTOR_MAX_POWER : p);
+}
+
+iws_status iws_world_set_motors(iws_world* w, int id, double left, double right) {
+  int i = w ? w->index_of(id) : -1;
+  if (i < 0) return IWS_ERR_ARGUMENT;
+  iws_robot_state& s = w->state.robots[(size_t)i].pub;
+  s.motor_in[0] = clamp_power(left);
+  s.motor_in[1] = clamp_power(right);
+  return IWS_OK;
+}
+
+iws_status iws_world_set_pose(iws_world* w, int id, double x, double y, double dir) {
+  int i = w ? w->index_of(id) : -1;
+  if (i < 0 || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(dir))
+    return IWS_ERR_ARGUMENT;
+  iws::RobotState& s = w->state.robots[(size_t)i];
+  s.cmd_x = x;
+  s.cmd_y = y;
+  s.cmd_dir = iws::normalize_angle(dir);
+  s.has_cmd = 1;
+  return IWS_OK;
+}
+
+iws_status iws_world_place(iws_world* w, int id, double x, double y, double dir) {
+  int i = w ? w->index_of(id) : -1;
+  if (i < 0 || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(dir))
+    return IWS_ERR_ARGUMENT;
+  iws::RobotState& s = w->state.robots[(size_t)i];
+  s.pub.x = x;
+  s.pub.y = y;
+  s.pub.dir = iws::normalize_angle(dir);
+  s.pub.motor_out[0] = s.pub.motor_out[1] = 0;
+  s.has_cmd = 0;
+  return IWS_OK;
+}
+
+iws_status iws_world_say(iws_world* w, int id, const void* text, size_t len) {
+  int i = w ? w->index_of(id) : -1;
+  if (i < 0 || !text || len == 0 || len > IWS_MESSAGE_MAX_SEND) return IWS_ERR_ARGUMENT;
+  iws::RobotState& s = w->state.robots[(size_t)i];
+  std::memcpy(s.say, text, len);
+  s.say_length = (uint32_t)len;
+  return IWS_OK;
+}
+
+const iws_robot_state* iws_world_robot_state(const iws_world* w, int id) {
+  int i = w ? w->index_of(id) : -1;
+  return i < 0 ? nullptr : &w->state.robots[(size_t)i].pub;
+}
+
+int iws_world_messages(const iws_world* w, int id, iws_message* out, int cap) {
+  int i = w ? w->index_of(id) : -1;
+  if (i < 0) return 0;
+  const iws::RobotState& s = w->state.robots[(size_t)i];
+  for (uint32_t k = 0; out && k < s.inbox_count && (int)k < cap; ++k) {
+    out[k].from = s.entries[k].from;
+    out[k].length = s.entries[k].length;
+    out[k].text = s.inbox + s.entries[k].offset;
+  }
+  return (int)s.inbox_count;
+}
+
+iws_status iws_world_robot_corners(const iws_world* w, int id, iws_vec2 out[4]) {
+  int i = w ? w->index_of(id) : -1;
+  if (i < 0 || !out) return IWS_ERR_ARGUMENT;
+  const iws_robot_def& d = w->models[(size_t)i].def;
+  const iws_robot_state& s = w->state.robots[(size_t)i].pub;
+  iws::Obb o = iws::Obb::at(s.x, s.y, s.dir, d.width, d.height, d.com);
+  for (int k = 0; k < 4; ++k) out[k] = iws_vec2{o.corner[k].x(), o.corner[k].y()};
+  return IWS_OK;
+}
+
+iws_world_counters iws_world_get_counters(const iws_world* w) {
+  return w ? w->state.counters : iws_world_counters{};
+}
+
+double iws_world_time(const iws_world* w) { return w ? (double)w->state.steps * w->def.dt : 0; }
+
+const iws_world_def* iws_world_get_def(const iws_world* w) { return w ? &w->def : nullptr; }
+
+}  // extern "C"

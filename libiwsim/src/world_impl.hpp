@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// The world's layout. Model (fixed once built or added) and state (what a step changes) are kept
+// apart: `RobotModel` and the static index are the model; `RobotState` and `WorldState` are the
+// state, which is all that the hash and snapshots cover. `RobotScratch` is recomputed every step.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "geometry.hpp"
+#include "iwsim/world.h"
+#include "rng.hpp"
+#include "spatial_index.hpp"
+
+namespace iws {
+
+struct RobotModel {
+  iws_robot_def def;     // as added, sensors filled in; angles in rad
+  double sense_radius;   // m: farthest a sensor of this robot can see from its centre
+  size_t cells_bound;    // most grid cells one of its bodies can overlap
+};
+
+struct InboxEntry {
+  int32_t from;
+  uint16_t offset, length;
+};
+
+struct RobotState {
+  iws_robot_state pub;          // the public view (pose, motors, readings, ...)
+  Rng rng;                      // this robot's noise stream
+  double wheel_travel[2];       // m, cumulative, left/right (encoders count this)
+  double cmd_x, cmd_y, cmd_dir; // pose set for a Real robot
+  int32_t has_cmd;
+  uint32_t say_length;          // bytes waiting to be said in the next step
+  char say[IWS_MESSAGE_MAX_SEND];
+  uint32_t inbox_count, inbox_bytes;
+  char inbox[IWS_MESSAGE_MAX_RECEIVE];
+  InboxEntry entries[IWS_MESSAGE_MAX_RECEIVE];
+};
+
+struct WorldState {
+  uint64_t steps = 0;
+  iws_world_counters counters{};
+  std::vector<RobotState> robots;  // ascending id, parallel to iws_world::models
+};
+
+struct RobotScratch {
+  Obb cur, next;
+  double nx, ny, ndir;
+  int touch;
+};
+
+}  // namespace iws
+
+struct iws_world {
+  iws_world_def def;
+  double width, height;                 // m
+  std::vector<iws_beacon> beacons;
+  std::vector<iws_target> targets;
+  std::vector<std::vector<int32_t>> beacon_occluders;  // edges tall enough to hide each beacon
+  iws::StaticIndex statics;
+  std::vector<iws::RobotModel> models;  // ascending id
+  iws::WorldState state;
+
+  // Per-step scratch, sized when robots are added (never inside a step).
+  std::vector<iws::RobotScratch> scratch;
+  iws::DynamicIndex bodies;
+  size_t body_cells_reserved = 0;
+  iws::Stamps edge_seen, polygon_seen, robot_seen;
+  std::vector<int32_t> near_edges, near_robots, speakers;
+
+  int index_of(int id) const;  // -1 when absent
+};

@@ -1,0 +1,353 @@
+// SPDX-License-Identifier: MIT
+// One step of the world: motors, next poses, simultaneous collision decisions, commit, sensors,
+// messages. Nothing here allocates: every buffer was sized when robots were added.
+#include <cmath>
+#include <cstring>
+
+#include "world_impl.hpp"
+
+namespace iws {
+namespace {
+
+constexpr double kTwoPi = 6.28318530717958647692;
+
+// --- motion --------------------------------------------------------------------------------
+
+// Seed eq 4.4 and SEED-NOTES section 3: the motor filter, then explicit Euler on the unicycle.
+void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc) {
+  iws_robot_state& s = rs.pub;
+  const iws_robot_def& d = m.def;
+  const double dt = w.def.dt;
+  if (d.type == IWS_ROBOT_REAL) {
+    sc.nx = rs.has_cmd ? rs.cmd_x : s.x;
+    sc.ny = rs.has_cmd ? rs.cmd_y : s.y;
+    sc.ndir = rs.has_cmd ? rs.cmd_dir : s.dir;
+    s.v = std::hypot(sc.nx - s.x, sc.ny - s.y) / dt;
+    s.omega = normalize_angle(sc.ndir - s.dir) / dt;
+    return;
+  }
+  const double c = d.acceleration_curve;
+  const bool motor_noise = w.def.noise && d.nav.motor_noise > 0;
+  for (int k = 0; k < 2; ++k) {
+    double out = (1.0 - c) * s.motor_in[k] + c * s.motor_out[k];
+    if (motor_noise) out *= 1.0 + d.nav.motor_noise * rs.rng.gaussian();
+    s.motor_out[k] = out;
+  }
+  const double ms = d.max_speed;
+  const double vl = ms * s.motor_out[0] / IWS_MOTOR_MAX_POWER;
+  const double vr = ms * s.motor_out[1] / IWS_MOTOR_MAX_POWER;
+  s.v = ms * (s.motor_out[0] + s.motor_out[1]) / (2.0 * IWS_MOTOR_MAX_POWER);
+  s.omega = (vr - vl) / d.height;
+  sc.nx = s.x + s.v * std::cos(s.dir) * dt;
+  sc.ny = s.y + s.v * std::sin(s.dir) * dt;
+  sc.ndir = normalize_angle(s.dir + s.omega * dt);
+}
+
+// --- collisions ----------------------------------------------------------------------------
+
+bool touches_limits(const iws_world& w, const Obb& b) {
+  for (const Vec& p : b.corner)
+    if (p.x() <= 0 || p.y() <= 0 || p.x() >= w.width || p.y() >= w.height) return true;
+  return false;
+}
+
+bool touches_walls(iws_world& w, const Obb& b) {
+  const StaticIndex& st = w.statics;
+  int ix0, iy0, ix1, iy1;
+  st.shape.range(b.box, &ix0, &iy0, &ix1, &iy1);
+  w.edge_seen.next();
+  w.polygon_seen.next();
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const int c = iy * st.shape.nx + ix;
+      for (const int32_t* e = st.edge_cells.begin(c); e != st.edge_cells.end(c); ++e) {
+        const Edge& edge = st.edges[(size_t)*e];
+        if (edge.wall < 0 || !w.edge_seen.first_visit(*e)) continue;  // limits: by corners
+        if (segment_touches_obb(edge.a, edge.b, b)) return true;
+      }
+      // Full containment in a wall: no edge touches, but a corner lies inside the polygon.
+      for (const int32_t* p = st.polygon_cells.begin(c); p != st.polygon_cells.end(c); ++p) {
+        if (!w.polygon_seen.first_visit(*p)) continue;
+        const Polygon& poly = st.polygons[(size_t)*p];
+        if (poly.box.contains(b.corner[0]) &&
+            point_in_polygon(b.corner[0], &st.points[(size_t)poly.first], poly.count))
+          return true;
+      }
+    }
+  return false;
+}
+
+bool touches_bodies(iws_world& w, int i, const Obb& b) {
+  const DynamicIndex& dyn = w.bodies;
+  int ix0, iy0, ix1, iy1;
+  dyn.shape().range(b.box, &ix0, &iy0, &ix1, &iy1);
+  w.robot_seen.next();
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const int c = iy * dyn.shape().nx + ix;
+      for (const int32_t* r = dyn.begin(c); r != dyn.end(c); ++r) {
+        if (*r == i || !w.robot_seen.first_visit(*r)) continue;
+        const RobotScratch& o = w.scratch[(size_t)*r];
+        if (obb_overlap(b, o.cur) || obb_overlap(b, o.next)) return true;
+      }
+    }
+  return false;
+}
+
+void index_bodies(iws_world& w, size_t n) {
+  DynamicIndex& dyn = w.bodies;
+  dyn.begin();
+  for (size_t i = 0; i < n; ++i) {
+    dyn.count(w.scratch[i].cur.box);
+    dyn.count(w.scratch[i].next.box);
+  }
+  dyn.commit_counts();
+  for (size_t i = 0; i < n; ++i) {
+    dyn.add(w.scratch[i].cur.box, (int32_t)i);
+    dyn.add(w.scratch[i].next.box, (int32_t)i);
+  }
+}
+
+// --- commit --------------------------------------------------------------------------------
+
+void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc) {
+  iws_robot_state& s = rs.pub;
+  const iws_robot_def& d = m.def;
+  const bool real = d.type == IWS_ROBOT_REAL;
+  const bool moves = real || !sc.touch;
+  const int was = s.collision;
+  s.collision = sc.touch;
+  if (s.collision && !was) ++s.collisions;
+  if (sc.touch) {
+    if (real) ++w.state.counters.real_contacts;
+    else ++w.state.counters.blocked_moves;
+  }
+  if (!moves) {
+    sc.next = sc.cur;  // the body stays where it was
+    rs.has_cmd = 0;
+    return;
+  }
+  // Wheel travel (m): from the wheel speeds for a driven robot, from the pose change for a Real
+  // one (its own odometry is outside the world; this gives its encoders a consistent reading).
+  double dl, dr;
+  if (real) {
+    const double ds = (sc.nx - s.x) * std::cos(s.dir) + (sc.ny - s.y) * std::sin(s.dir);
+    const double dth = normalize_angle(sc.ndir - s.dir);
+    dl = ds - dth * d.height * 0.5;
+    dr = ds + dth * d.height * 0.5;
+  } else {
+    const double ms = d.max_speed, dt = w.def.dt;
+    dl = ms * s.motor_out[0] / IWS_MOTOR_MAX_POWER * dt;
+    dr = ms * s.motor_out[1] / IWS_MOTOR_MAX_POWER * dt;
+  }
+  if (w.def.noise && d.encoder.slip_sd > 0) {
+    dl *= 1.0 + d.encoder.slip_sd * rs.rng.gaussian();
+    dr *= 1.0 + d.encoder.slip_sd * rs.rng.gaussian();
+  }
+  rs.wheel_travel[0] += dl;
+  rs.wheel_travel[1] += dr;
+  const double per_tick = kTwoPi * d.encoder.wheel_radius / d.encoder.ticks_per_rev;
+  for (int k = 0; k < 2; ++k) s.encoder_ticks[k] = (int64_t)std::floor(rs.wheel_travel[k] / per_tick);
+  s.path_length += std::hypot(sc.nx - s.x, sc.ny - s.y);
+  s.x = sc.nx;
+  s.y = sc.ny;
+  s.dir = sc.ndir;
+  rs.has_cmd = 0;
+}
+
+// --- sensors -------------------------------------------------------------------------------
+
+// Gathers the wall edges and the other bodies that any sensor of robot i could see.
+void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
+  w.near_edges.clear();
+  w.near_robots.clear();
+  const Aabb box{centre.x() - radius, centre.y() - radius, centre.x() + radius,
+                 centre.y() + radius};
+  const StaticIndex& st = w.statics;
+  int ix0, iy0, ix1, iy1;
+  st.shape.range(box, &ix0, &iy0, &ix1, &iy1);
+  w.edge_seen.next();
+  w.robot_seen.next();
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const int c = iy * st.shape.nx + ix;
+      for (const int32_t* e = st.edge_cells.begin(c); e != st.edge_cells.end(c); ++e) {
+        if (!w.edge_seen.first_visit(*e)) continue;
+        const Edge& edge = st.edges[(size_t)*e];
+        if (point_segment_distance(centre, edge.a, edge.b) <= radius) w.near_edges.push_back(*e);
+      }
+      for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
+        if ((size_t)*r == i || !w.robot_seen.first_visit(*r)) continue;
+        if (w.scratch[(size_t)*r].next.box.overlaps(box)) w.near_robots.push_back(*r);
+      }
+    }
+}
+
+double quantise(double v, double q) { return q > 0 ? std::round(v / q) * q : v; }
+
+void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec& pos,
+                    const Vec& u, const Vec& v) {
+  iws_robot_state& s = rs.pub;
+  const iws_robot_def& d = m.def;
+  for (int k = 0; k < d.sensor_count; ++k) {
+    const iws_proximity_def& sd = d.sensors[k];
+    const iws_proximity_model& model = sd.model;
+    const double a = s.dir + sd.angle, h = sd.cone * 0.5;
+    Wedge wedge{pos + u * sd.x + v * sd.y, Vec(std::cos(a - h), std::sin(a - h)),
+                Vec(std::cos(a + h), std::sin(a + h))};
+    double dist = INFINITY;
+    for (int32_t e : w.near_edges) {
+      const Edge& edge = w.statics.edges[(size_t)e];
+      dist = std::fmin(dist, wedge_segment_distance(wedge, edge.a, edge.b));
+    }
+    for (int32_t r : w.near_robots) {
+      const Obb& body = w.scratch[(size_t)r].next;
+      for (int k2 = 0; k2 < 4; ++k2) {
+        Vec ea, eb;
+        body.edge(k2, &ea, &eb);
+        dist = std::fmin(dist, wedge_segment_distance(wedge, ea, eb));
+      }
+    }
+    iws_proximity_reading& out = s.proximity[k];
+    out.id = sd.id;
+    if (!(dist <= model.max_range)) {
+      out.status = IWS_PROX_NO_RETURN;
+      out.value = model.no_return;
+      out.distance = -1;
+      continue;
+    }
+    out.distance = dist;
+    const bool noise = w.def.noise != 0;
+    if (noise && model.dropout > 0 && rs.rng.uniform() < model.dropout) {
+      out.status = IWS_PROX_DROPOUT;
+      out.value = model.no_return;
+      continue;
+    }
+    if (dist < model.min_range) {
+      out.status = IWS_PROX_TOO_CLOSE;
+      out.value = quantise(iws_proximity_model_output(&model, model.min_range), model.quantum);
+      continue;
+    }
+    double value = iws_proximity_model_output(&model, dist);
+    if (noise && model.noise_sd > 0) value += model.noise_sd * rs.rng.gaussian();
+    if (noise && model.noise_rel > 0) value += value * model.noise_rel * rs.rng.gaussian();
+    out.status = IWS_PROX_OK;
+    out.value = quantise(value, model.quantum);
+  }
+}
+
+void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs) {
+  iws_robot_state& s = rs.pub;
+  const iws_nav_def& nav = m.def.nav;
+  const bool noise = w.def.noise != 0;
+  auto noisy = [&](double value, double sd) {
+    return noise && sd > 0 ? value + sd * rs.rng.gaussian() : value;
+  };
+  s.compass = normalize_angle(noisy(s.dir, nav.compass_noise));
+  s.gps_x = noisy(s.x, nav.gps_noise);
+  s.gps_y = noisy(s.y, nav.gps_noise);
+  s.gps_dir = normalize_angle(noisy(s.dir, nav.gps_dir_noise));
+  const Vec c(s.x, s.y);
+  const int nb = (int)(w.beacons.size() < 8 ? w.beacons.size() : 8);
+  s.beacon_count = nb;
+  for (int b = 0; b < nb; ++b) {
+    const Vec bp(w.beacons[(size_t)b].x, w.beacons[(size_t)b].y);
+    bool hidden = false;
+    for (int32_t e : w.beacon_occluders[(size_t)b]) {
+      const Edge& edge = w.statics.edges[(size_t)e];
+      if (segments_touch(c, bp, edge.a, edge.b)) {
+        hidden = true;
+        break;
+      }
+    }
+    double angle = 0;
+    if (!hidden) {
+      const Vec dlt = bp - c;
+      angle = normalize_angle(noisy(normalize_angle(std::atan2(dlt.y(), dlt.x()) - s.dir),
+                                    nav.beacon_noise));
+      hidden = std::fabs(angle) > nav.beacon_aperture;
+    }
+    s.beacon_visible[b] = !hidden;
+    s.beacon_angle[b] = hidden ? 0.0 : angle;
+  }
+  s.ground = -1;
+  for (size_t t = 0; t < w.targets.size(); ++t) {
+    const iws_target& tg = w.targets[t];
+    if (std::hypot(s.x - tg.x, s.y - tg.y) <= tg.radius) s.ground = (int)t;
+  }
+}
+
+// --- messages ------------------------------------------------------------------------------
+
+void deliver_messages(iws_world& w) {
+  const size_t n = w.state.robots.size();
+  w.speakers.clear();
+  for (size_t i = 0; i < n; ++i) {
+    w.state.robots[i].inbox_count = 0;
+    w.state.robots[i].inbox_bytes = 0;
+    if (w.state.robots[i].say_length > 0) w.speakers.push_back((int32_t)i);
+  }
+  if (w.speakers.empty()) return;
+  w.state.counters.messages_sent += w.speakers.size();
+  for (size_t r = 0; r < n; ++r) {
+    RobotState& to = w.state.robots[r];
+    for (int32_t si : w.speakers) {
+      const RobotState& from = w.state.robots[(size_t)si];
+      const double dist = std::hypot(from.pub.x - to.pub.x, from.pub.y - to.pub.y);
+      if (!(dist < w.def.message_range)) continue;
+      if (to.inbox_bytes + from.say_length > IWS_MESSAGE_MAX_RECEIVE) {
+        ++w.state.counters.messages_dropped;
+        continue;
+      }
+      InboxEntry& e = to.entries[to.inbox_count++];
+      e.from = from.pub.id;
+      e.offset = (uint16_t)to.inbox_bytes;
+      e.length = (uint16_t)from.say_length;
+      std::memcpy(to.inbox + to.inbox_bytes, from.say, from.say_length);
+      to.inbox_bytes += from.say_length;
+      ++w.state.counters.messages_delivered;
+    }
+  }
+  for (int32_t si : w.speakers) w.state.robots[(size_t)si].say_length = 0;
+}
+
+}  // namespace
+}  // namespace iws
+
+extern "C" void iws_world_step(iws_world* w) {
+  using namespace iws;
+  if (!w) return;
+  const size_t n = w->models.size();
+  for (size_t i = 0; i < n; ++i) {
+    const iws_robot_def& d = w->models[i].def;
+    RobotScratch& sc = w->scratch[i];
+    iws_robot_state& s = w->state.robots[i].pub;
+    next_pose(*w, w->models[i], w->state.robots[i], sc);
+    sc.cur = Obb::at(s.x, s.y, s.dir, d.width, d.height, d.com);
+    sc.next = Obb::at(sc.nx, sc.ny, sc.ndir, d.width, d.height, d.com);
+  }
+  index_bodies(*w, n);
+  // Every decision reads only the current and next bodies, never a committed pose: the result is
+  // the same whatever order robots were added in.
+  for (size_t i = 0; i < n; ++i) {
+    RobotScratch& sc = w->scratch[i];
+    sc.touch = touches_limits(*w, sc.next) || touches_walls(*w, sc.next) ||
+               touches_bodies(*w, (int)i, sc.next);
+  }
+  for (size_t i = 0; i < n; ++i) commit(*w, w->models[i], w->state.robots[i], w->scratch[i]);
+  // Sensors see the committed bodies (scratch.next now holds each robot's final body).
+  for (size_t i = 0; i < n; ++i) {
+    RobotState& rs = w->state.robots[i];
+    const RobotModel& m = w->models[i];
+    const Vec pos(rs.pub.x, rs.pub.y);
+    const Vec u(std::cos(rs.pub.dir), std::sin(rs.pub.dir)), v(-u.y(), u.x());
+    if (m.def.sensor_count > 0) {
+      gather_near(*w, i, pos, m.sense_radius);
+      read_proximity(*w, m, rs, pos, u, v);
+    }
+    read_navigation(*w, m, rs);
+  }
+  deliver_messages(*w);
+  ++w->state.steps;
+  ++w->state.counters.steps;
+}

@@ -1,0 +1,1 @@
+add_executable(iwsim_cli main.cpp)
