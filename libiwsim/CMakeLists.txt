@@ -8,6 +8,7 @@ set(IWSIM_SOURCES
   src/sensor_model.cpp
   src/robot_def.cpp
   src/spatial_index.cpp
+  src/collide.cpp
   src/world.cpp
   src/world_step.cpp
   src/world_state_io.cpp)

@@ -6,6 +6,7 @@
 #include <new>
 
 #include "error.hpp"
+#include "collide.hpp"
 #include "map_impl.hpp"
 #include "world_impl.hpp"
 
@@ -320,3 +321,19 @@ double iws_world_time(const iws_world* w) { return w ? (double)w->state.steps * 
 const iws_world_def* iws_world_get_def(const iws_world* w) { return w ? &w->def : nullptr; }
 
 }  // extern "C"
+
+extern "C" int iws_world_pose_is_free(const iws_world* w, const iws_robot_def* d, double x,
+                                      double y, double dir) {
+  if (!w || !d || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(dir)) return -1;
+  const iws::Obb b = iws::Obb::at(x, y, dir, d->width, d->height, d->com);
+  if (iws::touches_limits(w->width, w->height, b) ||
+      iws::touches_walls(w->statics, b, nullptr, nullptr))
+    return 0;
+  for (size_t i = 0; i < w->models.size(); ++i) {
+    const iws_robot_def& od = w->models[i].def;
+    const iws_robot_state& os = w->state.robots[i].pub;
+    if (iws::obb_overlap(b, iws::Obb::at(os.x, os.y, os.dir, od.width, od.height, od.com)))
+      return 0;
+  }
+  return 1;
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "collide.hpp"
 #include "world_impl.hpp"
 
 namespace iws {
@@ -44,38 +45,6 @@ void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScr
 }
 
 // --- collisions ----------------------------------------------------------------------------
-
-bool touches_limits(const iws_world& w, const Obb& b) {
-  for (const Vec& p : b.corner)
-    if (p.x() <= 0 || p.y() <= 0 || p.x() >= w.width || p.y() >= w.height) return true;
-  return false;
-}
-
-bool touches_walls(iws_world& w, const Obb& b) {
-  const StaticIndex& st = w.statics;
-  int ix0, iy0, ix1, iy1;
-  st.shape.range(b.box, &ix0, &iy0, &ix1, &iy1);
-  w.edge_seen.next();
-  w.polygon_seen.next();
-  for (int iy = iy0; iy <= iy1; ++iy)
-    for (int ix = ix0; ix <= ix1; ++ix) {
-      const int c = iy * st.shape.nx + ix;
-      for (const int32_t* e = st.edge_cells.begin(c); e != st.edge_cells.end(c); ++e) {
-        const Edge& edge = st.edges[(size_t)*e];
-        if (edge.wall < 0 || !w.edge_seen.first_visit(*e)) continue;  // limits: by corners
-        if (segment_touches_obb(edge.a, edge.b, b)) return true;
-      }
-      // Full containment in a wall: no edge touches, but a corner lies inside the polygon.
-      for (const int32_t* p = st.polygon_cells.begin(c); p != st.polygon_cells.end(c); ++p) {
-        if (!w.polygon_seen.first_visit(*p)) continue;
-        const Polygon& poly = st.polygons[(size_t)*p];
-        if (poly.box.contains(b.corner[0]) &&
-            point_in_polygon(b.corner[0], &st.points[(size_t)poly.first], poly.count))
-          return true;
-      }
-    }
-  return false;
-}
 
 bool touches_bodies(iws_world& w, int i, const Obb& b) {
   const DynamicIndex& dyn = w.bodies;
@@ -331,7 +300,8 @@ extern "C" void iws_world_step(iws_world* w) {
   // the same whatever order robots were added in.
   for (size_t i = 0; i < n; ++i) {
     RobotScratch& sc = w->scratch[i];
-    sc.touch = touches_limits(*w, sc.next) || touches_walls(*w, sc.next) ||
+    sc.touch = touches_limits(w->width, w->height, sc.next) ||
+               touches_walls(w->statics, sc.next, &w->edge_seen, &w->polygon_seen) ||
                touches_bodies(*w, (int)i, sc.next);
   }
   for (size_t i = 0; i < n; ++i) commit(*w, w->models[i], w->state.robots[i], w->scratch[i]);

@@ -1,1 +1,53 @@
-int main(){return 0;}
+// SPDX-License-Identifier: MIT
+// iwsim: the command line over libiwsim.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "commands.hpp"
+#include "iwsim/iwsim.h"
+
+namespace iwcli {
+std::string maps_dir() {
+  const char* env = std::getenv("IWSIM_MAPS");
+  if (env && *env) return env;
+  return IWSIM_DEFAULT_MAPS_DIR;
+}
+}  // namespace iwcli
+
+static void usage(std::FILE* f) {
+  std::fprintf(f,
+               "usage: iwsim COMMAND ...\n"
+               "  map check FILE...            load each file as what it is (lab, grid,\n"
+               "                               parameters); exit 1 on any error\n"
+               "  map info FILE [--json]       what a file holds\n"
+               "  trace --map MAP --robot ROBOT.xml [--pose X,Y,DIR] [--seed N] [--no-noise]\n"
+               "        [--dt S] --actions FILE|-   one JSON object per step\n"
+               "  bench [--json] [--case NAME] [--steps N]   speed of named cases\n"
+               "  version\n");
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
+  const char* cmd = argv[1];
+  if (!std::strcmp(cmd, "map") && argc >= 3) {
+    if (!std::strcmp(argv[2], "check")) return iwcli::cmd_map_check(argc - 3, argv + 3);
+    if (!std::strcmp(argv[2], "info")) return iwcli::cmd_map_info(argc - 3, argv + 3);
+  }
+  if (!std::strcmp(cmd, "trace")) return iwcli::cmd_trace(argc - 2, argv + 2);
+  if (!std::strcmp(cmd, "bench")) return iwcli::cmd_bench(argc - 2, argv + 2);
+  if (!std::strcmp(cmd, "version")) {
+    std::printf("iwsim %s\n", iws_version());
+    return 0;
+  }
+  if (!std::strcmp(cmd, "-h") || !std::strcmp(cmd, "--help") || !std::strcmp(cmd, "help")) {
+    usage(stdout);
+    return 0;
+  }
+  std::fprintf(stderr, "iwsim: unknown command '%s'\n", cmd);
+  usage(stderr);
+  return 2;
+}

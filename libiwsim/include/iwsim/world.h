@@ -125,6 +125,12 @@ typedef struct iws_message {
  *  and counted. */
 IWS_API int iws_world_messages(const iws_world* world, int id, iws_message* out, int cap);
 
+/** Whether a body of `def`'s size at pose (x, y, dir) (m, m, rad) would be free of the walls, the
+ *  lab's limits and every robot's current body: 1 free, 0 touching, -1 on bad arguments. For
+ *  placing robots; it is not used by the step. */
+IWS_API int iws_world_pose_is_free(const iws_world* world, const iws_robot_def* def, double x,
+                                   double y, double dir);
+
 /** Corner k (0..3, seed Table 4.1 order) of robot `id`'s body in the world frame, m. */
 IWS_API iws_status iws_world_robot_corners(const iws_world* world, int id, iws_vec2 out[4]);
 

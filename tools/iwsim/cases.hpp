@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// Named worlds used by `iwsim bench` and by the tests (written once, used by both), and the
+// reactive wandering controller that drives their chairs.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "iwsim/iwsim.h"
+
+namespace iwcli {
+
+struct Case {
+  iws_world* world = nullptr;
+  std::vector<int> ids;  // robot ids, ascending
+  ~Case() { iws_world_destroy(world); }
+};
+
+// Names: "liacc-1" (the prototype chair of Fig 5.12 with SRF08 sonars in IW_LIACC), "crowd-100",
+// "crowd-1000" (prototype-sized chairs with 8 SRF08 sonars in maps/generated/crowd_world.xml).
+// `maps` is the maps folder. False with *err set when the case is unknown or a map fails.
+bool build_case(const std::string& name, const std::string& maps, uint64_t seed, Case* out,
+                std::string* err);
+const std::vector<std::string>& case_names();
+
+// Sets every chair's motors from its own sonar readings only: go ahead, veer away from a near
+// side, spin towards the open side when the front is blocked.
+void wander(iws_world* world, const std::vector<int>& ids);
+
+}  // namespace iwcli

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+// iwsim bench: steps per second of named cases. Figures, not tests: the machine is shared, so a
+// calibration kernel is timed in the same run for comparison between runs.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "cases.hpp"
+#include "commands.hpp"
+#include "json.hpp"
+
+namespace iwcli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// A fixed floating-point kernel (sin, cos, sqrt): ns per iteration on this machine, now.
+double calibrate() {
+  volatile double sink = 0;
+  double x = 0.1;
+  const int n = 2000000;
+  auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    x = std::sin(x) + std::cos(x * 0.5) + std::sqrt(x * x + 1.0) * 1e-3;
+  }
+  sink = x;
+  (void)sink;
+  return seconds_since(t0) * 1e9 / n;
+}
+
+long default_steps(const std::string& name) {
+  if (name == "liacc-1") return 400000;
+  if (name == "crowd-100") return 20000;
+  return 2000;
+}
+
+}  // namespace
+
+int cmd_bench(int argc, char** argv) {
+  bool json = false;
+  long steps_override = 0;
+  std::vector<std::string> names;
+  for (int i = 0; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--json")) json = true;
+    else if (!std::strcmp(argv[i], "--case") && i + 1 < argc) names.push_back(argv[++i]);
+    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps_override = std::atol(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: iwsim bench [--json] [--case NAME]... [--steps N]\n"
+                           "cases: liacc-1 crowd-100 crowd-1000\n");
+      return 2;
+    }
+  }
+  if (names.empty()) names = case_names();
+  const double calib = calibrate();
+  Json out;
+  out.begin_object().key("calibration_ns").num(calib).key("cases").begin_array();
+  if (!json) std::printf("calibration kernel: %.1f ns/iteration\n", calib);
+  for (const std::string& name : names) {
+    Case c;
+    std::string err;
+    if (!build_case(name, maps_dir(), 1, &c, &err)) {
+      std::fprintf(stderr, "iwsim bench: %s\n", err.c_str());
+      return 2;
+    }
+    const long steps = steps_override > 0 ? steps_override : default_steps(name);
+    const double dt = iws_world_get_def(c.world)->dt;
+    for (long s = 0; s < steps / 20; ++s) {  // warm-up, excluded from the timing
+      wander(c.world, c.ids);
+      iws_world_step(c.world);
+    }
+    auto t0 = Clock::now();
+    for (long s = 0; s < steps; ++s) {
+      wander(c.world, c.ids);
+      iws_world_step(c.world);
+    }
+    const double secs = seconds_since(t0);
+    const double sps = steps / secs;
+    const uint64_t hash = iws_world_hash(c.world);
+    const iws_world_counters k = iws_world_get_counters(c.world);
+    out.begin_object().key("case").str(name).key("robots").integer((long long)c.ids.size());
+    out.key("steps").integer(steps).key("seconds").num(secs).key("steps_per_second").num(sps);
+    out.key("times_real_time").num(sps * dt);
+    out.key("robot_steps_per_second").num(sps * (double)c.ids.size());
+    out.key("blocked_moves").integer((long long)k.blocked_moves);
+    out.key("hash").hex64(hash).end_object();
+    if (!json)
+      std::printf("%-11s %5zu robots %8ld steps %8.3f s %12.0f steps/s %10.0fx real time  "
+                  "hash %016llx\n",
+                  name.c_str(), c.ids.size(), steps, secs, sps, sps * dt,
+                  (unsigned long long)hash);
+  }
+  out.end_array().end_object();
+  if (json) std::printf("%s\n", out.text().c_str());
+  return 0;
+}
+
+}  // namespace iwcli
