@@ -39,6 +39,7 @@ iws_robot_def iws_robot_def_default(void) {
   d.encoder.wheel_radius = 0.17;
   d.encoder.ticks_per_rev = 1024;
   d.encoder.slip_sd = 0.0;
+  d.nav.sensors = IWS_SENSE_ALL;
   d.nav.compass_noise = deg2rad(2.0);
   d.nav.gps_noise = 0.5;
   d.nav.gps_dir_noise = deg2rad(5.0);
@@ -134,6 +135,8 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
   for (double v : nav)
     if (!(v >= 0) || !std::isfinite(v))
       return fail(err, IWS_ERR_VALUE, "a navigation noise (%g) must be finite and >= 0", v);
+  if (d->nav.sensors & ~IWS_SENSE_ALL)
+    return fail(err, IWS_ERR_VALUE, "unknown sensor bits 0x%x", d->nav.sensors & ~IWS_SENSE_ALL);
   if (!(d->nav.beacon_aperture >= 0 && d->nav.beacon_aperture <= kPi))
     return fail(err, IWS_ERR_VALUE, "beacon aperture %g must be in [0, pi]",
                 d->nav.beacon_aperture);

@@ -52,7 +52,6 @@ void build_statics(iws_world* w, const iws_map* map) {
   w->statics.build(W, H, w->def.cell_size);
   w->edge_seen.resize(w->statics.edges.size());
   w->polygon_seen.resize(w->statics.polygons.size());
-  w->near_edges.reserve(w->statics.edges.size());
   w->beacon_occluders.resize(w->beacons.size());
   for (size_t b = 0; b < w->beacons.size(); ++b)
     for (size_t e = 0; e < w->statics.edges.size(); ++e) {
@@ -158,8 +157,10 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     w->bodies.reset(w->statics.shape);
     w->models.reserve((size_t)def->max_robots);
     w->state.robots.reserve((size_t)def->max_robots);
+    w->state.inboxes.reserve((size_t)def->max_robots);
     w->scratch.reserve((size_t)def->max_robots);
-    w->near_robots.reserve((size_t)def->max_robots);
+    // Near segments: every static edge plus four per robot, the most one robot can gather.
+    w->near.reserve(w->statics.edges.size() + 4 * (size_t)def->max_robots);
     w->speakers.reserve((size_t)def->max_robots);
     w->robot_seen.resize((size_t)def->max_robots);
     *out = w;
@@ -193,6 +194,14 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     iws::RobotModel m;
     m.def = d;
     m.sense_radius = sense_radius(d);
+    for (int k = 0; k < d.sensor_count; ++k) {
+      const iws_proximity_def& sd = d.sensors[k];
+      const double h = sd.cone * 0.5;
+      m.sensors[k].mount = Vec(sd.x, sd.y);
+      m.sensors[k].r = Vec(std::cos(sd.angle - h), std::sin(sd.angle - h));
+      m.sensors[k].l = Vec(std::cos(sd.angle + h), std::sin(sd.angle + h));
+      m.sensors[k].range = sd.model.max_range;
+    }
     m.cells_bound = cells_bound(d, w->def.cell_size);
     iws::RobotState s;
     std::memset(&s, 0, sizeof s);
@@ -204,6 +213,9 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     w->bodies.reserve_items(w->body_cells_reserved);
     w->models.insert(w->models.begin() + (long)at, m);
     w->state.robots.insert(w->state.robots.begin() + (long)at, s);
+    iws::Inbox empty;
+    empty.count = empty.bytes = 0;
+    w->state.inboxes.insert(w->state.inboxes.begin() + (long)at, empty);
     w->scratch.resize(w->models.size());
   } catch (const std::bad_alloc&) {
     return fail(err, IWS_ERR_MEMORY, "out of memory adding a robot");
@@ -218,6 +230,7 @@ iws_status iws_world_remove_robot(iws_world* w, int id) {
   w->body_cells_reserved -= 2 * w->models[(size_t)i].cells_bound;
   w->models.erase(w->models.begin() + i);
   w->state.robots.erase(w->state.robots.begin() + i);
+  w->state.inboxes.erase(w->state.inboxes.begin() + i);
   w->scratch.resize(w->models.size());
   return IWS_OK;
 }
@@ -293,13 +306,13 @@ const iws_robot_state* iws_world_robot_state(const iws_world* w, int id) {
 int iws_world_messages(const iws_world* w, int id, iws_message* out, int cap) {
   int i = w ? w->index_of(id) : -1;
   if (i < 0) return 0;
-  const iws::RobotState& s = w->state.robots[(size_t)i];
-  for (uint32_t k = 0; out && k < s.inbox_count && (int)k < cap; ++k) {
-    out[k].from = s.entries[k].from;
-    out[k].length = s.entries[k].length;
-    out[k].text = s.inbox + s.entries[k].offset;
+  const iws::Inbox& in = w->state.inboxes[(size_t)i];
+  for (uint32_t k = 0; out && k < in.count && (int)k < cap; ++k) {
+    out[k].from = in.entries[k].from;
+    out[k].length = in.entries[k].length;
+    out[k].text = in.text + in.entries[k].offset;
   }
-  return (int)s.inbox_count;
+  return (int)in.count;
 }
 
 iws_status iws_world_robot_corners(const iws_world* w, int id, iws_vec2 out[4]) {

@@ -13,10 +13,25 @@
 
 namespace iws {
 
+// A proximity sensor's fixed geometry in the robot frame, precomputed when the robot is added so
+// the step needs one rotation per robot instead of trigonometry per sensor.
+struct SensorGeom {
+  Vec mount;     // m, robot frame
+  Vec r, l;      // unit vectors of the cone's clockwise and counter-clockwise edges, robot frame
+  double range;  // m, max_range
+};
+
 struct RobotModel {
   iws_robot_def def;     // as added, sensors filled in; angles in rad
+  SensorGeom sensors[IWS_MAX_SENSORS];
   double sense_radius;   // m: farthest a sensor of this robot can see from its centre
   size_t cells_bound;    // most grid cells one of its bodies can overlap
+};
+
+// A segment a sensor might see this step (a wall edge or an edge of another body), with its box.
+struct NearSegment {
+  Vec a, b;
+  Aabb box;
 };
 
 struct InboxEntry {
@@ -32,8 +47,13 @@ struct RobotState {
   int32_t has_cmd;
   uint32_t say_length;          // bytes waiting to be said in the next step
   char say[IWS_MESSAGE_MAX_SEND];
-  uint32_t inbox_count, inbox_bytes;
-  char inbox[IWS_MESSAGE_MAX_RECEIVE];
+};
+
+// Messages received in the last step. Kept apart from RobotState so the step's passes over the
+// robots stay in cache (an inbox is 3.6 KB).
+struct Inbox {
+  uint32_t count, bytes;
+  char text[IWS_MESSAGE_MAX_RECEIVE];
   InboxEntry entries[IWS_MESSAGE_MAX_RECEIVE];
 };
 
@@ -41,6 +61,8 @@ struct WorldState {
   uint64_t steps = 0;
   iws_world_counters counters{};
   std::vector<RobotState> robots;  // ascending id, parallel to iws_world::models
+  std::vector<Inbox> inboxes;      // parallel to robots
+  bool any_inbox = false;          // some inbox is not empty (skips clearing them all)
 };
 
 struct RobotScratch {
@@ -66,7 +88,8 @@ struct iws_world {
   iws::DynamicIndex bodies;
   size_t body_cells_reserved = 0;
   iws::Stamps edge_seen, polygon_seen, robot_seen;
-  std::vector<int32_t> near_edges, near_robots, speakers;
+  std::vector<iws::NearSegment> near;  // segments near the robot whose sensors are being read
+  std::vector<int32_t> speakers;
 
   int index_of(int id) const;  // -1 when absent
 };

@@ -38,9 +38,21 @@ void visit_robot(V& v, RobotState& r) {
   v(r.cmd_x); v(r.cmd_y); v(r.cmd_dir); v(r.has_cmd);
   v(r.say_length);
   v.bytes(r.say, sizeof r.say);
-  v(r.inbox_count); v(r.inbox_bytes);
-  v.bytes(r.inbox, sizeof r.inbox);
-  for (InboxEntry& e : r.entries) { v(e.from); v(e.offset); v(e.length); }
+}
+
+// Only the used part of an inbox: its size is fixed by `count` and `bytes`, read first.
+template <class V>
+void visit_inbox(V& v, Inbox& in) {
+  v(in.count); v(in.bytes);
+  if (in.count > IWS_MESSAGE_MAX_RECEIVE || in.bytes > IWS_MESSAGE_MAX_RECEIVE) {
+    v.invalid();
+    return;
+  }
+  v.bytes(in.text, in.bytes);
+  for (uint32_t k = 0; k < in.count; ++k) {
+    InboxEntry& e = in.entries[k];
+    v(e.from); v(e.offset); v(e.length);
+  }
 }
 
 template <class V>
@@ -50,6 +62,7 @@ void visit_world(V& v, WorldState& st) {
   v(c.steps); v(c.blocked_moves); v(c.real_contacts);
   v(c.messages_sent); v(c.messages_delivered); v(c.messages_dropped);
   for (RobotState& r : st.robots) visit_robot(v, r);
+  for (Inbox& in : st.inboxes) visit_inbox(v, in);
 }
 
 struct Hasher {
@@ -62,6 +75,7 @@ struct Hasher {
     }
   }
   template <class T> void operator()(T& x) { bytes(&x, sizeof x); }
+  void invalid() {}
 };
 
 struct Writer {
@@ -72,6 +86,7 @@ struct Writer {
     n += len;
   }
   template <class T> void operator()(T& x) { bytes(&x, sizeof x); }
+  void invalid() {}
 };
 
 struct Reader {
@@ -87,6 +102,7 @@ struct Reader {
     n += k;
   }
   template <class T> void operator()(T& x) { bytes(&x, sizeof x); }
+  void invalid() { ok = false; }
 };
 
 // What a snapshot must match: the format, and each robot's id and definition bytes.
@@ -170,12 +186,17 @@ iws_status iws_world_restore(iws_world* w, const void* buf, size_t len, iws_erro
   visit_world(r, copy);
   if (!r.ok || r.n != len)
     return fail(err, IWS_ERR_STATE, "snapshot is %zu bytes, expected %zu", len, r.n);
-  for (size_t i = 0; i < copy.robots.size(); ++i)
-    if (copy.robots[i].pub.id != w->models[i].def.id ||
-        copy.robots[i].inbox_count > IWS_MESSAGE_MAX_RECEIVE ||
-        copy.robots[i].inbox_bytes > IWS_MESSAGE_MAX_RECEIVE ||
+  copy.any_inbox = false;
+  for (size_t i = 0; i < copy.robots.size(); ++i) {
+    const Inbox& in = copy.inboxes[i];
+    bool entries_ok = true;
+    for (uint32_t k = 0; k < in.count; ++k)
+      entries_ok = entries_ok && in.entries[k].offset + in.entries[k].length <= in.bytes;
+    if (copy.robots[i].pub.id != w->models[i].def.id || !entries_ok ||
         copy.robots[i].say_length > IWS_MESSAGE_MAX_SEND)
       return fail(err, IWS_ERR_STATE, "snapshot robot %zu is inconsistent", i);
+    copy.any_inbox = copy.any_inbox || in.count > 0;
+  }
   w->state = std::move(copy);
   return IWS_OK;
 }

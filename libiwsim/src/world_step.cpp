@@ -126,10 +126,17 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
 
 // --- sensors -------------------------------------------------------------------------------
 
-// Gathers the wall edges and the other bodies that any sensor of robot i could see.
+inline double min2(double a, double b) { return b < a ? b : a; }
+inline double max2(double a, double b) { return b > a ? b : a; }
+
+Aabb segment_box(const Vec& a, const Vec& b) {
+  return Aabb{min2(a.x(), b.x()), min2(a.y(), b.y()), max2(a.x(), b.x()), max2(a.y(), b.y())};
+}
+
+// Gathers the wall edges and the edges of other bodies that any sensor of robot i could see:
+// everything in the cells around its centre whose box meets the square of side 2 * radius.
 void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
-  w.near_edges.clear();
-  w.near_robots.clear();
+  w.near.clear();
   const Aabb box{centre.x() - radius, centre.y() - radius, centre.x() + radius,
                  centre.y() + radius};
   const StaticIndex& st = w.statics;
@@ -143,13 +150,38 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
       for (const int32_t* e = st.edge_cells.begin(c); e != st.edge_cells.end(c); ++e) {
         if (!w.edge_seen.first_visit(*e)) continue;
         const Edge& edge = st.edges[(size_t)*e];
-        if (point_segment_distance(centre, edge.a, edge.b) <= radius) w.near_edges.push_back(*e);
+        const Aabb eb = segment_box(edge.a, edge.b);
+        if (eb.overlaps(box)) w.near.push_back(NearSegment{edge.a, edge.b, eb});
       }
       for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
         if ((size_t)*r == i || !w.robot_seen.first_visit(*r)) continue;
-        if (w.scratch[(size_t)*r].next.box.overlaps(box)) w.near_robots.push_back(*r);
+        const Obb& body = w.scratch[(size_t)*r].next;
+        if (!body.box.overlaps(box)) continue;
+        for (int k = 0; k < 4; ++k) {
+          NearSegment seg;
+          body.edge(k, &seg.a, &seg.b);
+          seg.box = segment_box(seg.a, seg.b);
+          w.near.push_back(seg);
+        }
       }
     }
+}
+
+// The exact bounding box of a sensor's sector (apex p, edges r and l, radius R).
+Aabb sector_box(const Wedge& wg, double R) {
+  Aabb b{wg.p.x(), wg.p.y(), wg.p.x(), wg.p.y()};
+  auto grow = [&](const Vec& q) {
+    b.x0 = min2(b.x0, q.x());
+    b.y0 = min2(b.y0, q.y());
+    b.x1 = max2(b.x1, q.x());
+    b.y1 = max2(b.y1, q.y());
+  };
+  grow(wg.p + wg.r * R);
+  grow(wg.p + wg.l * R);
+  const Vec axes[4] = {Vec(1, 0), Vec(0, 1), Vec(-1, 0), Vec(0, -1)};
+  for (const Vec& c : axes)  // the arc's extreme points that lie inside the cone
+    if (cross(wg.r, c) >= 0 && cross(c, wg.l) >= 0) grow(wg.p + c * R);
+  return b;
 }
 
 double quantise(double v, double q) { return q > 0 ? std::round(v / q) * q : v; }
@@ -158,27 +190,17 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec
                     const Vec& u, const Vec& v) {
   iws_robot_state& s = rs.pub;
   const iws_robot_def& d = m.def;
+  auto to_world = [&](const Vec& local) { return u * local.x() + v * local.y(); };
   for (int k = 0; k < d.sensor_count; ++k) {
-    const iws_proximity_def& sd = d.sensors[k];
-    const iws_proximity_model& model = sd.model;
-    const double a = s.dir + sd.angle, h = sd.cone * 0.5;
-    Wedge wedge{pos + u * sd.x + v * sd.y, Vec(std::cos(a - h), std::sin(a - h)),
-                Vec(std::cos(a + h), std::sin(a + h))};
+    const SensorGeom& g = m.sensors[k];
+    const iws_proximity_model& model = d.sensors[k].model;
+    const Wedge wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
+    const Aabb reach = sector_box(wedge, g.range);
     double dist = INFINITY;
-    for (int32_t e : w.near_edges) {
-      const Edge& edge = w.statics.edges[(size_t)e];
-      dist = std::fmin(dist, wedge_segment_distance(wedge, edge.a, edge.b));
-    }
-    for (int32_t r : w.near_robots) {
-      const Obb& body = w.scratch[(size_t)r].next;
-      for (int k2 = 0; k2 < 4; ++k2) {
-        Vec ea, eb;
-        body.edge(k2, &ea, &eb);
-        dist = std::fmin(dist, wedge_segment_distance(wedge, ea, eb));
-      }
-    }
+    for (const NearSegment& seg : w.near)
+      if (seg.box.overlaps(reach)) dist = min2(dist, wedge_segment_distance(wedge, seg.a, seg.b));
     iws_proximity_reading& out = s.proximity[k];
-    out.id = sd.id;
+    out.id = d.sensors[k].id;
     if (!(dist <= model.max_range)) {
       out.status = IWS_PROX_NO_RETURN;
       out.value = model.no_return;
@@ -212,12 +234,14 @@ void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs) {
   auto noisy = [&](double value, double sd) {
     return noise && sd > 0 ? value + sd * rs.rng.gaussian() : value;
   };
-  s.compass = normalize_angle(noisy(s.dir, nav.compass_noise));
-  s.gps_x = noisy(s.x, nav.gps_noise);
-  s.gps_y = noisy(s.y, nav.gps_noise);
-  s.gps_dir = normalize_angle(noisy(s.dir, nav.gps_dir_noise));
+  if (nav.sensors & IWS_SENSE_COMPASS) s.compass = normalize_angle(noisy(s.dir, nav.compass_noise));
+  if (nav.sensors & IWS_SENSE_GPS) {
+    s.gps_x = noisy(s.x, nav.gps_noise);
+    s.gps_y = noisy(s.y, nav.gps_noise);
+    s.gps_dir = normalize_angle(noisy(s.dir, nav.gps_dir_noise));
+  }
   const Vec c(s.x, s.y);
-  const int nb = (int)(w.beacons.size() < 8 ? w.beacons.size() : 8);
+  const int nb = (nav.sensors & IWS_SENSE_BEACON) ? (int)(w.beacons.size() < 8 ? w.beacons.size() : 8) : 0;
   s.beacon_count = nb;
   for (int b = 0; b < nb; ++b) {
     const Vec bp(w.beacons[(size_t)b].x, w.beacons[(size_t)b].y);
@@ -240,6 +264,7 @@ void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs) {
     s.beacon_angle[b] = hidden ? 0.0 : angle;
   }
   s.ground = -1;
+  if (!(nav.sensors & IWS_SENSE_GROUND)) return;
   for (size_t t = 0; t < w.targets.size(); ++t) {
     const iws_target& tg = w.targets[t];
     if (std::hypot(s.x - tg.x, s.y - tg.y) <= tg.radius) s.ground = (int)t;
@@ -249,35 +274,38 @@ void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs) {
 // --- messages ------------------------------------------------------------------------------
 
 void deliver_messages(iws_world& w) {
-  const size_t n = w.state.robots.size();
+  WorldState& st = w.state;
+  const size_t n = st.robots.size();
   w.speakers.clear();
-  for (size_t i = 0; i < n; ++i) {
-    w.state.robots[i].inbox_count = 0;
-    w.state.robots[i].inbox_bytes = 0;
-    if (w.state.robots[i].say_length > 0) w.speakers.push_back((int32_t)i);
-  }
+  for (size_t i = 0; i < n; ++i)
+    if (st.robots[i].say_length > 0) w.speakers.push_back((int32_t)i);
+  if (st.any_inbox)
+    for (Inbox& in : st.inboxes) in.count = in.bytes = 0;
+  st.any_inbox = false;
   if (w.speakers.empty()) return;
-  w.state.counters.messages_sent += w.speakers.size();
+  st.counters.messages_sent += w.speakers.size();
   for (size_t r = 0; r < n; ++r) {
-    RobotState& to = w.state.robots[r];
+    const RobotState& to = st.robots[r];
+    Inbox& in = st.inboxes[r];
     for (int32_t si : w.speakers) {
-      const RobotState& from = w.state.robots[(size_t)si];
+      const RobotState& from = st.robots[(size_t)si];
       const double dist = std::hypot(from.pub.x - to.pub.x, from.pub.y - to.pub.y);
       if (!(dist < w.def.message_range)) continue;
-      if (to.inbox_bytes + from.say_length > IWS_MESSAGE_MAX_RECEIVE) {
-        ++w.state.counters.messages_dropped;
+      if (in.bytes + from.say_length > IWS_MESSAGE_MAX_RECEIVE) {
+        ++st.counters.messages_dropped;
         continue;
       }
-      InboxEntry& e = to.entries[to.inbox_count++];
+      InboxEntry& e = in.entries[in.count++];
       e.from = from.pub.id;
-      e.offset = (uint16_t)to.inbox_bytes;
+      e.offset = (uint16_t)in.bytes;
       e.length = (uint16_t)from.say_length;
-      std::memcpy(to.inbox + to.inbox_bytes, from.say, from.say_length);
-      to.inbox_bytes += from.say_length;
-      ++w.state.counters.messages_delivered;
+      std::memcpy(in.text + in.bytes, from.say, from.say_length);
+      in.bytes += from.say_length;
+      ++st.counters.messages_delivered;
+      st.any_inbox = true;
     }
   }
-  for (int32_t si : w.speakers) w.state.robots[(size_t)si].say_length = 0;
+  for (int32_t si : w.speakers) st.robots[(size_t)si].say_length = 0;
 }
 
 }  // namespace

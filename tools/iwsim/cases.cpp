@@ -45,6 +45,10 @@ bool add(Case* c, iws_robot_def def, std::string* err) {
 bool crowd(const std::string& maps, uint64_t seed, int n, Case* out, std::string* err) {
   if (!make_world(maps + "/generated/crowd_world.xml", seed, n, out, err)) return false;
   iws_robot_def chair = iws_robot_def_prototype(IWS_PRESET_SRF08);
+  // Crowd chairs carry what a real chair has: sonars and encoders, no compass or GPS. Their
+  // SRF08s are set to 3 m with the part's range register (the default is 6 m).
+  chair.nav.sensors = 0;
+  for (int k = 0; k < chair.sensor_count; ++k) chair.sensors[k].model.max_range = 3.0;
   // Candidate spots on a 4 m lattice, visited in a fixed shuffled order so chairs spread out.
   std::vector<std::pair<uint64_t, int>> spots;
   const int side = 49;

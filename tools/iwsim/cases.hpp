@@ -16,7 +16,8 @@ struct Case {
 };
 
 // Names: "liacc-1" (the prototype chair of Fig 5.12 with SRF08 sonars in IW_LIACC), "crowd-100",
-// "crowd-1000" (prototype-sized chairs with 8 SRF08 sonars in maps/generated/crowd_world.xml).
+// "crowd-1000" (prototype chairs with 8 SRF08 sonars set to 3 m, no compass or GPS, in
+// maps/generated/crowd_world.xml).
 // `maps` is the maps folder. False with *err set when the case is unknown or a map fails.
 bool build_case(const std::string& name, const std::string& maps, uint64_t seed, Case* out,
                 std::string* err);

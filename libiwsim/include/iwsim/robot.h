@@ -40,7 +40,16 @@ typedef struct iws_encoder_def {
                              Default 0 */
 } iws_encoder_def;
 
+/* Which of the non-proximity sensors a robot carries (iws_nav_def.sensors). A real chair often has
+ * only its proximity sensors and encoders; leaving the others out also saves their noise draws. */
+#define IWS_SENSE_COMPASS 1u
+#define IWS_SENSE_GPS 2u
+#define IWS_SENSE_BEACON 4u
+#define IWS_SENSE_GROUND 8u
+#define IWS_SENSE_ALL 15u
+
 typedef struct iws_nav_def {
+  unsigned sensors;      /* IWS_SENSE_* bits. Default IWS_SENSE_ALL. Encoders are always on */
   double compass_noise;  /* rad, sigma. Default 2 deg (seed Table 3.1) */
   double gps_noise;      /* m, sigma of each GPS coordinate. Default 0.5 */
   double gps_dir_noise;  /* rad, sigma of the GPS heading. Default 5 deg */
