@@ -1,1 +1,29 @@
+# SPDX-License-Identifier: MIT
+find_package(Catch2 2 REQUIRED)
+include(Catch)
 
+set(IWSIM_TEST_DEFS
+  IWSIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  IWSIM_MAPS="${PROJECT_SOURCE_DIR}/maps"
+  IWSIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+
+add_executable(iwsim_tests
+  motion_test.cpp body_test.cpp collision_test.cpp sensor_test.cpp map_test.cpp
+  determinism_test.cpp message_test.cpp)
+target_compile_options(iwsim_tests PRIVATE ${IWSIM_FP_FLAGS})
+target_compile_definitions(iwsim_tests PRIVATE ${IWSIM_TEST_DEFS})
+target_link_libraries(iwsim_tests PRIVATE iwsim_cases iwsim_static Catch2::Catch2WithMain)
+catch_discover_tests(iwsim_tests)
+
+# Its own executable: it replaces malloc for the whole process.
+add_executable(iwsim_alloc_test alloc_test.cpp)
+target_compile_definitions(iwsim_alloc_test PRIVATE ${IWSIM_TEST_DEFS})
+target_link_libraries(iwsim_alloc_test PRIVATE iwsim_cases iwsim_static Catch2::Catch2WithMain)
+catch_discover_tests(iwsim_alloc_test TEST_PREFIX "alloc.")
+
+# Every public header from C11, strictly.
+add_executable(iwsim_c_api_test c_api_test.c)
+set_target_properties(iwsim_c_api_test PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
+target_compile_options(iwsim_c_api_test PRIVATE -pedantic -Werror)
+target_link_libraries(iwsim_c_api_test PRIVATE iwsim_static m)
+add_test(NAME c_api COMMAND iwsim_c_api_test)

@@ -55,13 +55,14 @@ iws_status parse_row(const XmlDoc& doc, pugi::xml_node row, iws_map* m, iws_erro
         add_rect(m, x - kRowWallHalf, r, x + kRowWallHalf, r + 2.0, kRowWallHeight);
       }
   } else {  // horizontal runs of '-' at cell starts (col % 3 == 0), centred at y = r + 1
+    // A run that reaches the end of the pattern ends there (Ciber-Rato: at column 39).
+    const size_t cells = (cols.size() + 2) / 3;
     long start = -1;
-    for (size_t c = 0; c <= cols.size(); c += 3) {
-      bool wall = c < cols.size() && cols[c] == '-';
-      if (wall && start < 0) start = (long)(c / 3);
+    for (size_t cell = 0; cell <= cells; ++cell) {
+      bool wall = cell < cells && cols[cell * 3] == '-';
+      if (wall && start < 0) start = (long)cell;
       if (!wall && start >= 0) {
-        long end = (long)(c / 3) - 1;
-        add_rect(m, 2.0 * (double)start, r + 1.0 - kRowWallHalf, 2.0 * (double)(end + 1),
+        add_rect(m, 2.0 * (double)start, r + 1.0 - kRowWallHalf, 2.0 * (double)cell,
                  r + 1.0 + kRowWallHalf, kRowWallHeight);
         start = -1;
       }

@@ -1,0 +1,5 @@
+<Lab Name="x" Width="28" Height="14">
+  <Wall Height="1">
+    <Corner X="1" Y="1"/>
+  </Wal>
+</Lab>

@@ -1,0 +1,1 @@
+<Lab Name="x" Height="14"/>

@@ -1,0 +1,2 @@
+<Lab Name="x" Width="-28" Height="14">
+</Lab>

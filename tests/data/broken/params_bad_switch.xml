@@ -1,0 +1,1 @@
+<Parameters SimTime="100" GPS="Maybe"/>

@@ -1,0 +1,1 @@
+<Parameters SimTime="12.5"/>

@@ -1,0 +1,6 @@
+<Lab Name="x" Width="28" Height="14">
+  <Wall Height="1">
+    <Corner X="1" Y="1"/>
+    <Corner X="2" Y="1"/>
+  </Wall>
+</Lab>

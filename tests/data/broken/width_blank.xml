@@ -1,0 +1,1 @@
+<Lab Name="x" Width="  " Height="14"/>

@@ -1,0 +1,2 @@
+<Lab Name="x" Width="abc" Height="14">
+</Lab>

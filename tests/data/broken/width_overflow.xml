@@ -1,0 +1,1 @@
+<Lab Name="x" Width="1e999" Height="14"/>

@@ -1,0 +1,1 @@
+<Labyrinth Width="28" Height="14"/>

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+// Determinism: golden hashes, seeds, snapshot and restore.
+#include <cstdio>
+#include <vector>
+
+#include "cases.hpp"
+#include "support.hpp"
+
+using namespace iwtest;
+
+namespace {
+
+// The golden values: change them only on purpose, with the reason in the commit.
+constexpr uint64_t kGoldenLiacc = 0xd1cc306854c2781full;
+constexpr uint64_t kGoldenCrowd = 0x0029d59aaba05b89ull;
+
+uint64_t run_case(const char* name, uint64_t seed, int steps) {
+  iwcli::Case c;
+  std::string err;
+  INFO(err);
+  REQUIRE(iwcli::build_case(name, maps_dir(), seed, &c, &err));
+  for (int s = 0; s < steps; ++s) {
+    iwcli::wander(c.world, c.ids);
+    iws_world_step(c.world);
+  }
+  return iws_world_hash(c.world);
+}
+
+// On a mismatch the new value is printed, so an intended model change updates it on purpose.
+void check_golden(const char* what, uint64_t got, uint64_t golden) {
+  if (got != golden)
+    std::printf("golden hash of %s changed: now 0x%016llxull\n", what, (unsigned long long)got);
+  CHECK(got == golden);
+}
+
+}  // namespace
+
+TEST_CASE("determinism: golden state hashes of the bench cases", "[determinism][golden]") {
+  check_golden("liacc-1, seed 1, 3000 steps", run_case("liacc-1", 1, 3000), kGoldenLiacc);
+  check_golden("crowd-100, seed 7, 300 steps", run_case("crowd-100", 7, 300), kGoldenCrowd);
+}
+
+TEST_CASE("determinism: the same seed gives the same hash, another seed another", "[determinism]") {
+  const uint64_t a = run_case("liacc-1", 11, 500);
+  CHECK(run_case("liacc-1", 11, 500) == a);
+  CHECK(run_case("liacc-1", 12, 500) != a);
+}
+
+TEST_CASE("determinism: a restored snapshot continues bit-identically", "[determinism][snapshot]") {
+  iwcli::Case c;
+  std::string err;
+  REQUIRE(iwcli::build_case("crowd-100", maps_dir(), 3, &c, &err));
+  auto run = [&](int n) {
+    for (int s = 0; s < n; ++s) {
+      iwcli::wander(c.world, c.ids);
+      if (s % 7 == 0) iws_world_say(c.world, c.ids[(size_t)s % c.ids.size()], "hello", 5);
+      iws_world_step(c.world);
+    }
+  };
+  run(120);
+  const size_t size = iws_world_snapshot(c.world, nullptr, 0);
+  REQUIRE(size > 0);
+  std::vector<unsigned char> snap(size);
+  REQUIRE(iws_world_snapshot(c.world, snap.data(), snap.size()) == size);
+  const uint64_t at_snapshot = iws_world_hash(c.world);
+  run(150);
+  const uint64_t later = iws_world_hash(c.world);
+  REQUIRE(later != at_snapshot);
+  iws_error e;
+  REQUIRE(iws_world_restore(c.world, snap.data(), snap.size(), &e) == IWS_OK);
+  CHECK(iws_world_hash(c.world) == at_snapshot);
+  run(150);
+  CHECK(iws_world_hash(c.world) == later);
+
+  // Into a fresh world with the same robots: the same continuation.
+  iwcli::Case fresh;
+  REQUIRE(iwcli::build_case("crowd-100", maps_dir(), 3, &fresh, &err));
+  REQUIRE(iws_world_restore(fresh.world, snap.data(), snap.size(), &e) == IWS_OK);
+  for (int s = 0; s < 150; ++s) {
+    iwcli::wander(fresh.world, fresh.ids);
+    if (s % 7 == 0) iws_world_say(fresh.world, fresh.ids[(size_t)s % fresh.ids.size()], "hello", 5);
+    iws_world_step(fresh.world);
+  }
+  CHECK(iws_world_hash(fresh.world) == later);
+}
+
+TEST_CASE("determinism: a snapshot that does not fit is refused and changes nothing",
+          "[determinism][snapshot]") {
+  iwcli::Case c, other;
+  std::string err;
+  REQUIRE(iwcli::build_case("crowd-100", maps_dir(), 3, &c, &err));
+  REQUIRE(iwcli::build_case("liacc-1", maps_dir(), 3, &other, &err));
+  std::vector<unsigned char> snap(iws_world_snapshot(c.world, nullptr, 0));
+  iws_world_snapshot(c.world, snap.data(), snap.size());
+  for (int s = 0; s < 10; ++s) iws_world_step(c.world);
+  const uint64_t before = iws_world_hash(c.world);
+  iws_error e;
+  CHECK(iws_world_restore(c.world, snap.data(), snap.size() - 1, &e) == IWS_ERR_STATE);
+  CHECK(iws_world_hash(c.world) == before);
+  std::vector<unsigned char> corrupt = snap;
+  corrupt[0] ^= 0xFF;
+  CHECK(iws_world_restore(c.world, corrupt.data(), corrupt.size(), &e) == IWS_ERR_STATE);
+  CHECK_THAT(e.message, Catch::Matchers::Contains("not an iwsim snapshot"));
+  CHECK(iws_world_restore(other.world, snap.data(), snap.size(), &e) == IWS_ERR_STATE);
+  CHECK_THAT(e.message, Catch::Matchers::Contains("robots"));
+  CHECK(iws_world_hash(c.world) == before);
+}
