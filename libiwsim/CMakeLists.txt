@@ -57,5 +57,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/iwsimConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/iwsimConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/iwsimConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/iwsim)
+# iwsim.pc finds its prefix relative to itself, so an installed tree can be moved.
+file(RELATIVE_PATH IWSIM_PC_UP /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 configure_file(iwsim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/iwsim.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/iwsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -27,3 +27,21 @@ set_target_properties(iwsim_c_api_test PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF
 target_compile_options(iwsim_c_api_test PRIVATE -pedantic -Werror)
 target_link_libraries(iwsim_c_api_test PRIVATE iwsim_static m)
 add_test(NAME c_api COMMAND iwsim_c_api_test)
+
+# Install, then build a C consumer against the installed tree (find_package and pkg-config).
+add_test(NAME install_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
+
+# gcc -O0, gcc -O3 and clang builds must give the main build's state hashes.
+add_test(NAME cross_build_determinism
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cross_build.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cross_build $<TARGET_FILE:iwsim_cli>)
+set_tests_properties(cross_build_determinism PROPERTIES TIMEOUT 1500)
+
+# The command line, through pytest in the project venv (tools/setup makes it).
+set(IWSIM_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "Python with pytest")
+add_test(NAME cli_pytest
+  COMMAND ${IWSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(cli_pytest PROPERTIES
+  ENVIRONMENT "IWSIM=$<TARGET_FILE:iwsim_cli>;PYTHONDONTWRITEBYTECODE=1")

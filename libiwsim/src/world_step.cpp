@@ -184,7 +184,14 @@ Aabb sector_box(const Wedge& wg, double R) {
   return b;
 }
 
-double quantise(double v, double q) { return q > 0 ? std::round(v / q) * q : v; }
+// Rounds to a multiple of q. Steps like 0.1 or 0.01 divide by their integer inverse instead of
+// multiplying by q, so 0.2 comes out as the double nearest 0.2 (not 0.20000000000000001).
+double quantise(double v, double q) {
+  if (!(q > 0)) return v;
+  const double inv = std::round(1.0 / q);
+  if (q < 1 && std::fabs(1.0 / q - inv) < 1e-9) return std::round(v * inv) / inv;
+  return std::round(v / q) * q;
+}
 
 void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec& pos,
                     const Vec& u, const Vec& v) {

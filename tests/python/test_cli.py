@@ -1,0 +1,111 @@
+# SPDX-License-Identifier: MIT
+"""The iwsim command line, driven as a user would: exit codes, messages and JSON output."""
+import json
+
+CORPUS = "tests/data/ciberrato-labs"
+
+
+def test_map_check_accepts_the_seed_maps_and_the_corpus(iwsim, root):
+    files = sorted((root / CORPUS).rglob("*.xml")) + sorted((root / "maps").glob("*.xml"))
+    assert len(files) == 143
+    p = iwsim("map", "check", *files, check=0)
+    lines = p.stdout.splitlines()
+    assert len(lines) == 143
+    kinds = [line.rsplit("(", 1)[1].rstrip(")") for line in lines]
+    assert kinds.count("lab") == 71 and kinds.count("grid") == 62 and kinds.count("parameters") == 10
+
+
+def test_map_check_reports_each_broken_file_and_exits_1(iwsim, root):
+    good = root / "maps/IW_LIACC.xml"
+    bad = root / "tests/data/broken/missing_y.xml"
+    p = iwsim("map", "check", good, bad, check=1)
+    assert f"{good}: ok (lab)" in p.stdout
+    assert p.stderr.strip() == f"{bad}:4:5: <Corner> is missing the attribute Y"
+
+
+def test_map_info_json_of_a_lab(iwsim, root):
+    p = iwsim("map", "info", root / "maps/ThesisExampleMap.xml", "--json", check=0)
+    info = json.loads(p.stdout)
+    assert info["kind"] == "lab" and info["name"] == "ThesisExampleMap"
+    assert (info["width"], info["height"]) == (28, 14)
+    assert len(info["walls"]) == 2 and len(info["walls"][1]["corners"]) == 6
+    assert info["beacons"] == [{"x": 25, "y": 7, "height": 30}]
+    assert info["targets"] == [{"x": 25, "y": 7, "radius": 1.5}]
+
+
+def test_map_info_json_of_a_grid_and_parameters(iwsim, root):
+    grid = json.loads(iwsim("map", "info", root / CORPUS / "rmi-2122/C1-grid.xml", "--json",
+                            check=0).stdout)
+    assert grid["kind"] == "grid" and grid["positions"][0] == {"x": 3, "y": 11, "dir": 0}
+    params = json.loads(iwsim("map", "info", root / CORPUS / "rmi-2122/C1-config.xml", "--json",
+                              check=0).stdout)
+    assert params["kind"] == "parameters" and params["sim_time"] == 5000
+
+
+def trace(iwsim, root, *extra, actions="0.15 0.15 20\n"):
+    p = iwsim("trace", "--map", root / "maps/ThesisExampleMap.xml", "--robot",
+              root / "tests/data/robots/prototype.xml", "--actions", "-", *extra, stdin=actions,
+              check=0)
+    return [json.loads(line) for line in p.stdout.splitlines()]
+
+
+def test_trace_prints_a_step_object_per_step_then_the_hash(iwsim, root):
+    out = trace(iwsim, root, "--pose", "3,4,0", "--no-noise")
+    assert len(out) == 21
+    assert [o["step"] for o in out[:-1]] == list(range(1, 21))
+    assert out[-1]["final"] is True and len(out[-1]["hash"]) == 16
+    last = out[-2]
+    assert abs(last["t"] - 2.0) < 1e-12
+    assert last["motors"][0] == last["motors"][1] and 0.14 < last["motors"][0] <= 0.15
+    assert last["x"] > 3.5 and last["y"] == 4 and last["dir"] == 0
+    assert [s["id"] for s in last["sensors"]] == list(range(8))
+    front = last["sensors"][0]
+    # Nothing within the SRF08's 6 m ahead of (3.x, 4): the first wall is at x = 11.5.
+    assert front["status"] == "no-return" and front["distance"] is None and front["value"] == 0
+    right = last["sensors"][3]  # facing -y: the lab's bottom, 4 - 0.24 m away
+    assert right["status"] == "ok" and abs(right["distance"] - 3.76) < 1e-9
+    assert right["value"] == 3.76  # 1 cm steps, no noise
+    assert last["sensors"][2]["status"] == "no-return"  # the top is 9.76 m away
+
+
+def test_trace_is_deterministic_per_seed(iwsim, root):
+    a = trace(iwsim, root, "--pose", "3,7,0", "--seed", "4")[-1]["hash"]
+    b = trace(iwsim, root, "--pose", "3,7,0", "--seed", "4")[-1]["hash"]
+    c = trace(iwsim, root, "--pose", "3,7,0", "--seed", "5")[-1]["hash"]
+    assert a == b != c
+
+
+def test_trace_drives_a_real_robot_by_pose_lines(iwsim, root, tmp_path):
+    robot = tmp_path / "real.xml"
+    robot.write_text('<Robot Name="R" Type="Real" Width="1" Height="0.6" COM="0.5"/>')
+    p = iwsim("trace", "--map", root / "maps/ThesisExampleMap.xml", "--robot", robot, "--pose",
+              "2,2,0", "--actions", "-", stdin="pose 5 6 90\npose 12 7 0\n", check=0)
+    out = [json.loads(line) for line in p.stdout.splitlines()]
+    assert (out[0]["x"], out[0]["y"], out[0]["dir"]) == (5, 6, 90)
+    assert out[0]["collision"] is False
+    assert (out[1]["x"], out[1]["y"]) == (12, 7) and out[1]["collision"] is True  # in a wall
+
+
+def test_trace_bad_action_line_names_the_line(iwsim, root):
+    p = iwsim("trace", "--map", root / "maps/ThesisExampleMap.xml", "--robot",
+              root / "tests/data/robots/prototype.xml", "--pose", "3,7,0", "--actions", "-",
+              stdin="0.1 0.1 3\nforward please\n", check=2)
+    assert p.stderr.strip().startswith("<stdin>:2: expected")
+    assert len(p.stdout.splitlines()) == 3  # the steps before the bad line were printed
+
+
+def test_trace_bad_robot_file_gives_file_line_col(iwsim, root, tmp_path):
+    robot = tmp_path / "bad.xml"
+    robot.write_text('<Robot Name="R"\n  COM="1.2"/>')
+    p = iwsim("trace", "--map", root / "maps/ThesisExampleMap.xml", "--robot", robot, "--pose",
+              "2,2,0", "--actions", "-", stdin="", check=2)
+    assert p.stderr.strip() == f"{robot}:2:3: COM=1.2 is outside ]0, 1["
+
+
+def test_bench_json_reports_every_case(iwsim):
+    p = iwsim("bench", "--json", "--steps", "50", check=0)
+    out = json.loads(p.stdout)
+    assert [c["case"] for c in out["cases"]] == ["liacc-1", "crowd-100", "crowd-1000"]
+    for c in out["cases"]:
+        assert c["steps"] == 50 and c["steps_per_second"] > 0 and len(c["hash"]) == 16
+    assert [c["robots"] for c in out["cases"]] == [1, 100, 1000]
