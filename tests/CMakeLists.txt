@@ -45,3 +45,10 @@ add_test(NAME cli_pytest
   COMMAND ${IWSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(cli_pytest PROPERTIES
   ENVIRONMENT "IWSIM=$<TARGET_FILE:iwsim_cli>;PYTHONDONTWRITEBYTECODE=1")
+
+# The XML parsers under libFuzzer with ASan and UBSan: a bounded smoke run (tests/fuzz/run_fuzz.sh
+# with a larger RUNS for a real campaign).
+add_test(NAME fuzz_parsers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20000)
+set_tests_properties(fuzz_parsers PROPERTIES TIMEOUT 1500)

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// libFuzzer target: every XML entry point of the library on arbitrary bytes. Any crash, leak or
+// sanitizer report is a bug; errors must come back as statuses with a message.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include "iwsim/iwsim.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const char* text = reinterpret_cast<const char*>(data);
+  iws_error err;
+  iws_map* map = nullptr;
+  if (iws_map_load_lab_buffer(text, size, "fuzz", &map, &err) == IWS_OK) {
+    // A map that loads must also build a world and survive a step with a robot in it.
+    iws_world_def def = iws_world_def_default();
+    iws_world* w = nullptr;
+    if (iws_world_create(&def, map, &w, &err) == IWS_OK) {
+      iws_robot_def r = iws_robot_def_default();
+      r.x = iws_map_width(map) / 2;
+      r.y = iws_map_height(map) / 2;
+      int id = 0;
+      if (iws_world_add_robot(w, &r, &id, &err) == IWS_OK) {
+        iws_world_set_motors(w, id, 0.15, 0.1);
+        iws_world_step(w);
+      }
+      iws_world_destroy(w);
+    }
+    iws_map_destroy(map);
+  } else if (std::strlen(err.message) == 0) {
+    std::abort();  // a failure must say why
+  }
+  iws_grid grid;
+  iws_grid_load_buffer(text, size, "fuzz", &grid, &err);
+  iws_params params = iws_params_default();
+  iws_params_load_buffer(text, size, "fuzz", &params, &err);
+  iws_robot_def robot;
+  int has_pose = 0;
+  iws_robot_def_parse(text, size, "fuzz", &robot, &has_pose, &err);
+  return 0;
+}
