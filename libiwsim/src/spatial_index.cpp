@@ -54,7 +54,24 @@ static void fill_lists(const GridShape& g, int n, BoxOf box_of, CellLists* out) 
 }
 
 void StaticIndex::build(double width, double height, double cell) {
-  shape = GridShape::over(width, height, cell);
+  // Coarsen the hint until the grid and its lists stay small: long diagonal edges in a huge lab
+  // would otherwise fill millions of cells. Results never depend on the cell size.
+  for (;;) {
+    shape = GridShape::over(width, height, cell);
+    double entries = 0;
+    auto add_box = [&](const Aabb& b) {
+      int ix0, iy0, ix1, iy1;
+      shape.range(b, &ix0, &iy0, &ix1, &iy1);
+      entries += (double)(ix1 - ix0 + 1) * (double)(iy1 - iy0 + 1);
+    };
+    for (const Edge& e : edges)
+      add_box(Aabb{std::fmin(e.a.x(), e.b.x()), std::fmin(e.a.y(), e.b.y()),
+                   std::fmax(e.a.x(), e.b.x()), std::fmax(e.a.y(), e.b.y())});
+    for (const Polygon& p : polygons) add_box(p.box);
+    if ((shape.ncells() <= kMaxCells && entries <= kMaxEntries) || (shape.nx <= 2 && shape.ny <= 2))
+      break;
+    cell *= 2;
+  }
   fill_lists(shape, (int)edges.size(), [&](int i) {
     const Edge& e = edges[(size_t)i];
     return Aabb{std::fmin(e.a.x(), e.b.x()), std::fmin(e.a.y(), e.b.y()),

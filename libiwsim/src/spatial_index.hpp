@@ -45,13 +45,18 @@ struct Polygon {
 
 class StaticIndex {
  public:
+  static constexpr int kMaxCells = 1 << 20;
+  static constexpr double kMaxEntries = 8e6;
+
   GridShape shape;
   std::vector<Edge> edges;
   std::vector<Polygon> polygons;
   std::vector<Vec> points;
   CellLists edge_cells, polygon_cells;
 
-  void build(double width, double height, double cell);  // after edges/polygons are filled
+  // After edges/polygons are filled. `cell` (m) is a hint: it is doubled until the grid has at
+  // most kMaxCells cells and kMaxEntries list entries.
+  void build(double width, double height, double cell);
 };
 
 class DynamicIndex {

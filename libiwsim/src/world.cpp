@@ -143,9 +143,6 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     return fail(err, IWS_ERR_VALUE, "max_robots %d is outside [1, 65535]", def->max_robots);
   if (!(def->cell_size > 0) || !std::isfinite(def->cell_size))
     return fail(err, IWS_ERR_VALUE, "cell_size %g must be > 0 m", def->cell_size);
-  if (map->width / def->cell_size * (map->height / def->cell_size) > 64e6)
-    return fail(err, IWS_ERR_LIMIT, "a %g m grid cell makes too many cells for a %g x %g lab",
-                def->cell_size, map->width, map->height);
   try {
     iws_world* w = new iws_world();
     w->def = *def;

@@ -37,7 +37,8 @@ typedef struct iws_world_def {
   int noise;             /* 1: noise as each sensor defines it; 0: every noise off. Default 1 */
   double message_range;  /* m: a message reaches robots whose centre is within it. Default 8 */
   int max_robots;        /* capacity, fixed at creation, 1..65535. Default 64 */
-  double cell_size;      /* m, > 0: spatial index cell. Default 2 */
+  double cell_size;      /* m, > 0: spatial index cell, a hint: doubled as needed to keep the
+                            index under 2^20 cells. Results never depend on it. Default 2 */
 } iws_world_def;
 
 IWS_API iws_world_def iws_world_def_default(void);
