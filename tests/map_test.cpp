@@ -154,7 +154,7 @@ TEST_CASE("maps: each broken file gives its specific FILE:LINE:COL error", "[map
     CHECK_THAT(err.message, Contains(text));
     ++cases;
   }
-  CHECK(cases == 20);
+  CHECK(cases == 21);
 }
 
 TEST_CASE("maps: a file over the size limit is refused unread", "[map][broken]") {

@@ -79,11 +79,12 @@ iws_status parse_lab(const XmlDoc& doc, iws_map* m, iws_error* err) {
   m->name = lab.attribute("Name").value();
   if (!doc.number(lab, "Width", true, &m->width, err)) return IWS_ERR_VALUE;
   if (!doc.number(lab, "Height", true, &m->height, err)) return IWS_ERR_VALUE;
-  if (!(m->width > 0))
-    return doc.fail_at(err, IWS_ERR_VALUE, lab, "Width", "<Lab> Width=%g must be > 0", m->width);
-  if (!(m->height > 0))
-    return doc.fail_at(err, IWS_ERR_VALUE, lab, "Height", "<Lab> Height=%g must be > 0",
-                       m->height);
+  if (!(m->width > 0 && m->width <= IWS_MAX_LAB_SIZE))
+    return doc.fail_at(err, IWS_ERR_VALUE, lab, "Width", "<Lab> Width=%g must be > 0 and <= %g",
+                       m->width, IWS_MAX_LAB_SIZE);
+  if (!(m->height > 0 && m->height <= IWS_MAX_LAB_SIZE))
+    return doc.fail_at(err, IWS_ERR_VALUE, lab, "Height", "<Lab> Height=%g must be > 0 and <= %g",
+                       m->height, IWS_MAX_LAB_SIZE);
   for (pugi::xml_node n = lab.first_child(); n; n = n.next_sibling()) {
     if (n.type() != pugi::node_element) continue;
     const char* tag = n.name();
@@ -259,8 +260,9 @@ iws_status parse_params(const XmlDoc& doc, iws_params* out, iws_error* err) {
 extern "C" {
 
 iws_map* iws_map_create(const char* name, double width, double height, iws_error* err) {
-  if (!(width > 0) || !(height > 0) || !std::isfinite(width) || !std::isfinite(height)) {
-    fail(err, IWS_ERR_VALUE, "map size %g x %g: both must be finite and > 0", width, height);
+  if (!(width > 0 && width <= IWS_MAX_LAB_SIZE) || !(height > 0 && height <= IWS_MAX_LAB_SIZE)) {
+    fail(err, IWS_ERR_VALUE, "map size %g x %g: both must be > 0 and <= %g", width, height,
+         IWS_MAX_LAB_SIZE);
     return nullptr;
   }
   iws_map* m = new (std::nothrow) iws_map();

@@ -11,8 +11,13 @@ GridShape GridShape::over(double width, double height, double cell) {
   g.cell = cell;
   g.x0 = -cell;
   g.y0 = -cell;
-  g.nx = std::max(1, (int)std::ceil((width + 2 * cell) / cell));
-  g.ny = std::max(1, (int)std::ceil((height + 2 * cell) / cell));
+  // Computed in double and bounded before the conversion: a huge lab must not overflow an int.
+  auto cells = [&](double extent) {
+    const double n = std::ceil((extent + 2 * cell) / cell);
+    return n >= 1 << 24 ? 1 << 24 : (n < 1 ? 1 : (int)n);
+  };
+  g.nx = cells(width);
+  g.ny = cells(height);
   return g;
 }
 
@@ -68,7 +73,7 @@ void StaticIndex::build(double width, double height, double cell) {
       add_box(Aabb{std::fmin(e.a.x(), e.b.x()), std::fmin(e.a.y(), e.b.y()),
                    std::fmax(e.a.x(), e.b.x()), std::fmax(e.a.y(), e.b.y())});
     for (const Polygon& p : polygons) add_box(p.box);
-    if ((shape.ncells() <= kMaxCells && entries <= kMaxEntries) || (shape.nx <= 2 && shape.ny <= 2))
+    if (((double)shape.nx * shape.ny <= kMaxCells && entries <= kMaxEntries) || (shape.nx <= 2 && shape.ny <= 2))
       break;
     cell *= 2;
   }

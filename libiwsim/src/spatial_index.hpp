@@ -18,7 +18,7 @@ struct GridShape {
   int nx = 1, ny = 1;
 
   static GridShape over(double width, double height, double cell);
-  int ncells() const { return nx * ny; }
+  int ncells() const { return nx * ny; }  // only once bounded by StaticIndex::build
   // Inclusive cell ranges overlapped by a box, clamped to the grid.
   void range(const Aabb& b, int* ix0, int* iy0, int* ix1, int* iy1) const;
 };

@@ -15,5 +15,5 @@ clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
   -I "$src/libiwsim/include" "$src/tests/fuzz/fuzz_parsers.cpp" "$scratch/build/lib/libiwsim.a" \
   -lpugixml -o "$scratch/fuzz_parsers"
 find "$src/tests/data" "$src/maps" -name '*.xml' -size -64k -exec cp -t "$scratch/corpus" {} +
-"$scratch/fuzz_parsers" -seed=1 -runs="$runs" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+"$scratch/fuzz_parsers" -seed=1 -artifact_prefix="$scratch/" -runs="$runs" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
   "$scratch/corpus" 2>&1 | tail -n 3

@@ -66,6 +66,7 @@ typedef struct iws_vec2 {
 #define IWS_MAX_SENSORS 32          /* proximity sensors per robot */
 #define IWS_MAX_NAME 20             /* robot and map name length, characters, excluding the NUL */
 #define IWS_MAX_CORNERS 4096        /* corners of one wall */
+#define IWS_MAX_LAB_SIZE 1e6        /* m: largest lab width or height; coordinates within 1e7 */
 #define IWS_MAX_CURVE_POINTS 16     /* rows of a characteristic-curve table */
 #define IWS_MESSAGE_MAX_SEND 100    /* bytes in one robot-to-robot message */
 #define IWS_MESSAGE_MAX_RECEIVE 400 /* bytes a robot receives in one step */

@@ -1,0 +1,1 @@
+<Lab Name="x" Width="3199e9" Height="14"/>
