@@ -138,24 +138,6 @@ inline double wedge_segment_distance(const Wedge& w, const Vec& a, const Vec& b)
   return point_segment_distance(w.p, a + e * t0, a + e * t1);
 }
 
-// Ray from o along unit d against [a, b]: the distance to the hit, or +inf.
-inline double ray_segment_distance(const Vec& o, const Vec& d, const Vec& a, const Vec& b) {
-  const Vec e = b - a;
-  double den = cross(d, e);
-  const Vec ao = a - o;
-  if (den == 0) {  // parallel: a hit only when collinear; then the nearer endpoint in front
-    if (cross(ao, d) != 0) return INFINITY;
-    double ta = dot(ao, d), tb = dot(b - o, d);
-    if (ta < 0 && tb < 0) return INFINITY;
-    if (ta < 0 || tb < 0) return 0.0;
-    return std::fmin(ta, tb);
-  }
-  double t = cross(ao, e) / den;
-  double s = cross(ao, d) / den;
-  if (t < 0 || s < 0 || s > 1) return INFINITY;
-  return t;
-}
-
 // Do the closed segments [a, b] and [c, d] touch?
 inline bool segments_touch(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
   auto orient = [](const Vec& p, const Vec& q, const Vec& r) {
