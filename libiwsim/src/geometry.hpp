@@ -15,6 +15,10 @@ inline double dot(const Vec& a, const Vec& b) { return a.x() * b.x() + a.y() * b
 
 struct Aabb {
   double x0, y0, x1, y1;
+  static Aabb of_segment(const Vec& a, const Vec& b) {
+    return Aabb{a.x() < b.x() ? a.x() : b.x(), a.y() < b.y() ? a.y() : b.y(),
+                a.x() > b.x() ? a.x() : b.x(), a.y() > b.y() ? a.y() : b.y()};
+  }
   bool overlaps(const Aabb& o) const {
     return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1;
   }

@@ -69,19 +69,15 @@ void StaticIndex::build(double width, double height, double cell) {
       shape.range(b, &ix0, &iy0, &ix1, &iy1);
       entries += (double)(ix1 - ix0 + 1) * (double)(iy1 - iy0 + 1);
     };
-    for (const Edge& e : edges)
-      add_box(Aabb{std::fmin(e.a.x(), e.b.x()), std::fmin(e.a.y(), e.b.y()),
-                   std::fmax(e.a.x(), e.b.x()), std::fmax(e.a.y(), e.b.y())});
+    for (const Edge& e : edges) add_box(Aabb::of_segment(e.a, e.b));
     for (const Polygon& p : polygons) add_box(p.box);
     if (((double)shape.nx * shape.ny <= kMaxCells && entries <= kMaxEntries) || (shape.nx <= 2 && shape.ny <= 2))
       break;
     cell *= 2;
   }
-  fill_lists(shape, (int)edges.size(), [&](int i) {
-    const Edge& e = edges[(size_t)i];
-    return Aabb{std::fmin(e.a.x(), e.b.x()), std::fmin(e.a.y(), e.b.y()),
-                std::fmax(e.a.x(), e.b.x()), std::fmax(e.a.y(), e.b.y())};
-  }, &edge_cells);
+  fill_lists(shape, (int)edges.size(),
+             [&](int i) { return Aabb::of_segment(edges[(size_t)i].a, edges[(size_t)i].b); },
+             &edge_cells);
   fill_lists(shape, (int)polygons.size(), [&](int i) { return polygons[(size_t)i].box; },
              &polygon_cells);
 }

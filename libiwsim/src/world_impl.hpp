@@ -67,7 +67,8 @@ struct WorldState {
 
 struct RobotScratch {
   Obb cur, next;
-  double nx, ny, ndir;
+  double nx, ny, ndir;   // next pose
+  double wheel_v[2];     // m/s, left/right wheel speeds of a driven robot this step
   int touch;
 };
 

@@ -35,10 +35,10 @@ void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScr
     s.motor_out[k] = out;
   }
   const double ms = d.max_speed;
-  const double vl = ms * s.motor_out[0] / IWS_MOTOR_MAX_POWER;
-  const double vr = ms * s.motor_out[1] / IWS_MOTOR_MAX_POWER;
+  sc.wheel_v[0] = ms * s.motor_out[0] / IWS_MOTOR_MAX_POWER;
+  sc.wheel_v[1] = ms * s.motor_out[1] / IWS_MOTOR_MAX_POWER;
   s.v = ms * (s.motor_out[0] + s.motor_out[1]) / (2.0 * IWS_MOTOR_MAX_POWER);
-  s.omega = (vr - vl) / d.height;
+  s.omega = (sc.wheel_v[1] - sc.wheel_v[0]) / d.height;
   sc.nx = s.x + s.v * std::cos(s.dir) * dt;
   sc.ny = s.y + s.v * std::sin(s.dir) * dt;
   sc.ndir = normalize_angle(s.dir + s.omega * dt);
@@ -105,9 +105,8 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
     dl = ds - dth * d.height * 0.5;
     dr = ds + dth * d.height * 0.5;
   } else {
-    const double ms = d.max_speed, dt = w.def.dt;
-    dl = ms * s.motor_out[0] / IWS_MOTOR_MAX_POWER * dt;
-    dr = ms * s.motor_out[1] / IWS_MOTOR_MAX_POWER * dt;
+    dl = sc.wheel_v[0] * w.def.dt;
+    dr = sc.wheel_v[1] * w.def.dt;
   }
   if (w.def.noise && d.encoder.slip_sd > 0) {
     dl *= 1.0 + d.encoder.slip_sd * rs.rng.gaussian();
@@ -129,10 +128,6 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
 inline double min2(double a, double b) { return b < a ? b : a; }
 inline double max2(double a, double b) { return b > a ? b : a; }
 
-Aabb segment_box(const Vec& a, const Vec& b) {
-  return Aabb{min2(a.x(), b.x()), min2(a.y(), b.y()), max2(a.x(), b.x()), max2(a.y(), b.y())};
-}
-
 // Gathers the wall edges and the edges of other bodies that any sensor of robot i could see:
 // everything in the cells around its centre whose box meets the square of side 2 * radius.
 void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
@@ -150,7 +145,7 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
       for (const int32_t* e = st.edge_cells.begin(c); e != st.edge_cells.end(c); ++e) {
         if (!w.edge_seen.first_visit(*e)) continue;
         const Edge& edge = st.edges[(size_t)*e];
-        const Aabb eb = segment_box(edge.a, edge.b);
+        const Aabb eb = Aabb::of_segment(edge.a, edge.b);
         if (eb.overlaps(box)) w.near.push_back(NearSegment{edge.a, edge.b, eb});
       }
       for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
@@ -160,7 +155,7 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
         for (int k = 0; k < 4; ++k) {
           NearSegment seg;
           body.edge(k, &seg.a, &seg.b);
-          seg.box = segment_box(seg.a, seg.b);
+          seg.box = Aabb::of_segment(seg.a, seg.b);
           w.near.push_back(seg);
         }
       }

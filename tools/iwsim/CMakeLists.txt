@@ -3,7 +3,7 @@
 add_library(iwsim_cases STATIC cases.cpp)
 target_include_directories(iwsim_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(iwsim_cases PRIVATE ${IWSIM_FP_FLAGS})
-target_link_libraries(iwsim_cases PUBLIC iwsim_static)
+target_link_libraries(iwsim_cases PUBLIC iwsim_static PRIVATE iwsim_internal)
 
 add_executable(iwsim_cli main.cpp cmd_map.cpp cmd_trace.cpp cmd_bench.cpp)
 set_target_properties(iwsim_cli PROPERTIES OUTPUT_NAME iwsim)

@@ -1,18 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "cases.hpp"
 
+#include "rng.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace iwcli {
 namespace {
 
-uint64_t mix(uint64_t x) {  // SplitMix64 finaliser: a deterministic shuffle key
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+uint64_t mix(uint64_t x) { return iws::splitmix64(&x); }  // a deterministic shuffle key
 
 bool make_world(const std::string& path, uint64_t seed, int max_robots, Case* out,
                 std::string* err) {
