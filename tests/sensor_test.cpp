@@ -117,9 +117,10 @@ TEST_CASE("sensor: the exact cone distance agrees with a dense ray fan", "[senso
         ++returns;
         CHECK(r.distance <= range);
         CHECK(r.distance <= oracle + 1e-9);
-        // ... and a ray passes within the fan's angular step of the exact point.
+        // ... and some ray hits within one angular step of arc of the exact point (worst seen:
+        // 1.6 mm at 7.5 m, with this bound near 5 mm there).
         const double step = sd.cone / 4000;
-        CHECK(oracle - r.distance <= 1e-3 + 2 * r.distance * step / std::sin(step + 0.02));
+        CHECK(oracle - r.distance <= 1e-4 + r.distance * step);
       }
       ++compared;
     }
