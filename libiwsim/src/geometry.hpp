@@ -52,10 +52,11 @@ struct Obb {
     o.hy = half;
     o.box = Aabb{o.corner[0].x(), o.corner[0].y(), o.corner[0].x(), o.corner[0].y()};
     for (int k = 1; k < 4; ++k) {
-      o.box.x0 = std::fmin(o.box.x0, o.corner[k].x());
-      o.box.x1 = std::fmax(o.box.x1, o.corner[k].x());
-      o.box.y0 = std::fmin(o.box.y0, o.corner[k].y());
-      o.box.y1 = std::fmax(o.box.y1, o.corner[k].y());
+      const double x = o.corner[k].x(), y = o.corner[k].y();
+      if (x < o.box.x0) o.box.x0 = x;
+      if (x > o.box.x1) o.box.x1 = x;
+      if (y < o.box.y0) o.box.y0 = y;
+      if (y > o.box.y1) o.box.y1 = y;
     }
     return o;
   }
@@ -107,14 +108,27 @@ inline bool point_in_polygon(const Vec& p, const Vec* pts, int n) {
   return inside;
 }
 
-// Distance from p to segment [a, b].
-inline double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
+// Squared distance from p to segment [a, b].
+inline double point_segment_distance2(const Vec& p, const Vec& a, const Vec& b) {
   const Vec e = b - a;
   double len2 = dot(e, e);
   double t = len2 > 0 ? dot(p - a, e) / len2 : 0.0;
   t = t < 0 ? 0 : (t > 1 ? 1 : t);
-  const Vec c = a + e * t;
-  return (p - c).norm();
+  const Vec d = p - (a + e * t);
+  return dot(d, d);
+}
+
+// Distance from p to segment [a, b].
+inline double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
+  return std::sqrt(point_segment_distance2(p, a, b));
+}
+
+// Squared distance from p to the nearest point of a box (0 inside it): a lower bound for anything
+// the box holds.
+inline double box_distance2(const Vec& p, const Aabb& b) {
+  const double dx = p.x() < b.x0 ? b.x0 - p.x() : (p.x() > b.x1 ? p.x() - b.x1 : 0.0);
+  const double dy = p.y() < b.y0 ? b.y0 - p.y() : (p.y() > b.y1 ? p.y() - b.y1 : 0.0);
+  return dx * dx + dy * dy;
 }
 
 // A sensor's cone: apex p, boundary rays r (clockwise edge) and l (counter-clockwise edge).
@@ -123,10 +137,10 @@ struct Wedge {
   Vec p, r, l;
 };
 
-// Exact minimum distance from the apex to the part of [a, b] inside the wedge; +inf when the
-// segment misses the wedge. The part inside is a sub-segment (both are convex), so this is a
+// Exact minimum squared distance from the apex to the part of [a, b] inside the wedge; +inf when
+// the segment misses the wedge. The part inside is a sub-segment (both are convex), so this is a
 // clip followed by a point-to-segment distance.
-inline double wedge_segment_distance(const Wedge& w, const Vec& a, const Vec& b) {
+inline double wedge_segment_distance2(const Wedge& w, const Vec& a, const Vec& b) {
   const Vec da = a - w.p, db = b - w.p;
   // f1 >= 0: left of r; f2 >= 0: right of l. Both are linear along the segment.
   double f1a = cross(w.r, da), f1b = cross(w.r, db);
@@ -139,7 +153,7 @@ inline double wedge_segment_distance(const Wedge& w, const Vec& a, const Vec& b)
   else if (f2b < 0) t1 = std::fmin(t1, f2a / (f2a - f2b));
   if (t0 > t1) return INFINITY;
   const Vec e = b - a;
-  return point_segment_distance(w.p, a + e * t0, a + e * t1);
+  return point_segment_distance2(w.p, a + e * t0, a + e * t1);
 }
 
 // Do the closed segments [a, b] and [c, d] touch?

@@ -21,20 +21,6 @@ GridShape GridShape::over(double width, double height, double cell) {
   return g;
 }
 
-static int clamp_cell(double v, int n) {
-  if (!(v > 0)) return 0;  // also NaN
-  if (v >= n - 1) return n - 1;
-  return (int)v;
-}
-
-void GridShape::range(const Aabb& b, int* ix0, int* iy0, int* ix1, int* iy1) const {
-  const double inv = 1.0 / cell;
-  *ix0 = clamp_cell((b.x0 - x0) * inv, nx);
-  *ix1 = clamp_cell((b.x1 - x0) * inv, nx);
-  *iy0 = clamp_cell((b.y0 - y0) * inv, ny);
-  *iy1 = clamp_cell((b.y1 - y0) * inv, ny);
-}
-
 template <class BoxOf>
 static void fill_lists(const GridShape& g, int n, BoxOf box_of, CellLists* out) {
   out->start.assign((size_t)g.ncells() + 1, 0);

@@ -20,7 +20,20 @@ struct GridShape {
   static GridShape over(double width, double height, double cell);
   int ncells() const { return nx * ny; }  // only once bounded by StaticIndex::build
   // Inclusive cell ranges overlapped by a box, clamped to the grid.
-  void range(const Aabb& b, int* ix0, int* iy0, int* ix1, int* iy1) const;
+  void range(const Aabb& b, int* ix0, int* iy0, int* ix1, int* iy1) const {
+    const double inv = 1.0 / cell;
+    *ix0 = clamp((b.x0 - x0) * inv, nx);
+    *ix1 = clamp((b.x1 - x0) * inv, nx);
+    *iy0 = clamp((b.y0 - y0) * inv, ny);
+    *iy1 = clamp((b.y1 - y0) * inv, ny);
+  }
+
+ private:
+  static int clamp(double v, int n) {
+    if (!(v > 0)) return 0;  // also NaN
+    if (v >= n - 1) return n - 1;
+    return (int)v;
+  }
 };
 
 // A CSR list of item indices per cell.

@@ -71,9 +71,9 @@ double sense_radius(const iws_robot_def& d) {
   return r;
 }
 
-size_t cells_bound(const iws_robot_def& d, double cell) {
-  double diag = std::hypot(d.width, d.height);
-  size_t per_axis = (size_t)std::floor(diag / cell) + 2;
+// A box of side `extent` overlaps at most floor(extent / cell) + 2 cells per axis.
+size_t cells_bound(double extent, double cell) {
+  size_t per_axis = (size_t)std::floor(extent / cell) + 2;
   return per_axis * per_axis;
 }
 
@@ -198,8 +198,13 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
       m.sensors[k].r = Vec(std::cos(sd.angle - h), std::sin(sd.angle - h));
       m.sensors[k].l = Vec(std::cos(sd.angle + h), std::sin(sd.angle + h));
       m.sensors[k].range = sd.model.max_range;
+      const double q = sd.model.quantum, inv = q > 0 ? std::round(1.0 / q) : 0.0;
+      m.sensors[k].quantum_inverse = q > 0 && q < 1 && std::fabs(1.0 / q - inv) < 1e-9 ? inv : 0.0;
     }
-    m.cells_bound = cells_bound(d, w->def.cell_size);
+    // One step moves a body by at most MaxSpeed * dt; half a cell more is ample for the box
+    // around both bodies. A Real robot that jumps farther is indexed by its two bodies.
+    m.union_extent = std::hypot(d.width, d.height) + 0.5 * w->statics.shape.cell;
+    m.cells_bound = cells_bound(m.union_extent, w->statics.shape.cell);
     iws::RobotState s;
     std::memset(&s, 0, sizeof s);
     s.pub = initial_state(d);
@@ -214,6 +219,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     empty.count = empty.bytes = 0;
     w->state.inboxes.insert(w->state.inboxes.begin() + (long)at, empty);
     w->scratch.resize(w->models.size());
+    w->bodies_valid = false;
   } catch (const std::bad_alloc&) {
     return fail(err, IWS_ERR_MEMORY, "out of memory adding a robot");
   }
@@ -229,6 +235,7 @@ iws_status iws_world_remove_robot(iws_world* w, int id) {
   w->state.robots.erase(w->state.robots.begin() + i);
   w->state.inboxes.erase(w->state.inboxes.begin() + i);
   w->scratch.resize(w->models.size());
+  w->bodies_valid = false;
   return IWS_OK;
 }
 
@@ -283,6 +290,7 @@ iws_status iws_world_place(iws_world* w, int id, double x, double y, double dir)
   s.pub.dir = iws::normalize_angle(dir);
   s.pub.motor_out[0] = s.pub.motor_out[1] = 0;
   s.has_cmd = 0;
+  w->bodies_valid = false;
   return IWS_OK;
 }
 

@@ -19,13 +19,18 @@ struct SensorGeom {
   Vec mount;     // m, robot frame
   Vec r, l;      // unit vectors of the cone's clockwise and counter-clockwise edges, robot frame
   double range;  // m, max_range
+  // Steps like 0.1 or 0.01 round by dividing by their integer inverse (10, 100) instead of
+  // multiplying by the step, so 0.2 comes out as the double nearest 0.2. 0 when the step is not
+  // such a fraction.
+  double quantum_inverse;
 };
 
 struct RobotModel {
   iws_robot_def def;     // as added, sensors filled in; angles in rad
   SensorGeom sensors[IWS_MAX_SENSORS];
   double sense_radius;   // m: farthest a sensor of this robot can see from its centre
-  size_t cells_bound;    // most grid cells one of its bodies can overlap
+  double union_extent;   // m: largest side of the one box indexed around both bodies of a step
+  size_t cells_bound;    // most grid cells one indexed box can overlap
 };
 
 // A segment a sensor might see this step (a wall edge or an edge of another body), with its box.
@@ -89,6 +94,9 @@ struct iws_world {
   iws::DynamicIndex bodies;
   size_t body_cells_reserved = 0;
   iws::Stamps edge_seen, polygon_seen, robot_seen;
+  // scratch[i].next holds each robot's body at its current pose (the last step's result). Any
+  // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.
+  bool bodies_valid = false;
   std::vector<iws::NearSegment> near;  // segments near the robot whose sensors are being read
   std::vector<int32_t> speakers;
 

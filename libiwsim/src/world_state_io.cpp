@@ -198,6 +198,7 @@ iws_status iws_world_restore(iws_world* w, const void* buf, size_t len, iws_erro
     copy.any_inbox = copy.any_inbox || in.count > 0;
   }
   w->state = std::move(copy);
+  w->bodies_valid = false;
   return IWS_OK;
 }
 

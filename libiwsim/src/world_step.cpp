@@ -39,8 +39,9 @@ void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScr
   sc.wheel_v[1] = ms * s.motor_out[1] / IWS_MOTOR_MAX_POWER;
   s.v = ms * (s.motor_out[0] + s.motor_out[1]) / (2.0 * IWS_MOTOR_MAX_POWER);
   s.omega = (sc.wheel_v[1] - sc.wheel_v[0]) / d.height;
-  sc.nx = s.x + s.v * std::cos(s.dir) * dt;
-  sc.ny = s.y + s.v * std::sin(s.dir) * dt;
+  // sc.cur.u is exactly (cos dir, sin dir): the body already paid for the trigonometry.
+  sc.nx = s.x + s.v * sc.cur.u.x() * dt;
+  sc.ny = s.y + s.v * sc.cur.u.y() * dt;
   sc.ndir = normalize_angle(s.dir + s.omega * dt);
 }
 
@@ -63,18 +64,33 @@ bool touches_bodies(iws_world& w, int i, const Obb& b) {
   return false;
 }
 
+// A driven robot's current and next bodies nearly coincide: index the box around both once. A
+// Real robot that jumped far is indexed by its two boxes, so no entry spans more cells than the
+// bound reserved for it (RobotModel::cells_bound). Either way the index only finds candidates;
+// the exact tests use the bodies, so which boxes are indexed never changes a result.
+int body_boxes(const iws_world& w, size_t i, Aabb out[2]) {
+  const RobotScratch& sc = w.scratch[i];
+  const Aabb u{std::fmin(sc.cur.box.x0, sc.next.box.x0), std::fmin(sc.cur.box.y0, sc.next.box.y0),
+               std::fmax(sc.cur.box.x1, sc.next.box.x1), std::fmax(sc.cur.box.y1, sc.next.box.y1)};
+  const double limit = w.models[i].union_extent;
+  if (u.x1 - u.x0 <= limit && u.y1 - u.y0 <= limit) {
+    out[0] = u;
+    return 1;
+  }
+  out[0] = sc.cur.box;
+  out[1] = sc.next.box;
+  return 2;
+}
+
 void index_bodies(iws_world& w, size_t n) {
   DynamicIndex& dyn = w.bodies;
   dyn.begin();
-  for (size_t i = 0; i < n; ++i) {
-    dyn.count(w.scratch[i].cur.box);
-    dyn.count(w.scratch[i].next.box);
-  }
+  Aabb boxes[2];
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0, nb = body_boxes(w, i, boxes); k < nb; ++k) dyn.count(boxes[k]);
   dyn.commit_counts();
-  for (size_t i = 0; i < n; ++i) {
-    dyn.add(w.scratch[i].cur.box, (int32_t)i);
-    dyn.add(w.scratch[i].next.box, (int32_t)i);
-  }
+  for (size_t i = 0; i < n; ++i)
+    for (int k = 0, nb = body_boxes(w, i, boxes); k < nb; ++k) dyn.add(boxes[k], (int32_t)i);
 }
 
 // --- commit --------------------------------------------------------------------------------
@@ -100,7 +116,7 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
   // one (its own odometry is outside the world; this gives its encoders a consistent reading).
   double dl, dr;
   if (real) {
-    const double ds = (sc.nx - s.x) * std::cos(s.dir) + (sc.ny - s.y) * std::sin(s.dir);
+    const double ds = (sc.nx - s.x) * sc.cur.u.x() + (sc.ny - s.y) * sc.cur.u.y();
     const double dth = normalize_angle(sc.ndir - s.dir);
     dl = ds - dth * d.height * 0.5;
     dr = ds + dth * d.height * 0.5;
@@ -173,18 +189,19 @@ Aabb sector_box(const Wedge& wg, double R) {
   };
   grow(wg.p + wg.r * R);
   grow(wg.p + wg.l * R);
-  const Vec axes[4] = {Vec(1, 0), Vec(0, 1), Vec(-1, 0), Vec(0, -1)};
-  for (const Vec& c : axes)  // the arc's extreme points that lie inside the cone
-    if (cross(wg.r, c) >= 0 && cross(c, wg.l) >= 0) grow(wg.p + c * R);
+  // The arc's extreme points that lie inside the cone: direction c is inside when
+  // cross(r, c) >= 0 and cross(c, l) >= 0, which for the four axes reduces to signs.
+  if (wg.r.y() <= 0 && wg.l.y() >= 0) b.x1 = max2(b.x1, wg.p.x() + R);  // +x
+  if (wg.r.x() >= 0 && wg.l.x() <= 0) b.y1 = max2(b.y1, wg.p.y() + R);  // +y
+  if (wg.r.y() >= 0 && wg.l.y() <= 0) b.x0 = min2(b.x0, wg.p.x() - R);  // -x
+  if (wg.r.x() <= 0 && wg.l.x() >= 0) b.y0 = min2(b.y0, wg.p.y() - R);  // -y
   return b;
 }
 
-// Rounds to a multiple of q. Steps like 0.1 or 0.01 divide by their integer inverse instead of
-// multiplying by q, so 0.2 comes out as the double nearest 0.2 (not 0.20000000000000001).
-double quantise(double v, double q) {
+// Rounds to the sensor's step (see SensorGeom::quantum_inverse).
+double quantise(double v, const SensorGeom& g, double q) {
   if (!(q > 0)) return v;
-  const double inv = std::round(1.0 / q);
-  if (q < 1 && std::fabs(1.0 / q - inv) < 1e-9) return std::round(v * inv) / inv;
+  if (g.quantum_inverse > 0) return std::round(v * g.quantum_inverse) / g.quantum_inverse;
   return std::round(v / q) * q;
 }
 
@@ -198,9 +215,17 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec
     const iws_proximity_model& model = d.sensors[k].model;
     const Wedge wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
     const Aabb reach = sector_box(wedge, g.range);
-    double dist = INFINITY;
-    for (const NearSegment& seg : w.near)
-      if (seg.box.overlaps(reach)) dist = min2(dist, wedge_segment_distance(wedge, seg.a, seg.b));
+    // Squared distances, one square root at the end (sqrt is monotonic and correctly rounded, so
+    // this is bit-identical to taking the minimum of roots). A segment whose box is already
+    // farther than the best hit or the range cannot change the reading.
+    const double range2 = g.range * g.range;
+    double best2 = INFINITY;
+    for (const NearSegment& seg : w.near) {
+      if (!seg.box.overlaps(reach)) continue;
+      if (box_distance2(wedge.p, seg.box) > min2(best2, range2)) continue;
+      best2 = min2(best2, wedge_segment_distance2(wedge, seg.a, seg.b));
+    }
+    const double dist = std::sqrt(best2);
     iws_proximity_reading& out = s.proximity[k];
     out.id = d.sensors[k].id;
     if (!(dist <= model.max_range)) {
@@ -218,14 +243,14 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec
     }
     if (dist < model.min_range) {
       out.status = IWS_PROX_TOO_CLOSE;
-      out.value = quantise(iws_proximity_model_output(&model, model.min_range), model.quantum);
+      out.value = quantise(iws_proximity_model_output(&model, model.min_range), g, model.quantum);
       continue;
     }
     double value = iws_proximity_model_output(&model, dist);
     if (noise && model.noise_sd > 0) value += model.noise_sd * rs.rng.gaussian();
     if (noise && model.noise_rel > 0) value += value * model.noise_rel * rs.rng.gaussian();
     out.status = IWS_PROX_OK;
-    out.value = quantise(value, model.quantum);
+    out.value = quantise(value, g, model.quantum);
   }
 }
 
@@ -321,8 +346,10 @@ extern "C" void iws_world_step(iws_world* w) {
     const iws_robot_def& d = w->models[i].def;
     RobotScratch& sc = w->scratch[i];
     iws_robot_state& s = w->state.robots[i].pub;
+    // The last step's final body is this step's current one: the same Obb::at of the same pose.
+    if (w->bodies_valid) sc.cur = sc.next;
+    else sc.cur = Obb::at(s.x, s.y, s.dir, d.width, d.height, d.com);
     next_pose(*w, w->models[i], w->state.robots[i], sc);
-    sc.cur = Obb::at(s.x, s.y, s.dir, d.width, d.height, d.com);
     sc.next = Obb::at(sc.nx, sc.ny, sc.ndir, d.width, d.height, d.com);
   }
   index_bodies(*w, n);
@@ -340,7 +367,8 @@ extern "C" void iws_world_step(iws_world* w) {
     RobotState& rs = w->state.robots[i];
     const RobotModel& m = w->models[i];
     const Vec pos(rs.pub.x, rs.pub.y);
-    const Vec u(std::cos(rs.pub.dir), std::sin(rs.pub.dir)), v(-u.y(), u.x());
+    const Vec& u = w->scratch[i].next.u;  // (cos dir, sin dir) of the final pose
+    const Vec& v = w->scratch[i].next.v;
     if (m.def.sensor_count > 0) {
       gather_near(*w, i, pos, m.sense_radius);
       read_proximity(*w, m, rs, pos, u, v);
@@ -348,6 +376,7 @@ extern "C" void iws_world_step(iws_world* w) {
     read_navigation(*w, m, rs);
   }
   deliver_messages(*w);
+  w->bodies_valid = true;
   ++w->state.steps;
   ++w->state.counters.steps;
 }
