@@ -19,8 +19,10 @@ struct Aabb {
     return Aabb{a.x() < b.x() ? a.x() : b.x(), a.y() < b.y() ? a.y() : b.y(),
                 a.x() > b.x() ? a.x() : b.x(), a.y() > b.y() ? a.y() : b.y()};
   }
+  // Branchless (& not &&): the sensor scan calls this on boxes that overlap at random, where
+  // short-circuit branches mispredict.
   bool overlaps(const Aabb& o) const {
-    return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1;
+    return (x0 <= o.x1) & (o.x0 <= x1) & (y0 <= o.y1) & (o.y0 <= y1);
   }
   bool contains(const Vec& p) const {
     return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1;

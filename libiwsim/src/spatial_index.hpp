@@ -82,7 +82,8 @@ class DynamicIndex {
   void commit_counts();
   void add(const Aabb& b, int32_t robot);
   const int32_t* begin(int c) const { return items_.data() + start_[(size_t)c]; }
-  const int32_t* end(int c) const { return items_.data() + start_[(size_t)c] + fill_[(size_t)c]; }
+  // Valid once every counted box was added (then each cell is full up to the next's start).
+  const int32_t* end(int c) const { return items_.data() + start_[(size_t)c + 1]; }
   const GridShape& shape() const { return shape_; }
 
  private:

@@ -15,8 +15,8 @@ using iws::Vec;
 
 int iws_world::index_of(int id) const {
   auto it = std::lower_bound(models.begin(), models.end(), id,
-                             [](const iws::RobotModel& m, int v) { return m.def.id < v; });
-  if (it == models.end() || it->def.id != id) return -1;
+                             [](const iws::RobotModel& m, int v) { return m.id < v; });
+  if (it == models.end() || it->id != id) return -1;
   return (int)(it - models.begin());
 }
 
@@ -75,6 +75,13 @@ double sense_radius(const iws_robot_def& d) {
 size_t cells_bound(double extent, double cell) {
   size_t per_axis = (size_t)std::floor(extent / cell) + 2;
   return per_axis * per_axis;
+}
+
+// SensorGeom::model points into defs, whose elements move when one is inserted or erased.
+void relink_models(iws_world* w) {
+  for (size_t i = 0; i < w->models.size(); ++i)
+    for (int k = 0; k < w->models[i].sensor_count; ++k)
+      w->models[i].sensors[k].model = &w->defs[i].sensors[k].model;
 }
 
 iws_robot_state initial_state(const iws_robot_def& d) {
@@ -153,6 +160,7 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     build_statics(w, map);
     w->bodies.reset(w->statics.shape);
     w->models.reserve((size_t)def->max_robots);
+    w->defs.reserve((size_t)def->max_robots);
     w->state.robots.reserve((size_t)def->max_robots);
     w->state.inboxes.reserve((size_t)def->max_robots);
     w->scratch.reserve((size_t)def->max_robots);
@@ -181,7 +189,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
   if (d.id == 0) {
     d.id = 1;
     for (const iws::RobotModel& m : w->models) {  // ascending: the first gap
-      if (m.def.id != d.id) break;
+      if (m.id != d.id) break;
       ++d.id;
     }
   } else if (w->index_of(d.id) >= 0) {
@@ -189,7 +197,16 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
   }
   try {
     iws::RobotModel m;
-    m.def = d;
+    m.id = d.id;
+    m.type = d.type;
+    m.sensor_count = d.sensor_count;
+    m.width = d.width;
+    m.height = d.height;
+    m.com = d.com;
+    m.max_speed = d.max_speed;
+    m.curve = d.acceleration_curve;
+    m.encoder = d.encoder;
+    m.nav = d.nav;
     m.sense_radius = sense_radius(d);
     for (int k = 0; k < d.sensor_count; ++k) {
       const iws_proximity_def& sd = d.sensors[k];
@@ -198,6 +215,15 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
       m.sensors[k].r = Vec(std::cos(sd.angle - h), std::sin(sd.angle - h));
       m.sensors[k].l = Vec(std::cos(sd.angle + h), std::sin(sd.angle + h));
       m.sensors[k].range = sd.model.max_range;
+      m.sensors[k].model = nullptr;  // set once the model sits at its final address
+      m.sensors[k].kind = sd.model.kind;
+      m.sensors[k].id = sd.id;
+      m.sensors[k].min_range = sd.model.min_range;
+      m.sensors[k].no_return = sd.model.no_return;
+      m.sensors[k].noise_sd = sd.model.noise_sd;
+      m.sensors[k].noise_rel = sd.model.noise_rel;
+      m.sensors[k].quantum = sd.model.quantum;
+      m.sensors[k].dropout = sd.model.dropout;
       const double q = sd.model.quantum, inv = q > 0 ? std::round(1.0 / q) : 0.0;
       m.sensors[k].quantum_inverse = q > 0 && q < 1 && std::fabs(1.0 / q - inv) < 1e-9 ? inv : 0.0;
     }
@@ -210,10 +236,12 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     s.pub = initial_state(d);
     s.rng = iws::Rng::seeded(w->def.seed, (uint64_t)d.id);
     size_t at = 0;
-    while (at < w->models.size() && w->models[at].def.id < d.id) ++at;
+    while (at < w->models.size() && w->models[at].id < d.id) ++at;
     w->body_cells_reserved += 2 * m.cells_bound;  // current and next body
     w->bodies.reserve_items(w->body_cells_reserved);
     w->models.insert(w->models.begin() + (long)at, m);
+    w->defs.insert(w->defs.begin() + (long)at, d);
+    relink_models(w);
     w->state.robots.insert(w->state.robots.begin() + (long)at, s);
     iws::Inbox empty;
     empty.count = empty.bytes = 0;
@@ -232,6 +260,8 @@ iws_status iws_world_remove_robot(iws_world* w, int id) {
   if (i < 0) return IWS_ERR_ARGUMENT;
   w->body_cells_reserved -= 2 * w->models[(size_t)i].cells_bound;
   w->models.erase(w->models.begin() + i);
+  w->defs.erase(w->defs.begin() + i);
+  relink_models(w);
   w->state.robots.erase(w->state.robots.begin() + i);
   w->state.inboxes.erase(w->state.inboxes.begin() + i);
   w->scratch.resize(w->models.size());
@@ -244,13 +274,13 @@ int iws_world_robot_count(const iws_world* w) { return w ? (int)w->models.size()
 int iws_world_robot_ids(const iws_world* w, int* ids, int cap) {
   if (!w) return 0;
   int n = (int)w->models.size();
-  for (int i = 0; ids && i < n && i < cap; ++i) ids[i] = w->models[(size_t)i].def.id;
+  for (int i = 0; ids && i < n && i < cap; ++i) ids[i] = w->models[(size_t)i].id;
   return n;
 }
 
 const iws_robot_def* iws_world_robot_def(const iws_world* w, int id) {
   int i = w ? w->index_of(id) : -1;
-  return i < 0 ? nullptr : &w->models[(size_t)i].def;
+  return i < 0 ? nullptr : &w->defs[(size_t)i];
 }
 
 static double clamp_power(double p) {
@@ -323,7 +353,7 @@ int iws_world_messages(const iws_world* w, int id, iws_message* out, int cap) {
 iws_status iws_world_robot_corners(const iws_world* w, int id, iws_vec2 out[4]) {
   int i = w ? w->index_of(id) : -1;
   if (i < 0 || !out) return IWS_ERR_ARGUMENT;
-  const iws_robot_def& d = w->models[(size_t)i].def;
+  const iws_robot_def& d = w->defs[(size_t)i];
   const iws_robot_state& s = w->state.robots[(size_t)i].pub;
   iws::Obb o = iws::Obb::at(s.x, s.y, s.dir, d.width, d.height, d.com);
   for (int k = 0; k < 4; ++k) out[k] = iws_vec2{o.corner[k].x(), o.corner[k].y()};
@@ -348,7 +378,7 @@ extern "C" int iws_world_pose_is_free(const iws_world* w, const iws_robot_def* d
       iws::touches_walls(w->statics, b, nullptr, nullptr))
     return 0;
   for (size_t i = 0; i < w->models.size(); ++i) {
-    const iws_robot_def& od = w->models[i].def;
+    const iws_robot_def& od = w->defs[i];
     const iws_robot_state& os = w->state.robots[i].pub;
     if (iws::obb_overlap(b, iws::Obb::at(os.x, os.y, os.dir, od.width, od.height, od.com)))
       return 0;

@@ -15,22 +15,37 @@ namespace iws {
 
 // A proximity sensor's fixed geometry in the robot frame, precomputed when the robot is added so
 // the step needs one rotation per robot instead of trigonometry per sensor.
+// It also carries the model's fields the step reads, so reading a sensor touches this compact
+// array only, not the 14 KB definition.
 struct SensorGeom {
   Vec mount;     // m, robot frame
   Vec r, l;      // unit vectors of the cone's clockwise and counter-clockwise edges, robot frame
   double range;  // m, max_range
+  const iws_proximity_model* model;  // into iws_world::defs (the curve table lives there)
+  iws_output_kind kind;
+  int32_t id;
+  double min_range, no_return, noise_sd, noise_rel, quantum, dropout;
   // Steps like 0.1 or 0.01 round by dividing by their integer inverse (10, 100) instead of
   // multiplying by the step, so 0.2 comes out as the double nearest 0.2. 0 when the step is not
   // such a fraction.
   double quantum_inverse;
 };
 
+// What the step reads of a robot's definition, copied compactly (the full iws_robot_def is 12 KB
+// and lives in iws_world::defs, which the step does not touch).
 struct RobotModel {
-  iws_robot_def def;     // as added, sensors filled in; angles in rad
-  SensorGeom sensors[IWS_MAX_SENSORS];
+  int32_t id;
+  iws_robot_type type;
+  int32_t sensor_count;
+  double width, height, com;  // m, m, fraction
+  double max_speed;           // m/s
+  double curve;               // acceleration curve
+  iws_encoder_def encoder;
+  iws_nav_def nav;
   double sense_radius;   // m: farthest a sensor of this robot can see from its centre
   double union_extent;   // m: largest side of the one box indexed around both bodies of a step
   size_t cells_bound;    // most grid cells one indexed box can overlap
+  SensorGeom sensors[IWS_MAX_SENSORS];
 };
 
 // A segment a sensor might see this step (a wall edge or an edge of another body), with its box.
@@ -86,7 +101,8 @@ struct iws_world {
   std::vector<iws_target> targets;
   std::vector<std::vector<int32_t>> beacon_occluders;  // edges tall enough to hide each beacon
   iws::StaticIndex statics;
-  std::vector<iws::RobotModel> models;  // ascending id
+  std::vector<iws_robot_def> defs;      // ascending id: the definitions as added
+  std::vector<iws::RobotModel> models;  // parallel to defs: the step's compact copy
   iws::WorldState state;
 
   // Per-step scratch, sized when robots are added (never inside a step).

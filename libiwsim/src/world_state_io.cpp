@@ -113,9 +113,8 @@ void visit_header(V& v, uint32_t& magic, uint32_t& format, uint32_t& count,
   for (uint64_t& f : fingerprints) v(f);
 }
 
-uint64_t fingerprint(const RobotModel& m) {
+uint64_t fingerprint(const iws_robot_def& d) {
   Hasher h;
-  const iws_robot_def& d = m.def;
   // Field by field: the struct has padding whose bytes are unspecified.
   h.bytes(d.name, sizeof d.name);
   int32_t id = d.id, type = (int32_t)d.type, n = d.sensor_count;
@@ -152,7 +151,7 @@ size_t iws_world_snapshot(const iws_world* w, void* buf, size_t cap) {
   if (!w) return 0;
   uint32_t magic = kMagic, format = kFormat, count = (uint32_t)w->models.size();
   std::vector<uint64_t> fps;
-  for (const RobotModel& m : w->models) fps.push_back(fingerprint(m));
+  for (const iws_robot_def& d : w->defs) fps.push_back(fingerprint(d));
   Writer counter{nullptr, 0};
   visit_header(counter, magic, format, count, fps);
   visit_world(counter, const_cast<WorldState&>(w->state));
@@ -176,11 +175,11 @@ iws_status iws_world_restore(iws_world* w, const void* buf, size_t len, iws_erro
   if (count != w->models.size())
     return fail(err, IWS_ERR_STATE, "snapshot has %u robots, the world has %zu", count,
                 w->models.size());
-  for (const RobotModel& m : w->models) {
+  for (const iws_robot_def& d : w->defs) {
     uint64_t f = 0;
     r(f);
-    if (!r.ok || f != fingerprint(m))
-      return fail(err, IWS_ERR_STATE, "robot %d differs from the snapshot's", m.def.id);
+    if (!r.ok || f != fingerprint(d))
+      return fail(err, IWS_ERR_STATE, "robot %d differs from the snapshot's", d.id);
   }
   WorldState copy = w->state;  // restore into a copy: a bad image leaves the world unchanged
   visit_world(r, copy);
@@ -192,7 +191,7 @@ iws_status iws_world_restore(iws_world* w, const void* buf, size_t len, iws_erro
     bool entries_ok = true;
     for (uint32_t k = 0; k < in.count; ++k)
       entries_ok = entries_ok && in.entries[k].offset + in.entries[k].length <= in.bytes;
-    if (copy.robots[i].pub.id != w->models[i].def.id || !entries_ok ||
+    if (copy.robots[i].pub.id != w->models[i].id || !entries_ok ||
         copy.robots[i].say_length > IWS_MESSAGE_MAX_SEND)
       return fail(err, IWS_ERR_STATE, "snapshot robot %zu is inconsistent", i);
     copy.any_inbox = copy.any_inbox || in.count > 0;

@@ -17,9 +17,8 @@ constexpr double kTwoPi = 6.28318530717958647692;
 // Seed eq 4.4 and SEED-NOTES section 3: the motor filter, then explicit Euler on the unicycle.
 void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc) {
   iws_robot_state& s = rs.pub;
-  const iws_robot_def& d = m.def;
   const double dt = w.def.dt;
-  if (d.type == IWS_ROBOT_REAL) {
+  if (m.type == IWS_ROBOT_REAL) {
     sc.nx = rs.has_cmd ? rs.cmd_x : s.x;
     sc.ny = rs.has_cmd ? rs.cmd_y : s.y;
     sc.ndir = rs.has_cmd ? rs.cmd_dir : s.dir;
@@ -27,18 +26,18 @@ void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScr
     s.omega = normalize_angle(sc.ndir - s.dir) / dt;
     return;
   }
-  const double c = d.acceleration_curve;
-  const bool motor_noise = w.def.noise && d.nav.motor_noise > 0;
+  const double c = m.curve;
+  const bool motor_noise = w.def.noise && m.nav.motor_noise > 0;
   for (int k = 0; k < 2; ++k) {
     double out = (1.0 - c) * s.motor_in[k] + c * s.motor_out[k];
-    if (motor_noise) out *= 1.0 + d.nav.motor_noise * rs.rng.gaussian();
+    if (motor_noise) out *= 1.0 + m.nav.motor_noise * rs.rng.gaussian();
     s.motor_out[k] = out;
   }
-  const double ms = d.max_speed;
+  const double ms = m.max_speed;
   sc.wheel_v[0] = ms * s.motor_out[0] / IWS_MOTOR_MAX_POWER;
   sc.wheel_v[1] = ms * s.motor_out[1] / IWS_MOTOR_MAX_POWER;
   s.v = ms * (s.motor_out[0] + s.motor_out[1]) / (2.0 * IWS_MOTOR_MAX_POWER);
-  s.omega = (sc.wheel_v[1] - sc.wheel_v[0]) / d.height;
+  s.omega = (sc.wheel_v[1] - sc.wheel_v[0]) / m.height;
   // sc.cur.u is exactly (cos dir, sin dir): the body already paid for the trigonometry.
   sc.nx = s.x + s.v * sc.cur.u.x() * dt;
   sc.ny = s.y + s.v * sc.cur.u.y() * dt;
@@ -97,8 +96,7 @@ void index_bodies(iws_world& w, size_t n) {
 
 void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc) {
   iws_robot_state& s = rs.pub;
-  const iws_robot_def& d = m.def;
-  const bool real = d.type == IWS_ROBOT_REAL;
+  const bool real = m.type == IWS_ROBOT_REAL;
   const bool moves = real || !sc.touch;
   const int was = s.collision;
   s.collision = sc.touch;
@@ -118,19 +116,19 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
   if (real) {
     const double ds = (sc.nx - s.x) * sc.cur.u.x() + (sc.ny - s.y) * sc.cur.u.y();
     const double dth = normalize_angle(sc.ndir - s.dir);
-    dl = ds - dth * d.height * 0.5;
-    dr = ds + dth * d.height * 0.5;
+    dl = ds - dth * m.height * 0.5;
+    dr = ds + dth * m.height * 0.5;
   } else {
     dl = sc.wheel_v[0] * w.def.dt;
     dr = sc.wheel_v[1] * w.def.dt;
   }
-  if (w.def.noise && d.encoder.slip_sd > 0) {
-    dl *= 1.0 + d.encoder.slip_sd * rs.rng.gaussian();
-    dr *= 1.0 + d.encoder.slip_sd * rs.rng.gaussian();
+  if (w.def.noise && m.encoder.slip_sd > 0) {
+    dl *= 1.0 + m.encoder.slip_sd * rs.rng.gaussian();
+    dr *= 1.0 + m.encoder.slip_sd * rs.rng.gaussian();
   }
   rs.wheel_travel[0] += dl;
   rs.wheel_travel[1] += dr;
-  const double per_tick = kTwoPi * d.encoder.wheel_radius / d.encoder.ticks_per_rev;
+  const double per_tick = kTwoPi * m.encoder.wheel_radius / m.encoder.ticks_per_rev;
   for (int k = 0; k < 2; ++k) s.encoder_ticks[k] = (int64_t)std::floor(rs.wheel_travel[k] / per_tick);
   s.path_length += std::hypot(sc.nx - s.x, sc.ny - s.y);
   s.x = sc.nx;
@@ -205,14 +203,21 @@ double quantise(double v, const SensorGeom& g, double q) {
   return std::round(v / q) * q;
 }
 
+// The output model for a true distance (iws_proximity_model_output, without its call for the
+// common kinds).
+double output(const SensorGeom& g, double d) {
+  if (g.kind == IWS_OUTPUT_DISTANCE) return d;
+  if (g.kind == IWS_OUTPUT_CIBERRATO) return d <= 0.01 ? 100.0 : 1.0 / d;
+  return iws_proximity_model_output(g.model, d);
+}
+
 void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec& pos,
                     const Vec& u, const Vec& v) {
   iws_robot_state& s = rs.pub;
-  const iws_robot_def& d = m.def;
   auto to_world = [&](const Vec& local) { return u * local.x() + v * local.y(); };
-  for (int k = 0; k < d.sensor_count; ++k) {
+  const bool noise = w.def.noise != 0;
+  for (int k = 0; k < m.sensor_count; ++k) {
     const SensorGeom& g = m.sensors[k];
-    const iws_proximity_model& model = d.sensors[k].model;
     const Wedge wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
     const Aabb reach = sector_box(wedge, g.range);
     // Squared distances, one square root at the end (sqrt is monotonic and correctly rounded, so
@@ -227,36 +232,35 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec
     }
     const double dist = std::sqrt(best2);
     iws_proximity_reading& out = s.proximity[k];
-    out.id = d.sensors[k].id;
-    if (!(dist <= model.max_range)) {
+    out.id = g.id;
+    if (!(dist <= g.range)) {
       out.status = IWS_PROX_NO_RETURN;
-      out.value = model.no_return;
+      out.value = g.no_return;
       out.distance = -1;
       continue;
     }
     out.distance = dist;
-    const bool noise = w.def.noise != 0;
-    if (noise && model.dropout > 0 && rs.rng.uniform() < model.dropout) {
+    if (noise && g.dropout > 0 && rs.rng.uniform() < g.dropout) {
       out.status = IWS_PROX_DROPOUT;
-      out.value = model.no_return;
+      out.value = g.no_return;
       continue;
     }
-    if (dist < model.min_range) {
+    if (dist < g.min_range) {
       out.status = IWS_PROX_TOO_CLOSE;
-      out.value = quantise(iws_proximity_model_output(&model, model.min_range), g, model.quantum);
+      out.value = quantise(output(g, g.min_range), g, g.quantum);
       continue;
     }
-    double value = iws_proximity_model_output(&model, dist);
-    if (noise && model.noise_sd > 0) value += model.noise_sd * rs.rng.gaussian();
-    if (noise && model.noise_rel > 0) value += value * model.noise_rel * rs.rng.gaussian();
+    double value = output(g, dist);
+    if (noise && g.noise_sd > 0) value += g.noise_sd * rs.rng.gaussian();
+    if (noise && g.noise_rel > 0) value += value * g.noise_rel * rs.rng.gaussian();
     out.status = IWS_PROX_OK;
-    out.value = quantise(value, g, model.quantum);
+    out.value = quantise(value, g, g.quantum);
   }
 }
 
 void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs) {
   iws_robot_state& s = rs.pub;
-  const iws_nav_def& nav = m.def.nav;
+  const iws_nav_def& nav = m.nav;
   const bool noise = w.def.noise != 0;
   auto noisy = [&](double value, double sd) {
     return noise && sd > 0 ? value + sd * rs.rng.gaussian() : value;
@@ -343,7 +347,7 @@ extern "C" void iws_world_step(iws_world* w) {
   if (!w) return;
   const size_t n = w->models.size();
   for (size_t i = 0; i < n; ++i) {
-    const iws_robot_def& d = w->models[i].def;
+    const RobotModel& d = w->models[i];
     RobotScratch& sc = w->scratch[i];
     iws_robot_state& s = w->state.robots[i].pub;
     // The last step's final body is this step's current one: the same Obb::at of the same pose.
@@ -369,7 +373,7 @@ extern "C" void iws_world_step(iws_world* w) {
     const Vec pos(rs.pub.x, rs.pub.y);
     const Vec& u = w->scratch[i].next.u;  // (cos dir, sin dir) of the final pose
     const Vec& v = w->scratch[i].next.v;
-    if (m.def.sensor_count > 0) {
+    if (m.sensor_count > 0) {
       gather_near(*w, i, pos, m.sense_radius);
       read_proximity(*w, m, rs, pos, u, v);
     }
