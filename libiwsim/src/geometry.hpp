@@ -128,8 +128,9 @@ inline double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
 // Squared distance from p to the nearest point of a box (0 inside it): a lower bound for anything
 // the box holds.
 inline double box_distance2(const Vec& p, const Aabb& b) {
-  const double dx = p.x() < b.x0 ? b.x0 - p.x() : (p.x() > b.x1 ? p.x() - b.x1 : 0.0);
-  const double dy = p.y() < b.y0 ? b.y0 - p.y() : (p.y() > b.y1 ? p.y() - b.y1 : 0.0);
+  auto mx = [](double a, double c) { return a > c ? a : c; };  // compiles to maxsd: no branch
+  const double dx = mx(mx(b.x0 - p.x(), p.x() - b.x1), 0.0);
+  const double dy = mx(mx(b.y0 - p.y(), p.y() - b.y1), 0.0);
   return dx * dx + dy * dy;
 }
 

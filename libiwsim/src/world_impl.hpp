@@ -114,6 +114,7 @@ struct iws_world {
   // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.
   bool bodies_valid = false;
   std::vector<iws::NearSegment> near;  // segments near the robot whose sensors are being read
+  std::vector<int32_t> candidates;     // indices into `near` for one sensor (same capacity)
   std::vector<int32_t> speakers;
 
   int index_of(int id) const;  // -1 when absent

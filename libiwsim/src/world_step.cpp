@@ -189,10 +189,16 @@ Aabb sector_box(const Wedge& wg, double R) {
   grow(wg.p + wg.l * R);
   // The arc's extreme points that lie inside the cone: direction c is inside when
   // cross(r, c) >= 0 and cross(c, l) >= 0, which for the four axes reduces to signs.
-  if (wg.r.y() <= 0 && wg.l.y() >= 0) b.x1 = max2(b.x1, wg.p.x() + R);  // +x
-  if (wg.r.x() >= 0 && wg.l.x() <= 0) b.y1 = max2(b.y1, wg.p.y() + R);  // +y
-  if (wg.r.y() >= 0 && wg.l.y() <= 0) b.x0 = min2(b.x0, wg.p.x() - R);  // -x
-  if (wg.r.x() <= 0 && wg.l.x() >= 0) b.y0 = min2(b.y0, wg.p.y() - R);  // -y
+  // Without branches (the cone's direction is random from step to step): R * 0 leaves the box
+  // as it is, since the box already holds the apex.
+  const double px = R * (double)((wg.r.y() <= 0) & (wg.l.y() >= 0));  // +x
+  const double py = R * (double)((wg.r.x() >= 0) & (wg.l.x() <= 0));  // +y
+  const double nx = R * (double)((wg.r.y() >= 0) & (wg.l.y() <= 0));  // -x
+  const double ny = R * (double)((wg.r.x() <= 0) & (wg.l.x() >= 0));  // -y
+  b.x1 = max2(b.x1, wg.p.x() + px);
+  b.y1 = max2(b.y1, wg.p.y() + py);
+  b.x0 = min2(b.x0, wg.p.x() - nx);
+  b.y0 = min2(b.y0, wg.p.y() - ny);
   return b;
 }
 
@@ -220,14 +226,22 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec
     const SensorGeom& g = m.sensors[k];
     const Wedge wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
     const Aabb reach = sector_box(wedge, g.range);
-    // Squared distances, one square root at the end (sqrt is monotonic and correctly rounded, so
-    // this is bit-identical to taking the minimum of roots). A segment whose box is already
-    // farther than the best hit or the range cannot change the reading.
+    // Candidates first, without branches (whether a box meets the cone is a coin toss to the
+    // branch predictor): a segment counts when its box meets the sector's box and is within
+    // range. Then squared distances with one square root at the end (sqrt is monotonic and
+    // correctly rounded, so this equals the minimum of the roots bit for bit).
     const double range2 = g.range * g.range;
+    int32_t* cand = w.candidates.data();
+    size_t nc = 0;
+    const size_t nn = w.near.size();
+    for (size_t j = 0; j < nn; ++j) {
+      const NearSegment& seg = w.near[j];
+      cand[nc] = (int32_t)j;
+      nc += seg.box.overlaps(reach) & (box_distance2(wedge.p, seg.box) <= range2);
+    }
     double best2 = INFINITY;
-    for (const NearSegment& seg : w.near) {
-      if (!seg.box.overlaps(reach)) continue;
-      if (box_distance2(wedge.p, seg.box) > min2(best2, range2)) continue;
+    for (size_t c = 0; c < nc; ++c) {
+      const NearSegment& seg = w.near[(size_t)cand[c]];
       best2 = min2(best2, wedge_segment_distance2(wedge, seg.a, seg.b));
     }
     const double dist = std::sqrt(best2);
