@@ -21,29 +21,6 @@ GridShape GridShape::over(double width, double height, double cell) {
   return g;
 }
 
-template <class BoxOf>
-static void fill_lists(const GridShape& g, int n, BoxOf box_of, CellLists* out) {
-  out->start.assign((size_t)g.ncells() + 1, 0);
-  for (int pass = 0; pass < 2; ++pass) {
-    std::vector<int32_t> cursor;
-    if (pass == 1) {
-      for (int c = 0; c < g.ncells(); ++c) out->start[(size_t)c + 1] += out->start[(size_t)c];
-      out->items.assign((size_t)out->start.back(), 0);
-      cursor.assign(out->start.begin(), out->start.end() - 1);
-    }
-    for (int i = 0; i < n; ++i) {
-      int ix0, iy0, ix1, iy1;
-      g.range(box_of(i), &ix0, &iy0, &ix1, &iy1);
-      for (int iy = iy0; iy <= iy1; ++iy)
-        for (int ix = ix0; ix <= ix1; ++ix) {
-          int c = iy * g.nx + ix;
-          if (pass == 0) ++out->start[(size_t)c + 1];
-          else out->items[(size_t)cursor[(size_t)c]++] = i;
-        }
-    }
-  }
-}
-
 void StaticIndex::build(double width, double height, double cell) {
   // Coarsen the hint until the grid and its lists stay small: long diagonal edges in a huge lab
   // would otherwise fill millions of cells. Results never depend on the cell size.
@@ -66,6 +43,31 @@ void StaticIndex::build(double width, double height, double cell) {
              &edge_cells);
   fill_lists(shape, (int)polygons.size(), [&](int i) { return polygons[(size_t)i].box; },
              &polygon_cells);
+  edge_boxes.clear();
+  for (const Edge& e : edges) edge_boxes.push_back(Aabb::of_segment(e.a, e.b));
+}
+
+void SenseIndex::build(const StaticIndex& st, double width, double height, double r) {
+  reach = r;
+  auto grown = [&](int i) {
+    const Aabb& b = st.edge_boxes[(size_t)i];
+    return Aabb{b.x0 - r, b.y0 - r, b.x1 + r, b.y1 + r};
+  };
+  const int n = (int)st.edges.size();
+  for (double cell = std::fmax(st.shape.cell, r);; cell *= 2) {
+    shape = GridShape::over(width, height, cell);
+    double entries = 0;
+    for (int i = 0; i < n; ++i) {
+      int ix0, iy0, ix1, iy1;
+      shape.range(grown(i), &ix0, &iy0, &ix1, &iy1);
+      entries += (double)(ix1 - ix0 + 1) * (double)(iy1 - iy0 + 1);
+    }
+    if (((double)shape.nx * shape.ny <= StaticIndex::kMaxCells &&
+         entries <= StaticIndex::kMaxEntries) ||
+        (shape.nx <= 2 && shape.ny <= 2))
+      break;
+  }
+  fill_lists(shape, n, grown, &cells);
 }
 
 void DynamicIndex::reset(const GridShape& shape) {

@@ -7,6 +7,7 @@
 //    robots are added, so a step never allocates.
 #pragma once
 #include <cstdint>
+#include <algorithm>
 #include <vector>
 
 #include "geometry.hpp"
@@ -44,6 +45,30 @@ struct CellLists {
   const int32_t* end(int c) const { return items.data() + start[(size_t)c + 1]; }
 };
 
+// Fills per-cell lists of item indices: item i goes into every cell its box overlaps.
+template <class BoxOf>
+void fill_lists(const GridShape& g, int n, BoxOf box_of, CellLists* out) {
+  out->start.assign((size_t)g.ncells() + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<int32_t> cursor;
+    if (pass == 1) {
+      for (int c = 0; c < g.ncells(); ++c) out->start[(size_t)c + 1] += out->start[(size_t)c];
+      out->items.assign((size_t)out->start.back(), 0);
+      cursor.assign(out->start.begin(), out->start.end() - 1);
+    }
+    for (int i = 0; i < n; ++i) {
+      int ix0, iy0, ix1, iy1;
+      g.range(box_of(i), &ix0, &iy0, &ix1, &iy1);
+      for (int iy = iy0; iy <= iy1; ++iy)
+        for (int ix = ix0; ix <= ix1; ++ix) {
+          int c = iy * g.nx + ix;
+          if (pass == 0) ++out->start[(size_t)c + 1];
+          else out->items[(size_t)cursor[(size_t)c]++] = i;
+        }
+    }
+  }
+}
+
 struct Edge {
   Vec a, b;
   int32_t wall;   // index of its wall polygon, or -1 for the lab's outer limits
@@ -65,11 +90,24 @@ class StaticIndex {
   std::vector<Edge> edges;
   std::vector<Polygon> polygons;
   std::vector<Vec> points;
+  std::vector<Aabb> edge_boxes;  // parallel to edges
   CellLists edge_cells, polygon_cells;
 
   // After edges/polygons are filled. `cell` (m) is a hint: it is doubled until the grid has at
   // most kMaxCells cells and kMaxEntries list entries.
   void build(double width, double height, double cell);
+};
+
+// Wall edges for sensing. Each cell lists every edge whose box comes within `reach` of the cell, so
+// everything within `reach` of any point of a cell is in that one list: a sensing query reads one
+// list instead of visiting every cell its range covers. Rebuilt when a robot that sees farther is
+// added (outside the step).
+class SenseIndex {
+ public:
+  GridShape shape;
+  CellLists cells;
+  double reach = -1;  // m
+  void build(const StaticIndex& st, double width, double height, double reach);
 };
 
 class DynamicIndex {

@@ -84,6 +84,35 @@ void relink_models(iws_world* w) {
       w->models[i].sensors[k].model = &w->defs[i].sensors[k].model;
 }
 
+// Sizes the indexes that depend on the robots. The sensing index covers the farthest sensor's
+// reach; the dynamic index's cells are twice that, so a sensing query visits at most 2 x 2 cells
+// (and never fewer than the static index's cells). Each robot's indexed box and the storage the
+// step fills are sized here, never inside a step. Rebuilding only when a robot sees farther than
+// any before keeps adding robots cheap.
+void refit_indexes(iws_world* w, bool reach_grew) {
+  const iws::StaticIndex& st = w->statics;
+  if (reach_grew || w->sensing.reach < 0) {
+    double reach = 0;
+    for (const iws::RobotModel& m : w->models) reach = std::fmax(reach, m.sense_radius);
+    w->sensing.build(st, w->width, w->height, reach);
+    double cell = std::fmax(st.shape.cell, 2 * reach);
+    iws::GridShape dyn = iws::GridShape::over(w->width, w->height, cell);
+    while ((double)dyn.nx * dyn.ny > iws::StaticIndex::kMaxCells)
+      dyn = iws::GridShape::over(w->width, w->height, cell *= 2);
+    w->bodies.reset(dyn);
+  }
+  const double cell = w->bodies.shape().cell;
+  size_t reserved = 0;
+  for (iws::RobotModel& m : w->models) {
+    // One step moves a body by at most MaxSpeed * dt; half a cell more is ample for the box
+    // around both bodies. A Real robot that jumps farther is indexed by its two bodies.
+    m.union_extent = std::hypot(m.width, m.height) + 0.5 * cell;
+    m.cells_bound = cells_bound(m.union_extent, cell);
+    reserved += 2 * m.cells_bound;
+  }
+  w->bodies.reserve_items(reserved);
+}
+
 iws_robot_state initial_state(const iws_robot_def& d) {
   iws_robot_state s;
   std::memset(&s, 0, sizeof s);
@@ -158,15 +187,15 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     w->beacons = map->beacons;
     w->targets = map->targets;
     build_statics(w, map);
-    w->bodies.reset(w->statics.shape);
+    refit_indexes(w, true);
     w->models.reserve((size_t)def->max_robots);
     w->defs.reserve((size_t)def->max_robots);
     w->state.robots.reserve((size_t)def->max_robots);
     w->state.inboxes.reserve((size_t)def->max_robots);
     w->scratch.reserve((size_t)def->max_robots);
     // Near segments: every static edge plus four per robot, the most one robot can gather.
-    w->near.reserve(w->statics.edges.size() + 4 * (size_t)def->max_robots);
-    w->candidates.resize(w->near.capacity());
+    w->near.resize(w->statics.edges.size() + 4 * (size_t)def->max_robots);
+    w->candidates.resize(w->near.size());
     w->speakers.reserve((size_t)def->max_robots);
     w->robot_seen.resize((size_t)def->max_robots);
     *out = w;
@@ -197,7 +226,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     return fail(err, IWS_ERR_VALUE, "robot Id %d is taken", d.id);
   }
   try {
-    iws::RobotModel m;
+    iws::RobotModel m{};
     m.id = d.id;
     m.type = d.type;
     m.sensor_count = d.sensor_count;
@@ -228,21 +257,17 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
       const double q = sd.model.quantum, inv = q > 0 ? std::round(1.0 / q) : 0.0;
       m.sensors[k].quantum_inverse = q > 0 && q < 1 && std::fabs(1.0 / q - inv) < 1e-9 ? inv : 0.0;
     }
-    // One step moves a body by at most MaxSpeed * dt; half a cell more is ample for the box
-    // around both bodies. A Real robot that jumps farther is indexed by its two bodies.
-    m.union_extent = std::hypot(d.width, d.height) + 0.5 * w->statics.shape.cell;
-    m.cells_bound = cells_bound(m.union_extent, w->statics.shape.cell);
+
     iws::RobotState s;
     std::memset(&s, 0, sizeof s);
     s.pub = initial_state(d);
     s.rng = iws::Rng::seeded(w->def.seed, (uint64_t)d.id);
     size_t at = 0;
     while (at < w->models.size() && w->models[at].id < d.id) ++at;
-    w->body_cells_reserved += 2 * m.cells_bound;  // current and next body
-    w->bodies.reserve_items(w->body_cells_reserved);
     w->models.insert(w->models.begin() + (long)at, m);
     w->defs.insert(w->defs.begin() + (long)at, d);
     relink_models(w);
+    refit_indexes(w, m.sense_radius > w->sensing.reach);
     w->state.robots.insert(w->state.robots.begin() + (long)at, s);
     iws::Inbox empty;
     empty.count = empty.bytes = 0;
@@ -259,10 +284,10 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
 iws_status iws_world_remove_robot(iws_world* w, int id) {
   int i = w ? w->index_of(id) : -1;
   if (i < 0) return IWS_ERR_ARGUMENT;
-  w->body_cells_reserved -= 2 * w->models[(size_t)i].cells_bound;
   w->models.erase(w->models.begin() + i);
   w->defs.erase(w->defs.begin() + i);
   relink_models(w);
+  refit_indexes(w, false);
   w->state.robots.erase(w->state.robots.begin() + i);
   w->state.inboxes.erase(w->state.inboxes.begin() + i);
   w->scratch.resize(w->models.size());

@@ -101,6 +101,7 @@ struct iws_world {
   std::vector<iws_target> targets;
   std::vector<std::vector<int32_t>> beacon_occluders;  // edges tall enough to hide each beacon
   iws::StaticIndex statics;
+  iws::SenseIndex sensing;              // wall edges per cell within the farthest sensor's reach
   std::vector<iws_robot_def> defs;      // ascending id: the definitions as added
   std::vector<iws::RobotModel> models;  // parallel to defs: the step's compact copy
   iws::WorldState state;
@@ -108,13 +109,15 @@ struct iws_world {
   // Per-step scratch, sized when robots are added (never inside a step).
   std::vector<iws::RobotScratch> scratch;
   iws::DynamicIndex bodies;
-  size_t body_cells_reserved = 0;
   iws::Stamps edge_seen, polygon_seen, robot_seen;
   // scratch[i].next holds each robot's body at its current pose (the last step's result). Any
   // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.
   bool bodies_valid = false;
-  std::vector<iws::NearSegment> near;  // segments near the robot whose sensors are being read
-  std::vector<int32_t> candidates;     // indices into `near` for one sensor (same capacity)
+  // Segments near the robot whose sensors are being read: near[0..near_count). Sized once to
+  // every static edge plus four per robot, the most one robot can gather.
+  std::vector<iws::NearSegment> near;
+  size_t near_count = 0;
+  std::vector<int32_t> candidates;     // indices into `near` for one sensor (same size)
   std::vector<int32_t> speakers;
 
   int index_of(int id) const;  // -1 when absent

@@ -143,37 +143,43 @@ inline double min2(double a, double b) { return b < a ? b : a; }
 inline double max2(double a, double b) { return b > a ? b : a; }
 
 // Gathers the wall edges and the edges of other bodies that any sensor of robot i could see:
-// everything in the cells around its centre whose box meets the square of side 2 * radius.
+// everything whose box meets the square of side 2 * radius around its centre. Appends without
+// branches (near[n] = x; n += keep), since whether a box meets the square is unpredictable.
 void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
-  w.near.clear();
   const Aabb box{centre.x() - radius, centre.y() - radius, centre.x() + radius,
                  centre.y() + radius};
+  NearSegment* near = w.near.data();
+  size_t n = 0;
+  // Walls: the one list of the sensing index's cell that holds the centre.
+  const SenseIndex& si = w.sensing;
+  int cx, cy, cx1, cy1;
+  si.shape.range(Aabb{centre.x(), centre.y(), centre.x(), centre.y()}, &cx, &cy, &cx1, &cy1);
+  const int cell = cy * si.shape.nx + cx;
   const StaticIndex& st = w.statics;
+  for (const int32_t* e = si.cells.begin(cell); e != si.cells.end(cell); ++e) {
+    const Aabb& eb = st.edge_boxes[(size_t)*e];
+    near[n] = NearSegment{st.edges[(size_t)*e].a, st.edges[(size_t)*e].b, eb};
+    n += eb.overlaps(box);
+  }
+  // Bodies: at most 2 x 2 cells of the dynamic index.
   int ix0, iy0, ix1, iy1;
-  st.shape.range(box, &ix0, &iy0, &ix1, &iy1);
-  w.edge_seen.next();
+  w.bodies.shape().range(box, &ix0, &iy0, &ix1, &iy1);
   w.robot_seen.next();
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
-      const int c = iy * st.shape.nx + ix;
-      for (const int32_t* e = st.edge_cells.begin(c); e != st.edge_cells.end(c); ++e) {
-        if (!w.edge_seen.first_visit(*e)) continue;
-        const Edge& edge = st.edges[(size_t)*e];
-        const Aabb eb = Aabb::of_segment(edge.a, edge.b);
-        if (eb.overlaps(box)) w.near.push_back(NearSegment{edge.a, edge.b, eb});
-      }
+      const int c = iy * w.bodies.shape().nx + ix;
       for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
         if ((size_t)*r == i || !w.robot_seen.first_visit(*r)) continue;
         const Obb& body = w.scratch[(size_t)*r].next;
         if (!body.box.overlaps(box)) continue;
         for (int k = 0; k < 4; ++k) {
-          NearSegment seg;
+          NearSegment& seg = near[n++];
           body.edge(k, &seg.a, &seg.b);
           seg.box = Aabb::of_segment(seg.a, seg.b);
-          w.near.push_back(seg);
         }
       }
     }
+  w.near_count = n;
 }
 
 // The exact bounding box of a sensor's sector (apex p, edges r and l, radius R).
@@ -233,7 +239,7 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec
     const double range2 = g.range * g.range;
     int32_t* cand = w.candidates.data();
     size_t nc = 0;
-    const size_t nn = w.near.size();
+    const size_t nn = w.near_count;
     for (size_t j = 0; j < nn; ++j) {
       const NearSegment& seg = w.near[j];
       cand[nc] = (int32_t)j;
