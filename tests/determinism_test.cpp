@@ -105,3 +105,39 @@ TEST_CASE("determinism: a snapshot that does not fit is refused and changes noth
   CHECK_THAT(e.message, Catch::Matchers::Contains("robots"));
   CHECK(iws_world_hash(c.world) == before);
 }
+
+TEST_CASE("determinism: the spatial index's cell size and refits never change results",
+          "[determinism][index]") {
+  MapPtr map = load_map(maps_dir() + "/ThesisExampleMap.xml");
+  // Chairs with short sonars, and one with a 20 m Ciber-Rato IR that makes the world rebuild its
+  // sensing index when it is added.
+  auto run = [&](double cell, bool long_range_first) {
+    iws_world_def def = iws_world_def_default();
+    def.cell_size = cell;
+    def.seed = 21;
+    iws_world* raw = nullptr;
+    REQUIRE(iws_world_create(&def, map.get(), &raw, nullptr) == IWS_OK);
+    WorldPtr w(raw);
+    iws_robot_def far = iws_robot_def_prototype(IWS_PRESET_CIBERRATO_IR);
+    far.id = 9, far.x = 20, far.y = 3, far.dir = deg(100);
+    if (long_range_first) add(w.get(), far);
+    for (int k = 0; k < 6; ++k) {
+      iws_robot_def d = iws_robot_def_prototype(IWS_PRESET_HCSR04);
+      d.id = k + 1;
+      d.x = 2.5 + 1.5 * k, d.y = 2 + 1.7 * k, d.dir = deg(37 * k);
+      add(w.get(), d);
+    }
+    if (!long_range_first) add(w.get(), far);
+    for (int s = 0; s < 300; ++s) {
+      for (int id = 1; id <= 6; ++id) iws_world_set_motors(w.get(), id, 0.15, 0.12 - 0.01 * id);
+      iws_world_set_motors(w.get(), 9, 0.1, 0.15);
+      iws_world_step(w.get());
+    }
+    return iws_world_hash(w.get());
+  };
+  const uint64_t ref = run(2.0, false);
+  CHECK(run(0.7, false) == ref);
+  CHECK(run(5.0, false) == ref);
+  CHECK(run(2.0, true) == ref);
+  CHECK(run(11.0, true) == ref);
+}
