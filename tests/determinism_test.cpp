@@ -108,10 +108,17 @@ TEST_CASE("determinism: a snapshot that does not fit is refused and changes noth
 
 TEST_CASE("determinism: the spatial index's cell size and refits never change results",
           "[determinism][index]") {
-  MapPtr map = load_map(maps_dir() + "/ThesisExampleMap.xml");
-  // Chairs with short sonars, and one with a 20 m Ciber-Rato IR that makes the world rebuild its
-  // sensing index when it is added.
-  auto run = [&](double cell, bool long_range_first) {
+  // A 100 m hall: the limits are far, and pillars stand 12 to 19 m from the robot with the 20 m
+  // Ciber-Rato IRs, so only an index that really covers its reach lets it see them. Chairs with
+  // short sonars drive around it; the long-range robot's arrival rebuilds the sensing index.
+  MapPtr map = empty_map(100, 100);
+  iws_error err;
+  for (int k = 0; k < 8; ++k) {
+    const double a = deg(45 * k), r = 12 + k;
+    const double x = 50 + r * std::cos(a), y = 50 + r * std::sin(a);
+    REQUIRE(iws_map_add_box(map.get(), 1, x - 0.3, y - 0.3, x + 0.3, y + 0.3, &err) == IWS_OK);
+  }
+  auto run = [&](double cell, bool long_range_first, std::vector<double>* far_readings) {
     iws_world_def def = iws_world_def_default();
     def.cell_size = cell;
     def.seed = 21;
@@ -119,25 +126,32 @@ TEST_CASE("determinism: the spatial index's cell size and refits never change re
     REQUIRE(iws_world_create(&def, map.get(), &raw, nullptr) == IWS_OK);
     WorldPtr w(raw);
     iws_robot_def far = iws_robot_def_prototype(IWS_PRESET_CIBERRATO_IR);
-    far.id = 9, far.x = 20, far.y = 3, far.dir = deg(100);
+    far.id = 9, far.x = 50, far.y = 50, far.dir = deg(10);
     if (long_range_first) add(w.get(), far);
     for (int k = 0; k < 6; ++k) {
       iws_robot_def d = iws_robot_def_prototype(IWS_PRESET_HCSR04);
       d.id = k + 1;
-      d.x = 2.5 + 1.5 * k, d.y = 2 + 1.7 * k, d.dir = deg(37 * k);
+      d.x = 44 + 2 * k, d.y = 45 + 0.5 * k, d.dir = deg(37 * k);
       add(w.get(), d);
     }
     if (!long_range_first) add(w.get(), far);
-    for (int s = 0; s < 300; ++s) {
+    for (int s = 0; s < 200; ++s) {
       for (int id = 1; id <= 6; ++id) iws_world_set_motors(w.get(), id, 0.15, 0.12 - 0.01 * id);
-      iws_world_set_motors(w.get(), 9, 0.1, 0.15);
+      iws_world_set_motors(w.get(), 9, -0.05, 0.05);  // spins in place, sweeping its cones
       iws_world_step(w.get());
+      if (far_readings)
+        for (int k = 0; k < 8; ++k)
+          far_readings->push_back(state(w.get(), 9).proximity[k].distance);
     }
     return iws_world_hash(w.get());
   };
-  const uint64_t ref = run(2.0, false);
-  CHECK(run(0.7, false) == ref);
-  CHECK(run(5.0, false) == ref);
-  CHECK(run(2.0, true) == ref);
-  CHECK(run(11.0, true) == ref);
+  std::vector<double> far_readings;
+  const uint64_t ref = run(2.0, false, &far_readings);
+  int pillars_seen = 0;
+  for (double d : far_readings) pillars_seen += d > 11;
+  CHECK(pillars_seen > 100);  // the far robot does see the distant pillars
+  CHECK(run(0.7, false, nullptr) == ref);
+  CHECK(run(5.0, false, nullptr) == ref);
+  CHECK(run(2.0, true, nullptr) == ref);
+  CHECK(run(11.0, true, nullptr) == ref);
 }
