@@ -31,6 +31,7 @@ find_package(pugixml REQUIRED CONFIG)
 
 include(GNUInstallDirs)
 add_subdirectory(libiwsim)
+add_subdirectory(firmware_shim)
 if(IWSIM_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: MIT
+# The chair HAL. Firmware includes only include/iwhal/hal.h and links exactly one backend:
+# iwhal_sim (in-process, lockstep with an iwsim world). The serial backend comes with the bridge.
+add_library(iwhal_sim STATIC src/sim_backend.cpp)
+target_include_directories(iwhal_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(iwhal_sim PRIVATE ${IWSIM_FP_FLAGS})
+target_link_libraries(iwhal_sim PUBLIC iwsim_static PRIVATE iwsim_internal)
+
+# Example firmware: C, against the HAL header only.
+add_library(iwfw_examples STATIC examples/joystick.c)
+target_include_directories(iwfw_examples PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+target_compile_options(iwfw_examples PRIVATE ${IWSIM_FP_FLAGS})

@@ -1,0 +1,12 @@
+/* SPDX-License-Identifier: MIT */
+/* The example firmware's entry points (each a HAL firmware main function). */
+#ifndef IWFW_EXAMPLES_H
+#define IWFW_EXAMPLES_H
+#ifdef __cplusplus
+extern "C" {
+#endif
+void iwfw_joystick_main(void); /* joystick.c: manual driving with speed and acceleration limits */
+#ifdef __cplusplus
+}
+#endif
+#endif
