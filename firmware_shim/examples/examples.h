@@ -6,6 +6,7 @@
 extern "C" {
 #endif
 void iwfw_joystick_main(void); /* joystick.c: manual driving with speed and acceleration limits */
+void iwfw_avoid_main(void);    /* avoid.c: waypoints by odometry with reactive avoidance */
 #ifdef __cplusplus
 }
 #endif

@@ -6,6 +6,7 @@
 
 #include "error.hpp"
 #include "iwsim/robot.h"
+#include "robot_xml.hpp"
 #include "xml_doc.hpp"
 
 using iws::deg2rad;
@@ -196,8 +197,12 @@ iws_status parse_sensor(const XmlDoc& doc, pugi::xml_node s, int index, iws_prox
   return IWS_OK;
 }
 
-iws_status parse_robot(const XmlDoc& doc, iws_robot_def* out, int* has_pose, iws_error* err) {
-  pugi::xml_node r = doc.root();
+}  // namespace
+
+namespace iws {
+
+iws_status parse_robot_element(const XmlDoc& doc, pugi::xml_node r, iws_robot_def* out,
+                               int* has_pose, iws_error* err) {
   if (std::strcmp(r.name(), "Robot") != 0)
     return doc.fail_at(err, IWS_ERR_PARSE, r, nullptr, "root element is <%s>, expected <Robot>",
                        r.name());
@@ -273,6 +278,14 @@ iws_status parse_robot(const XmlDoc& doc, iws_robot_def* out, int* has_pose, iws
   if (has_pose) *has_pose = r.attribute("X") && r.attribute("Y");
   *out = d;
   return IWS_OK;
+}
+
+}  // namespace iws
+
+namespace {
+
+iws_status parse_robot(const XmlDoc& doc, iws_robot_def* out, int* has_pose, iws_error* err) {
+  return iws::parse_robot_element(doc, doc.root(), out, has_pose, err);
 }
 
 }  // namespace

@@ -5,10 +5,10 @@ target_include_directories(iwsim_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(iwsim_cases PRIVATE ${IWSIM_FP_FLAGS})
 target_link_libraries(iwsim_cases PUBLIC iwsim_static PRIVATE iwsim_internal)
 
-add_executable(iwsim_cli main.cpp cmd_map.cpp cmd_trace.cpp cmd_bench.cpp)
+add_executable(iwsim_cli main.cpp cmd_map.cpp cmd_trace.cpp cmd_bench.cpp cmd_run.cpp)
 set_target_properties(iwsim_cli PROPERTIES OUTPUT_NAME iwsim)
 target_compile_options(iwsim_cli PRIVATE ${IWSIM_FP_FLAGS})
 target_compile_definitions(iwsim_cli PRIVATE
   IWSIM_DEFAULT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
-target_link_libraries(iwsim_cli PRIVATE iwsim_cases iwsim_static)
+target_link_libraries(iwsim_cli PRIVATE iwsim_cases iwfw_registry iwsim_static)
 install(TARGETS iwsim_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

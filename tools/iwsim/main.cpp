@@ -24,6 +24,8 @@ static void usage(std::FILE* f) {
                "  trace --map MAP --robot ROBOT.xml [--pose X,Y,DIR] [--seed N] [--no-noise]\n"
                "        [--dt S] --actions FILE|-   one JSON object per step\n"
                "  bench [--json] [--case NAME] [--steps N]   speed of named cases\n"
+               "  run SCENARIO [--seed N] [--no-noise] [--json] [--quiet]\n"
+               "        firmware and world in lockstep: checkpoints, collisions, path, final pose\n"
                "  version\n");
 }
 
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
   }
   if (!std::strcmp(cmd, "trace")) return iwcli::cmd_trace(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "bench")) return iwcli::cmd_bench(argc - 2, argv + 2);
+  if (!std::strcmp(cmd, "run")) return iwcli::cmd_run(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "version")) {
     std::printf("iwsim %s\n", iws_version());
     return 0;

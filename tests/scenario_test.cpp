@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+// Scenarios: loading (and refusing bad ones), and the seed's slalom driven by the avoid firmware.
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "iwhal/scenario.h"
+#include "registry.h"
+#include "support.hpp"
+
+using namespace iwtest;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Result {
+  bool reached = false;
+  uint32_t collisions = 0;
+  double time = 0;
+  uint64_t hash = 0;
+};
+
+void quiet(void*, int, uint64_t, const char*) {}
+
+// Runs a scenario's first robot until it reaches the last checkpoint or the time limit.
+Result run(const std::string& path, uint64_t seed, int noise) {
+  iws_error err;
+  err.message[0] = 0;
+  iwh_scenario* sc = iwh_scenario_load(path.c_str(), &err);
+  INFO(err.message);
+  REQUIRE(sc);
+  iwh_run_options opts{1, seed, noise};
+  iwh_sim* sim = iwh_scenario_start(sc, iwfw_table, iwfw_table_size, &opts, &err);
+  REQUIRE(sim);
+  iwh_sim_set_log(sim, quiet, nullptr);
+  const iws_world* w = iwh_sim_world(sim);
+  const int ncp = iwh_scenario_checkpoint_count(sc);
+  const double dt = iws_world_get_def(w)->dt;
+  Result r;
+  int reached = 0;
+  for (long c = 0; c <= std::lround(iwh_scenario_time_limit(sc) / dt) && reached < ncp; ++c) {
+    const iws_robot_state* s = iws_world_robot_state(w, 1);
+    const iwh_checkpoint cp = iwh_scenario_checkpoint(sc, reached);
+    if (std::hypot(s->x - cp.x, s->y - cp.y) <= cp.radius) {
+      ++reached;
+      r.time = (double)c * dt;
+      continue;
+    }
+    iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+    iwh_sim_run(sim, 1);
+  }
+  r.reached = reached == ncp;
+  r.collisions = iws_world_robot_state(w, 1)->collisions;
+  r.hash = iws_world_hash(w);
+  iwh_sim_destroy(sim);
+  iwh_scenario_destroy(sc);
+  return r;
+}
+
+const std::string kSlalom = std::string(IWSIM_MAPS) + "/scenarios/liacc_slalom.xml";
+
+}  // namespace
+
+TEST_CASE("slalom (7.3): avoid reaches checkpoint 2 with 0 collisions, seeds 1..20, no noise",
+          "[scenario][slalom]") {
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    INFO("seed " << seed);
+    const Result r = run(kSlalom, seed, 0);
+    CHECK(r.reached);
+    CHECK(r.collisions == 0);
+  }
+}
+
+TEST_CASE("slalom (7.3): avoid reaches checkpoint 2 with 0 collisions, seeds 1..20, sonar noise",
+          "[scenario][slalom]") {
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    INFO("seed " << seed);
+    const Result r = run(kSlalom, seed, 1);
+    CHECK(r.reached);
+    CHECK(r.collisions == 0);
+    CHECK(r.time < 120.0);
+  }
+}
+
+TEST_CASE("scenario: the same seed gives the same hash, another seed (with noise) another",
+          "[scenario][determinism]") {
+  const Result a = run(kSlalom, 5, 1), b = run(kSlalom, 5, 1), c = run(kSlalom, 6, 1);
+  CHECK(a.hash == b.hash);
+  CHECK(a.hash != c.hash);
+}
+
+TEST_CASE("scenario: bad scenarios give FILE:LINE:COL and no scenario", "[scenario][broken]") {
+  struct Case { const char* text; const char* message; };
+  const Case cases[] = {
+      {"<Scenario Name=\"x\"/>", "1:1: <Scenario> is missing the attribute Map"},
+      {"<Scenario Map=\"nowhere.xml\"/>", "1:11: Map: "},
+      {"<Scenario Map=\"MAP\">\n  <Robot Name=\"r\" X=\"10\" Y=\"6\" COM=\"2\"/>\n</Scenario>",
+       "2:32: COM=2 is outside ]0, 1["},
+      {"<Scenario Map=\"MAP\">\n  <Robot Name=\"r\"/>\n</Scenario>",
+       "2:3: <Robot> needs a start pose (X, Y)"},
+      {"<Scenario Map=\"MAP\">\n  <Checkpoint X=\"1\" Y=\"q\"/>\n</Scenario>",
+       "2:21: <Checkpoint> attribute Y=\"q\" is not a finite number"},
+      {"<Scenario Map=\"MAP\">\n<Obstacle X0=\"2\" Y0=\"2\" X1=\"1\" Y1=\"3\"/>\n</Scenario>",
+       "2:1: <Obstacle>: box [2,1] x [2,3] is empty"},
+      {"<Scenario Noise=\"Loud\" Map=\"MAP\"/>", "1:11: Noise=\"Loud\" is not On or Off"},
+      {"<Scenario Map=\"MAP\"><Joystick Robot=\"1\" Time=\"2\"/>"
+       "<Joystick Robot=\"1\" Time=\"1\"/></Scenario>",
+       "events must be in time order"},
+  };
+  // Written to the build folder; MAP stands for the seed map's absolute path.
+  const std::string path = std::string(IWSIM_TEST_TMP) + "/broken_scenario.xml";
+  const std::string map = std::string(IWSIM_MAPS) + "/IW_LIACC.xml";
+  for (const Case& c : cases) {
+    {
+      std::string text = c.text;
+      for (size_t at; (at = text.find("MAP")) != std::string::npos;) text.replace(at, 3, map);
+      std::ofstream f(path);
+      f << text;
+    }
+    iws_error err;
+    err.message[0] = 0;
+    INFO(c.text);
+    iwh_scenario* sc = iwh_scenario_load(path.c_str(), &err);
+    CHECK(sc == nullptr);
+    CHECK_THAT(err.message, Contains(path));
+    CHECK_THAT(err.message, Contains(c.message));
+    iwh_scenario_destroy(sc);
+  }
+  std::remove(path.c_str());
+}
+
+TEST_CASE("scenario: an unknown firmware name is refused when starting", "[scenario][broken]") {
+  const std::string path = std::string(IWSIM_TEST_TMP) + "/unknown_fw.xml";
+  {
+    std::ofstream f(path);
+    f << "<Scenario Map=\"" << IWSIM_MAPS << "/IW_LIACC.xml\">\n"
+      << "  <Robot Name=\"r\" X=\"10\" Y=\"6.1\" Firmware=\"autopilot\"/>\n</Scenario>\n";
+  }
+  iws_error err;
+  iwh_scenario* sc = iwh_scenario_load(path.c_str(), &err);
+  REQUIRE(sc);
+  CHECK(iwh_scenario_start(sc, iwfw_table, iwfw_table_size, nullptr, &err) == nullptr);
+  CHECK_THAT(err.message, Contains("no firmware named \"autopilot\""));
+  iwh_scenario_destroy(sc);
+}

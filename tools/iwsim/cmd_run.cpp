@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: MIT
+// iwsim run: a scenario's firmware and world in lockstep, as fast as the CPU allows; checkpoints,
+// collisions, path length and final pose per robot, and the final state hash.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "iwhal/scenario.h"
+#include "json.hpp"
+#include "registry.h"
+
+namespace iwcli {
+namespace {
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+struct Progress {
+  int id = 0;
+  std::vector<double> times;  // when each checkpoint was reached, s, in order
+};
+
+void quiet_sink(void*, int, uint64_t, const char*) {}
+
+int usage() {
+  std::fprintf(stderr, "usage: iwsim run SCENARIO [--seed N] [--no-noise] [--json] [--quiet]\n");
+  return 2;
+}
+
+}  // namespace
+
+int cmd_run(int argc, char** argv) {
+  const char* path = nullptr;
+  bool json = false, quiet = false;
+  iwh_run_options opts{0, 0, -1};
+  for (int i = 0; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--json")) json = true;
+    else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
+    else if (!std::strcmp(argv[i], "--no-noise")) opts.noise = 0;
+    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
+      char* end = nullptr;
+      opts.seed = std::strtoull(argv[++i], &end, 10);
+      if (*end) return usage();
+      opts.override_seed = 1;
+    } else if (argv[i][0] != '-' && !path) path = argv[i];
+    else return usage();
+  }
+  if (!path) return usage();
+  iws_error err;
+  iwh_scenario* sc = iwh_scenario_load(path, &err);
+  if (!sc) {
+    std::fprintf(stderr, "%s\n", err.message);
+    return 2;
+  }
+  iwh_sim* sim = iwh_scenario_start(sc, iwfw_table, iwfw_table_size, &opts, &err);
+  if (!sim) {
+    std::fprintf(stderr, "%s\n", err.message);
+    iwh_scenario_destroy(sc);
+    return 2;
+  }
+  if (quiet || json) iwh_sim_set_log(sim, quiet_sink, nullptr);
+  const iws_world* world = iwh_sim_world(sim);
+  const int ncp = iwh_scenario_checkpoint_count(sc);
+  std::vector<Progress> robots;
+  int ids[256];
+  const int n = iws_world_robot_ids(world, ids, 256);
+  for (int i = 0; i < n && i < 256; ++i) robots.push_back(Progress{ids[i], {}});
+  const double dt = iws_world_get_def(world)->dt;
+  const long limit = std::lround(iwh_scenario_time_limit(sc) / dt);
+  long cycle = 0;
+  auto evaluate = [&](double t) {
+    bool all = ncp > 0;
+    for (Progress& p : robots) {
+      const iws_robot_state* s = iws_world_robot_state(world, p.id);
+      if (s->type == IWS_ROBOT_DOOR) continue;
+      if ((int)p.times.size() < ncp) {
+        const iwh_checkpoint c = iwh_scenario_checkpoint(sc, (int)p.times.size());
+        if (std::hypot(s->x - c.x, s->y - c.y) <= c.radius) p.times.push_back(t);
+      }
+      all = all && (int)p.times.size() == ncp;
+    }
+    return all;
+  };
+  bool done = evaluate(0.0);
+  while (!done && cycle < limit) {
+    iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+    if (iwh_sim_run(sim, 1) == 0) break;
+    ++cycle;
+    done = evaluate((double)cycle * dt);
+  }
+  const uint64_t hash = iws_world_hash(world);
+  const double t_end = (double)cycle * dt;
+  const uint64_t seed = opts.override_seed ? opts.seed : iwh_scenario_seed(sc);
+  const bool noise = opts.noise < 0 ? true : opts.noise == 1;
+  Json j;
+  j.begin_object().key("scenario").str(iwh_scenario_name(sc)).key("seed").integer((long long)seed);
+  j.key("noise").boolean(noise && iws_world_get_def(world)->noise).key("time").num(t_end);
+  j.key("cycles").integer(cycle).key("robots").begin_array();
+  if (!json)
+    std::printf("scenario %s, seed %llu: %.1f s simulated (%ld cycles)\n", iwh_scenario_name(sc),
+                (unsigned long long)seed, t_end, cycle);
+  for (const Progress& p : robots) {
+    const iws_robot_state* s = iws_world_robot_state(world, p.id);
+    const iws_robot_def* d = iws_world_robot_def(world, p.id);
+    j.begin_object().key("id").integer(p.id).key("name").str(d->name);
+    j.key("firmware").str(iwh_scenario_robot_firmware(sc, p.id));
+    j.key("checkpoints").begin_array();
+    for (double t : p.times) j.num(t);
+    j.end_array().key("reached_all").boolean(ncp > 0 && (int)p.times.size() == ncp);
+    j.key("collisions").integer(s->collisions).key("path_length").num(s->path_length);
+    j.key("final").begin_object().key("x").num(s->x).key("y").num(s->y);
+    j.key("dir").num(s->dir * kDeg).end_object().end_object();
+    if (!json) {
+      std::printf("robot %d %-12s firmware %-9s checkpoints", p.id, d->name,
+                  *iwh_scenario_robot_firmware(sc, p.id) ? iwh_scenario_robot_firmware(sc, p.id)
+                                                         : "-");
+      for (size_t k = 0; k < p.times.size(); ++k) std::printf(" %zu@%.1fs", k + 1, p.times[k]);
+      if ((int)p.times.size() < ncp) std::printf(" (%zu of %d)", p.times.size(), ncp);
+      std::printf("  collisions %u  path %.2f m  final (%.2f, %.2f, %.1f deg)\n", s->collisions,
+                  s->path_length, s->x, s->y, s->dir * kDeg);
+    }
+  }
+  j.end_array().key("hash").hex64(hash).end_object();
+  if (json) std::printf("%s\n", j.text().c_str());
+  else std::printf("hash %016llx\n", (unsigned long long)hash);
+  iwh_sim_destroy(sim);
+  iwh_scenario_destroy(sc);
+  return 0;
+}
+
+}  // namespace iwcli
