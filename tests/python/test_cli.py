@@ -105,7 +105,40 @@ def test_trace_bad_robot_file_gives_file_line_col(iwsim, root, tmp_path):
 def test_bench_json_reports_every_case(iwsim):
     p = iwsim("bench", "--json", "--steps", "50", check=0)
     out = json.loads(p.stdout)
-    assert [c["case"] for c in out["cases"]] == ["liacc-1", "crowd-100", "crowd-1000"]
+    assert [c["case"] for c in out["cases"]] == ["liacc-1", "crowd-100", "crowd-1000", "slalom-fw"]
     for c in out["cases"]:
         assert c["steps"] == 50 and c["steps_per_second"] > 0 and len(c["hash"]) == 16
-    assert [c["robots"] for c in out["cases"]] == [1, 100, 1000]
+    assert [c["robots"] for c in out["cases"]] == [1, 100, 1000, 1]
+
+
+SLALOM = "maps/scenarios/liacc_slalom.xml"
+
+
+def test_run_slalom_reports_checkpoints_collisions_and_hash(iwsim, root):
+    out = json.loads(iwsim("run", root / SLALOM, "--json", check=0).stdout)
+    assert out["scenario"] == "liacc_slalom" and out["seed"] == 1 and out["noise"] is True
+    (chair,) = out["robots"]
+    assert chair["firmware"] == "avoid" and chair["reached_all"] is True
+    assert chair["checkpoints"][0] == 0 and 30 < chair["checkpoints"][1] < 120
+    assert chair["collisions"] == 0 and 9.5 < chair["path_length"] < 12
+    assert abs(chair["final"]["x"] - 20) < 0.5 and abs(chair["final"]["y"] - 6.1) < 0.5
+    text = iwsim("run", root / SLALOM, "--quiet", check=0).stdout
+    assert "checkpoints 1@0.0s 2@" in text and "collisions 0" in text
+    assert text.splitlines()[-1] == "hash " + out["hash"]
+
+
+def test_run_is_deterministic_per_seed(iwsim, root):
+    def run(*extra):
+        return json.loads(iwsim("run", root / SLALOM, "--json", *extra, check=0).stdout)
+    assert run("--seed", "7")["hash"] == run("--seed", "7")["hash"]
+    assert run("--seed", "7")["hash"] != run("--seed", "8")["hash"]
+    # Without noise the seed changes nothing that moves (the hash still covers the generators'
+    # states): the same checkpoints, path and final pose.
+    assert run("--seed", "7", "--no-noise")["robots"] == run("--seed", "8", "--no-noise")["robots"]
+
+
+def test_run_bad_scenario_exits_2_with_file_line_col(iwsim, root, tmp_path):
+    bad = tmp_path / "bad.xml"
+    bad.write_text('<Scenario Map="%s">\n  <Checkpoint X="1"/>\n</Scenario>' % (root / "maps/IW_LIACC.xml"))
+    p = iwsim("run", bad, check=2)
+    assert p.stderr.strip() == f"{bad}:2:3: <Checkpoint> is missing the attribute Y"

@@ -11,7 +11,9 @@
 
 #include "cases.hpp"
 #include "commands.hpp"
+#include "iwhal/scenario.h"
 #include "json.hpp"
+#include "registry.h"
 
 namespace iwcli {
 namespace {
@@ -36,7 +38,32 @@ double calibrate() {
   return seconds_since(t0) * 1e9 / n;
 }
 
+void quiet(void*, int, uint64_t, const char*) {}
+
+// The avoid firmware and the world in lockstep: the slalom scenario, run past its goal (the
+// firmware keeps running its loop while holding still).
+bool slalom_fw(long cycles, double* seconds, uint64_t* hash, std::string* err) {
+  iws_error e;
+  const std::string path = maps_dir() + "/scenarios/liacc_slalom.xml";
+  iwh_scenario* sc = iwh_scenario_load(path.c_str(), &e);
+  iwh_sim* sim = sc ? iwh_scenario_start(sc, iwfw_table, iwfw_table_size, nullptr, &e) : nullptr;
+  if (!sim) {
+    *err = e.message;
+    iwh_scenario_destroy(sc);
+    return false;
+  }
+  iwh_sim_set_log(sim, quiet, nullptr);
+  auto t0 = Clock::now();
+  iwh_sim_run(sim, (int)cycles);
+  *seconds = seconds_since(t0);
+  *hash = iws_world_hash(iwh_sim_world(sim));
+  iwh_sim_destroy(sim);
+  iwh_scenario_destroy(sc);
+  return true;
+}
+
 long default_steps(const std::string& name) {
+  if (name == "slalom-fw") return 200000;
   if (name == "liacc-1") return 400000;
   if (name == "crowd-100") return 20000;
   return 2000;
@@ -54,16 +81,39 @@ int cmd_bench(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps_override = std::atol(argv[++i]);
     else {
       std::fprintf(stderr, "usage: iwsim bench [--json] [--case NAME]... [--steps N]\n"
-                           "cases: liacc-1 crowd-100 crowd-1000\n");
+                           "cases: liacc-1 crowd-100 crowd-1000 slalom-fw\n");
       return 2;
     }
   }
-  if (names.empty()) names = case_names();
+  if (names.empty()) {
+    names = case_names();
+    names.push_back("slalom-fw");
+  }
   const double calib = calibrate();
   Json out;
   out.begin_object().key("calibration_ns").num(calib).key("cases").begin_array();
   if (!json) std::printf("calibration kernel: %.1f ns/iteration\n", calib);
   for (const std::string& name : names) {
+    if (name == "slalom-fw") {
+      const long cycles = steps_override > 0 ? steps_override : default_steps(name);
+      double secs = 0;
+      uint64_t hash = 0;
+      std::string err;
+      if (!slalom_fw(cycles, &secs, &hash, &err)) {
+        std::fprintf(stderr, "iwsim bench: %s\n", err.c_str());
+        return 2;
+      }
+      const double cps = cycles / secs;
+      out.begin_object().key("case").str(name).key("robots").integer(1);
+      out.key("steps").integer(cycles).key("seconds").num(secs).key("steps_per_second").num(cps);
+      out.key("times_real_time").num(cps * 0.1).key("robot_steps_per_second").num(cps);
+      out.key("hash").hex64(hash).end_object();
+      if (!json)
+        std::printf("%-11s %5d robots %8ld cycles %8.3f s %12.0f cycles/s %9.0fx real time  "
+                    "hash %016llx\n",
+                    name.c_str(), 1, cycles, secs, cps, cps * 0.1, (unsigned long long)hash);
+      continue;
+    }
     Case c;
     std::string err;
     if (!build_case(name, maps_dir(), 1, &c, &err)) {
