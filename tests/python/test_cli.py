@@ -142,3 +142,54 @@ def test_run_bad_scenario_exits_2_with_file_line_col(iwsim, root, tmp_path):
     bad.write_text('<Scenario Map="%s">\n  <Checkpoint X="1"/>\n</Scenario>' % (root / "maps/IW_LIACC.xml"))
     p = iwsim("run", bad, check=2)
     assert p.stderr.strip() == f"{bad}:2:3: <Checkpoint> is missing the attribute Y"
+
+
+def fit(root, log):
+    import subprocess
+    import sys
+    p = subprocess.run([sys.executable, str(root / "tools/fit_dynamics.py"), str(log)],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    words = p.stdout.split()
+    return float(words[1]), float(words[4]), float(words[8])
+
+
+def test_7_2_fit_recovers_max_speed_and_curve_from_both_logs(iwsim, root, tmp_path):
+    csv_log, annex = tmp_path / "d.csv", tmp_path / "d.txt"
+    iwsim("run", root / "maps/scenarios/dynamic_7_2.xml", "--quiet", "--log", csv_log,
+          "--annex-c", annex, check=0)
+    analytic = 0.1 * __import__("math").log(0.1 / 0.9) / __import__("math").log(0.83)
+    for log in (csv_log, annex):
+        vmax, curve, rise = fit(root, log)
+        assert abs(vmax - 0.49) / 0.49 < 0.01, log
+        assert abs(curve - 0.83) / 0.83 < 0.01, log
+        assert abs(rise - analytic) < 0.05, log
+
+
+def test_logs_have_the_documented_columns(iwsim, root, tmp_path):
+    csv_log, annex = tmp_path / "s.csv", tmp_path / "s.txt"
+    out = json.loads(iwsim("run", root / SLALOM, "--json", "--log", csv_log, "--annex-c", annex,
+                           check=0).stdout)
+    rows = csv_log.read_text().splitlines()
+    assert rows[0].startswith("t,robot,x,y,dir_deg,v,motor_left,motor_right,enc_left,enc_right,"
+                              "collision,collisions,s0_value,s0_distance")
+    assert len(rows) == 1 + out["cycles"] + 1  # header, the start, one row per cycle
+    last = rows[-1].split(",")
+    assert abs(float(last[2]) - out["robots"][0]["final"]["x"]) < 1e-9
+    lines = annex.read_text().splitlines()
+    assert lines[0] == "V=[" and lines[-1] == "]" and len(lines) == out["cycles"] + 3
+    cols = lines[-2].split(",")
+    assert len(cols) == 10 and all("/" in c for c in cols[3:7])
+    assert abs(float(cols[8]) - out["robots"][0]["final"]["x"]) < 0.006
+
+
+def test_plot_writes_a_png(iwsim, root, tmp_path):
+    import subprocess
+    import sys
+    log, png = tmp_path / "s.csv", tmp_path / "s.png"
+    iwsim("run", root / SLALOM, "--quiet", "--log", log, check=0)
+    p = subprocess.run([sys.executable, str(root / "tools/plot.py"), str(root / SLALOM), str(log),
+                        str(png)], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    data = png.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20000

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // iwsim run: a scenario's firmware and world in lockstep, as fast as the CPU allows; checkpoints,
 // collisions, path length and final pose per robot, and the final state hash.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,20 +27,73 @@ struct Progress {
 void quiet_sink(void*, int, uint64_t, const char*) {}
 
 int usage() {
-  std::fprintf(stderr, "usage: iwsim run SCENARIO [--seed N] [--no-noise] [--json] [--quiet]\n");
+  std::fprintf(stderr,
+               "usage: iwsim run SCENARIO [--seed N] [--no-noise] [--json] [--quiet] "
+               "[--log FILE.csv] [--annex-c FILE]\n");
   return 2;
+}
+
+// The per-step CSV: one row per robot per step (the state after the step).
+void log_header(std::FILE* f, const iws_world* w, const int* ids, int n) {
+  int sensors = 0;
+  for (int i = 0; i < n; ++i) sensors = std::max(sensors, iws_world_robot_def(w, ids[i])->sensor_count);
+  std::fprintf(f, "t,robot,x,y,dir_deg,v,motor_left,motor_right,enc_left,enc_right,collision,collisions");
+  for (int k = 0; k < sensors; ++k) std::fprintf(f, ",s%d_value,s%d_distance", k, k);
+  std::fprintf(f, "\n");
+}
+
+void log_rows(std::FILE* f, const iws_world* w, const int* ids, int n, double t) {
+  for (int i = 0; i < n; ++i) {
+    const iws_robot_state* s = iws_world_robot_state(w, ids[i]);
+    std::fprintf(f, "%.4f,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%lld,%d,%u", t, s->id, s->x,
+                 s->y, s->dir * kDeg, s->v, s->motor_out[0], s->motor_out[1],
+                 (long long)s->encoder_ticks[0], (long long)s->encoder_ticks[1], s->collision,
+                 s->collisions);
+    for (int k = 0; k < s->proximity_count; ++k) {
+      const iws_proximity_reading& p = s->proximity[k];
+      if (p.distance < 0) std::fprintf(f, ",%.17g,", p.value);
+      else std::fprintf(f, ",%.17g,%.17g", p.value, p.distance);
+    }
+    std::fprintf(f, "\n");
+  }
+}
+
+// The seed's Annex C log of one chair: time; encoder ticks; sonars front, right, back, left as
+// real/virtual in cm; orientation (deg); X, Y (m). A simulated chair has no real sonars: the
+// virtual value stands in both places (what the control software would be given). Each sonar
+// is the nearest of the sensors pointing that way (angle nearest 0, -90, 180, 90 degrees).
+void annex_c_row(std::FILE* f, const iws_world* w, int id, double t) {
+  const iws_robot_state* s = iws_world_robot_state(w, id);
+  const iws_robot_def* d = iws_world_robot_def(w, id);
+  double dir[4] = {-1, -1, -1, -1};  // front, right, back, left; cm, -1 = none yet
+  for (int k = 0; k < d->sensor_count; ++k) {
+    const double a = std::remainder(d->sensors[k].angle * kDeg, 360.0);
+    const int side = std::fabs(a) <= 45 ? 0 : (std::fabs(a) >= 135 ? 2 : (a < 0 ? 1 : 3));
+    const iws_proximity_reading& p = s->proximity[k];
+    const double cm = (p.status == IWS_PROX_OK || p.status == IWS_PROX_TOO_CLOSE) ? p.value * 100 : 0;
+    if (cm > 0 && (dir[side] < 0 || cm < dir[side])) dir[side] = cm;
+  }
+  std::fprintf(f, "%.4f,%.2f,%.2f", t, (double)s->encoder_ticks[0], (double)s->encoder_ticks[1]);
+  for (double cm : dir) {
+    const double v = cm < 0 ? 0 : cm;
+    std::fprintf(f, ",%.2f/%.2f", v, v);
+  }
+  std::fprintf(f, ",%.2f,%.2f,%.2f\n", s->dir * kDeg, s->x, s->y);
 }
 
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
   const char* path = nullptr;
+  const char *log_path = nullptr, *annex_path = nullptr;
   bool json = false, quiet = false;
   iwh_run_options opts{0, 0, -1};
   for (int i = 0; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json")) json = true;
     else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
     else if (!std::strcmp(argv[i], "--no-noise")) opts.noise = 0;
+    else if (!std::strcmp(argv[i], "--log") && i + 1 < argc) log_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--annex-c") && i + 1 < argc) annex_path = argv[++i];
     else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
       char* end = nullptr;
       opts.seed = std::strtoull(argv[++i], &end, 10);
@@ -71,6 +125,24 @@ int cmd_run(int argc, char** argv) {
   const double dt = iws_world_get_def(world)->dt;
   const long limit = std::lround(iwh_scenario_time_limit(sc) / dt);
   long cycle = 0;
+  std::FILE* log = log_path ? std::fopen(log_path, "w") : nullptr;
+  std::FILE* annex = annex_path ? std::fopen(annex_path, "w") : nullptr;
+  if ((log_path && !log) || (annex_path && !annex)) {
+    std::fprintf(stderr, "%s: cannot write\n", log_path && !log ? log_path : annex_path);
+    if (log) std::fclose(log);
+    if (annex) std::fclose(annex);
+    iwh_sim_destroy(sim);
+    iwh_scenario_destroy(sc);
+    return 2;
+  }
+  if (log) {
+    log_header(log, world, ids, n);
+    log_rows(log, world, ids, n, 0.0);
+  }
+  if (annex) {
+    std::fprintf(annex, "V=[\n");
+    annex_c_row(annex, world, ids[0], 0.0);
+  }
   auto evaluate = [&](double t) {
     bool all = ncp > 0;
     for (Progress& p : robots) {
@@ -89,7 +161,14 @@ int cmd_run(int argc, char** argv) {
     iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
     if (iwh_sim_run(sim, 1) == 0) break;
     ++cycle;
+    if (log) log_rows(log, world, ids, n, (double)cycle * dt);
+    if (annex) annex_c_row(annex, world, ids[0], (double)cycle * dt);
     done = evaluate((double)cycle * dt);
+  }
+  if (log) std::fclose(log);
+  if (annex) {
+    std::fprintf(annex, "]\n");
+    std::fclose(annex);
   }
   const uint64_t hash = iws_world_hash(world);
   const double t_end = (double)cycle * dt;
