@@ -7,7 +7,7 @@ target_compile_options(iwhal_sim PRIVATE ${IWSIM_FP_FLAGS})
 target_link_libraries(iwhal_sim PUBLIC iwsim_static PRIVATE iwsim_internal)
 
 # Example firmware: C, against the HAL header only.
-add_library(iwfw_examples STATIC examples/joystick.c examples/avoid.c)
+add_library(iwfw_examples STATIC examples/joystick.c examples/avoid.c examples/door.c)
 target_include_directories(iwfw_examples PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/examples)
 target_compile_options(iwfw_examples PRIVATE ${IWSIM_FP_FLAGS})

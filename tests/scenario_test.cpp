@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Scenarios: loading (and refusing bad ones), and the seed's slalom driven by the avoid firmware.
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 #include <fstream>
 #include <string>
 
@@ -142,4 +144,86 @@ TEST_CASE("scenario: an unknown firmware name is refused when starting", "[scena
   CHECK(iwh_scenario_start(sc, iwfw_table, iwfw_table_size, nullptr, &err) == nullptr);
   CHECK_THAT(err.message, Contains("no firmware named \"autopilot\""));
   iwh_scenario_destroy(sc);
+}
+
+namespace {
+
+struct DoorRun {
+  iwh_scenario* sc = nullptr;
+  iwh_sim* sim = nullptr;
+  std::vector<std::string> log;
+  explicit DoorRun(uint64_t seed) {
+    iws_error err;
+    sc = iwh_scenario_load((std::string(IWSIM_MAPS) + "/scenarios/door.xml").c_str(), &err);
+    REQUIRE(sc);
+    iwh_run_options opts{1, seed, -1};
+    sim = iwh_scenario_start(sc, iwfw_table, iwfw_table_size, &opts, &err);
+    REQUIRE(sim);
+    iwh_sim_set_log(sim, [](void* user, int, uint64_t t, const char* line) {
+      static_cast<DoorRun*>(user)->log.push_back(std::to_string(t / 100000) + ":" + line);
+    }, this);
+  }
+  ~DoorRun() {
+    iwh_sim_destroy(sim);
+    iwh_scenario_destroy(sc);
+  }
+  void cycle() {
+    iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+    iwh_sim_run(sim, 1);
+  }
+  const iws_robot_state& door() { return state(iwh_sim_world(sim), 1); }
+  const iws_robot_state& chair() { return state(iwh_sim_world(sim), 2); }
+};
+
+double door_angle_deg(const iws_robot_state& s) { return s.dir * 180.0 / kPi; }
+
+}  // namespace
+
+TEST_CASE("door (7.4): open before the chair arrives, passed with 0 collisions, closed after",
+          "[scenario][door]") {
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    INFO("seed " << seed);
+    DoorRun run(seed);
+    double angle_when_chair_arrived = -1;
+    for (int c = 0; c < 400; ++c) {
+      run.cycle();
+      // The chair's front reaches the wall line y = 3.9.
+      if (angle_when_chair_arrived < 0 && run.chair().y + 0.81 * 1.04 >= 3.9)
+        angle_when_chair_arrived = door_angle_deg(run.door());
+    }
+    CHECK(angle_when_chair_arrived >= 88.0);
+    CHECK(run.chair().y > 6.0);  // through the doorway
+    CHECK(run.chair().collisions == 0);
+    CHECK(run.door().collisions == 0);
+    // Long after the chair has gone (hold 4 s), the door is closed again.
+    CHECK(std::fabs(door_angle_deg(run.door())) < 3.0);
+    bool closed_again = false;
+    for (const std::string& l : run.log) closed_again |= l.find("door: closed") != std::string::npos;
+    CHECK(closed_again);
+  }
+}
+
+TEST_CASE("door (7.4): a body parked in its sweep stops it; it waits and resumes",
+          "[scenario][door]") {
+  DoorRun run(1);
+  iws_world* w = iwh_sim_world_mutable(run.sim);
+  // Send the chair away, and park a box inside the door's swing (a Real body stays where it is).
+  iwh_sim_set_joystick(run.sim, 2, 0, 0);
+  REQUIRE(iws_world_place(w, 2, 2.0, 1.5, 0) == IWS_OK);
+  // Inside the swing (0.88 m from the hinge; the leaf is 0.99 m) and in view of the closed door.
+  iws_robot_def box = robot(5.8, 4.5, 0, 0.2, 0.2);
+  box.type = IWS_ROBOT_REAL;
+  box.id = 3;
+  add(w, box);
+  for (int c = 0; c < 80; ++c) run.cycle();  // 8 s: it tries, hits, waits, tries again
+  const double stuck_at = door_angle_deg(run.door());
+  CHECK(stuck_at > 5.0);
+  CHECK(stuck_at < 80.0);
+  CHECK(run.door().collisions >= 2);  // resumed after waiting, and met the box again
+  int waits = 0;
+  for (const std::string& l : run.log) waits += l.find("collision, waiting") != std::string::npos;
+  CHECK(waits >= 2);
+  REQUIRE(iws_world_remove_robot(w, 3) == IWS_OK);  // the box is taken away
+  for (int c = 0; c < 40; ++c) run.cycle();
+  CHECK(door_angle_deg(run.door()) >= 88.0);  // it resumed and opened
 }

@@ -7,6 +7,7 @@ extern "C" {
 #endif
 void iwfw_joystick_main(void); /* joystick.c: manual driving with speed and acceleration limits */
 void iwfw_avoid_main(void);    /* avoid.c: waypoints by odometry with reactive avoidance */
+void iwfw_door_main(void);     /* door.c: the automatic door of the seed's Fig 5.5 */
 #ifdef __cplusplus
 }
 #endif

@@ -7,5 +7,6 @@
 const iwh_firmware_entry iwfw_table[] = {
     {"joystick", iwfw_joystick_main},
     {"avoid", iwfw_avoid_main},
+    {"door", iwfw_door_main},
 };
 const int iwfw_table_size = (int)(sizeof iwfw_table / sizeof iwfw_table[0]);

@@ -210,6 +210,7 @@ int iwh_sim_run(iwh_sim* sim, int cycles) {
     bool any = false;
     for (const auto& p : sim->instances) {
       Instance& in = *p;
+      if (!in.done && !iws_world_robot_state(sim->world, in.robot_id)) in.done = true;  // removed
       if (in.done) continue;
       any = true;
       read_channels(in);
@@ -258,6 +259,7 @@ int iwh_sim_running(const iwh_sim* sim, int robot_id) {
 }
 
 const iws_world* iwh_sim_world(const iwh_sim* sim) { return sim ? sim->world : nullptr; }
+iws_world* iwh_sim_world_mutable(iwh_sim* sim) { return sim ? sim->world : nullptr; }
 uint64_t iwh_sim_time_us(const iwh_sim* sim) {
   return sim ? sim->cycles * (uint64_t)sim->cycle_us : 0;
 }

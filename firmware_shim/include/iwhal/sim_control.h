@@ -55,6 +55,8 @@ int iwh_sim_running(const iwh_sim* sim, int robot_id);
 
 /** Ground truth: the world (read it with iws_world_robot_state and friends). */
 const iws_world* iwh_sim_world(const iwh_sim* sim);
+/** The world, to change ground truth from a test (place or remove a body). Do not step it. */
+iws_world* iwh_sim_world_mutable(iwh_sim* sim);
 /** Firmware time, us (cycles run times the period). */
 uint64_t iwh_sim_time_us(const iwh_sim* sim);
 
