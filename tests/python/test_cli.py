@@ -6,13 +6,15 @@ CORPUS = "tests/data/ciberrato-labs"
 
 
 def test_map_check_accepts_the_seed_maps_and_the_corpus(iwsim, root):
-    files = sorted((root / CORPUS).rglob("*.xml")) + sorted((root / "maps").glob("*.xml"))
-    assert len(files) == 143
+    maps = sorted((root / "maps").glob("*.xml"))  # the seed's two and the door hall
+    files = sorted((root / CORPUS).rglob("*.xml")) + maps
+    assert len(files) == 141 + len(maps) and len(maps) >= 3
     p = iwsim("map", "check", *files, check=0)
     lines = p.stdout.splitlines()
-    assert len(lines) == 143
+    assert len(lines) == len(files)
     kinds = [line.rsplit("(", 1)[1].rstrip(")") for line in lines]
-    assert kinds.count("lab") == 71 and kinds.count("grid") == 62 and kinds.count("parameters") == 10
+    assert kinds.count("lab") == 69 + len(maps) and kinds.count("grid") == 62
+    assert kinds.count("parameters") == 10
 
 
 def test_map_check_reports_each_broken_file_and_exits_1(iwsim, root):
