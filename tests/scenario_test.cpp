@@ -227,3 +227,14 @@ TEST_CASE("door (7.4): a body parked in its sweep stops it; it waits and resumes
   for (int c = 0; c < 40; ++c) run.cycle();
   CHECK(door_angle_deg(run.door()) >= 88.0);  // it resumed and opened
 }
+
+TEST_CASE("manual: the scripted joystick drive reaches the corridor's end with 0 collisions",
+          "[scenario][manual]") {
+  const std::string path = std::string(IWSIM_MAPS) + "/scenarios/manual_corridor.xml";
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    INFO("seed " << seed);
+    const Result r = run(path, seed, 1);
+    CHECK(r.reached);
+    CHECK(r.collisions == 0);
+  }
+}
