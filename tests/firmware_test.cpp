@@ -320,3 +320,67 @@ TEST_CASE("hal: a lockstep run is deterministic", "[hal][determinism]") {
   CHECK(run(8) == run(8));
   CHECK(run(8) != run(9));
 }
+
+namespace {
+
+// A door of `kind` (1 sliding, 2 revolving) at (5, 5) with two side sensors, and a body that
+// appears 0.8 m beside it and goes away again.
+void door_kind_cycle(int kind, double com, bool sliding) {
+  MapPtr map = empty_map(12, 10);
+  iws_robot_def door = robot(5, 5, 0, 1.0, 0.1, com);
+  door.type = IWS_ROBOT_DOOR;
+  door.acceleration_curve = 0.2;
+  door.encoder.wheel_radius = 0.05;
+  door.sensor_count = 2;
+  door.sensors[0] = iws_proximity_def_preset(0, 0, 0.05, deg(90), IWS_PRESET_SRF08);
+  door.sensors[1] = iws_proximity_def_preset(1, 0, -0.05, deg(-90), IWS_PRESET_SRF08);
+  for (int k = 0; k < 2; ++k) door.sensors[k].cone = deg(40), door.sensors[k].model.max_range = 2.5;
+  SimPtr sim = make_sim(map.get(), {door});
+  const std::string params = "kind=" + std::to_string(kind) +
+                             ",hold=2,travel=1.0,wheel_radius=0.05,ticks_per_rev=1024,track=0.1";
+  attach(sim.get(), 1, iwfw_door_main, params.c_str());
+  iwh_sim_set_log(sim.get(), capture, nullptr);
+  g_lines.clear();
+  iwh_sim_run(sim.get(), 20);
+  const iws_robot_state& d = state(iwh_sim_world(sim.get()), 1);
+  CHECK(d.x == 5.0);  // nothing seen: closed
+  CHECK(d.dir == 0.0);
+  iws_world* w = iwh_sim_world_mutable(sim.get());
+  iws_robot_def person = robot(sliding ? 4.6 : 5.0, 3.8, deg(90), 0.4, 0.4);
+  person.type = IWS_ROBOT_REAL;
+  person.id = 2;
+  add(w, person);
+  // Step until the door reports a state (it logs each change).
+  auto until = [&](const char* what, int max_cycles) {
+    for (int c = 0; c < max_cycles; ++c) {
+      const std::string tail = std::string(":door: ") + what;  // the whole state name
+      for (const std::string& l : g_lines)
+        if (l.size() >= tail.size() && l.compare(l.size() - tail.size(), tail.size(), tail) == 0)
+          return true;
+      iwh_sim_run(sim.get(), 1);
+    }
+    return false;
+  };
+  REQUIRE(until("open", 400));
+  iwh_sim_run(sim.get(), 5);  // the leaf settles (the motors' curve)
+  if (sliding) CHECK(std::fabs(d.x - 6.0) < 0.05);  // slid its travel along itself
+  else CHECK(std::fabs(d.dir - kPi / 2) < deg(3));  // turned a quarter about its middle
+  CHECK(std::fabs(d.y - 5.0) < (sliding ? 1e-9 : 0.05));
+  REQUIRE(iws_world_remove_robot(w, 2) == IWS_OK);
+  g_lines.clear();
+  REQUIRE(until("closed", 600));  // hold 2 s, then back
+  iwh_sim_run(sim.get(), 5);
+  CHECK(std::fabs(d.x - 5.0) < 0.05);
+  CHECK(std::fabs(d.dir) < deg(3));
+  CHECK(d.collisions == 0);
+}
+
+}  // namespace
+
+TEST_CASE("door firmware: a sliding door slides open and back", "[hal][door]") {
+  door_kind_cycle(1, 0.5, true);
+}
+
+TEST_CASE("door firmware: a revolving door turns a quarter and back", "[hal][door]") {
+  door_kind_cycle(2, 0.5, false);
+}
