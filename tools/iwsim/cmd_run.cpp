@@ -188,7 +188,9 @@ int cmd_run(int argc, char** argv) {
     j.key("firmware").str(iwh_scenario_robot_firmware(sc, p.id));
     j.key("checkpoints").begin_array();
     for (double t : p.times) j.num(t);
-    j.end_array().key("reached_all").boolean(ncp > 0 && (int)p.times.size() == ncp);
+    j.end_array().key("reached_all");
+    if (s->type == IWS_ROBOT_DOOR) j.null();  // doors have no route
+    else j.boolean(ncp > 0 && (int)p.times.size() == ncp);
     j.key("collisions").integer(s->collisions).key("path_length").num(s->path_length);
     j.key("final").begin_object().key("x").num(s->x).key("y").num(s->y);
     j.key("dir").num(s->dir * kDeg).end_object().end_object();
@@ -196,8 +198,10 @@ int cmd_run(int argc, char** argv) {
       std::printf("robot %d %-12s firmware %-9s checkpoints", p.id, d->name,
                   *iwh_scenario_robot_firmware(sc, p.id) ? iwh_scenario_robot_firmware(sc, p.id)
                                                          : "-");
+      if (s->type == IWS_ROBOT_DOOR) std::printf(" -");  // doors have no route
       for (size_t k = 0; k < p.times.size(); ++k) std::printf(" %zu@%.1fs", k + 1, p.times[k]);
-      if ((int)p.times.size() < ncp) std::printf(" (%zu of %d)", p.times.size(), ncp);
+      if (s->type != IWS_ROBOT_DOOR && (int)p.times.size() < ncp)
+        std::printf(" (%zu of %d)", p.times.size(), ncp);
       std::printf("  collisions %u  path %.2f m  final (%.2f, %.2f, %.1f deg)\n", s->collisions,
                   s->path_length, s->x, s->y, s->dir * kDeg);
     }
