@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "iwproto/merge.h"
+#include "iwproto/protocol.h"
 #include "iwsim/iwsim.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -38,5 +40,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   iws_robot_def robot;
   int has_pose = 0;
   iws_robot_def_parse(text, size, "fuzz", &robot, &has_pose, &err);
+  // The boards' protocol: a stream decoder over the same bytes, whole and split in two.
+  iwp_decoder dec;
+  iwp_decoder_init(&dec);
+  iwp_decoder_feed(&dec, data, size, nullptr, nullptr);
+  iwp_decoder_feed(&dec, data, size / 2, nullptr, nullptr);
+  iwp_decoder_feed(&dec, data + size / 2, size - size / 2, nullptr, nullptr);
+  iwp_msg msg;
+  iwp_decode_frame(data, size, &msg);
   return 0;
 }

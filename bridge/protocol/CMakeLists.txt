@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+# The boards' protocol and the merge rule: plain C, no dependencies, shared by the bridge, the
+# HAL's serial backend and the tests (tools/iwproto.py is the Python twin).
+add_library(iwproto STATIC src/protocol.c src/merge.c)
+target_include_directories(iwproto PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(iwproto PROPERTIES POSITION_INDEPENDENT_CODE ON)
