@@ -63,6 +63,13 @@ namespace {
 
 thread_local Instance* g_current = nullptr;  // the instance whose firmware is running
 
+float clamp1(float v) { return v != v ? 0.0f : (v > 1 ? 1 : (v < -1 ? -1 : v)); }
+
+// The HAL's resolution, the same in every backend (the boards' protocol carries these):
+// motor powers and joystick axes in steps of 1/10000, readings as 16-bit unsigned integers.
+float quantise_unit(float v) { return (float)std::lround(clamp1(v) * 10000.0f) / 10000.0f; }
+int32_t clamp_u16(long v) { return v < 0 ? 0 : (v > 65535 ? 65535 : (int32_t)v); }
+
 Instance* find(const iwh_sim* sim, int robot_id) {
   if (!sim) return nullptr;
   for (const auto& in : sim->instances)
@@ -113,19 +120,19 @@ void read_channels(Instance& in) {
     iwh_proximity out{IWH_PROX_OK, 0};
     if (kind == IWS_OUTPUT_DISTANCE) {  // a sonar: millimetres or no echo
       in.kinds[k] = IWH_PROX_SONAR_MM;
-      if (seen) out.value = (int32_t)std::lround(r.value * 1000.0);
+      if (seen) out.value = clamp_u16(std::lround(r.value * 1000.0));
       else out.status = IWH_PROX_NO_ECHO;
     } else {  // an IR: the ADC always reads something, in range or not
       in.kinds[k] = IWH_PROX_IR_RAW;
       // Ciber-Rato IR values (1/d in steps of 0.1) become counts of 0.1.
       const double scale = kind == IWS_OUTPUT_CIBERRATO ? 10.0 : 1.0;
-      out.value = (int32_t)std::lround(r.value * scale);
+      out.value = clamp_u16(std::lround(r.value * scale));
     }
     const Fault& f = in.faults[k];
     if (f.kind == IWH_FAULT_STUCK) out = iwh_proximity{IWH_PROX_OK, f.value};
     if (f.kind == IWH_FAULT_DROPOUT) out = iwh_proximity{IWH_PROX_NO_ECHO, 0};
     if (f.kind == IWH_FAULT_NOISE && out.status == IWH_PROX_OK)
-      out.value += (int32_t)std::lround(f.value * in.rng.gaussian());
+      out.value = clamp_u16(out.value + std::lround(f.value * in.rng.gaussian()));
     in.readings[k] = out;
   }
 }
@@ -158,7 +165,6 @@ void default_sink(void*, int robot_id, uint64_t t_us, const char* line) {
   std::fprintf(stderr, "t=%.3f robot %d: %s\n", (double)t_us * 1e-6, robot_id, line);
 }
 
-float clamp1(float v) { return v != v ? 0.0f : (v > 1 ? 1 : (v < -1 ? -1 : v)); }
 
 }  // namespace
 
@@ -232,8 +238,8 @@ int iwh_sim_run(iwh_sim* sim, int cycles) {
 iws_status iwh_sim_set_joystick(iwh_sim* sim, int robot_id, float x, float y) {
   Instance* in = find(sim, robot_id);
   if (!in) return IWS_ERR_ARGUMENT;
-  in->joystick[0] = clamp1(x);
-  in->joystick[1] = clamp1(y);
+  in->joystick[0] = quantise_unit(x);
+  in->joystick[1] = quantise_unit(y);
   return IWS_OK;
 }
 
@@ -280,8 +286,8 @@ uint32_t iwh_cycle_us(void) { return g_current ? g_current->sim->cycle_us : 0; }
 
 void iwh_motors(float left, float right) {
   if (!g_current) return;
-  g_current->motors[0] = clamp1(left);
-  g_current->motors[1] = clamp1(right);
+  g_current->motors[0] = quantise_unit(left);
+  g_current->motors[1] = quantise_unit(right);
 }
 
 int iwh_proximity_channels(void) { return g_current ? g_current->channels : 0; }

@@ -7,6 +7,9 @@
  * later, the serial one (the chair's boards over a tty). Firmware state belongs in the main
  * function's locals: the simulated backend runs several instances in one process.
  *
+ * Resolution, the same in every backend: motor commands and joystick axes in steps of 1/10000,
+ * proximity values as integers in [0, 65535].
+ *
  * Units: motor commands are fractions of full power in [-1, 1] (positive drives forward); sonar
  * channels report millimetres; IR channels report raw ADC counts (the firmware linearises them);
  * encoders report cumulative ticks; the joystick reports x (right) and y (forward) in [-1, 1]. */
