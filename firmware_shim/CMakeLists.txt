@@ -4,7 +4,7 @@
 add_library(iwhal_sim STATIC src/sim_backend.cpp src/scenario.cpp)
 target_include_directories(iwhal_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(iwhal_sim PRIVATE ${IWSIM_FP_FLAGS})
-target_link_libraries(iwhal_sim PUBLIC iwsim_static PRIVATE iwsim_internal)
+target_link_libraries(iwhal_sim PUBLIC iwsim_static PRIVATE iwsim_internal iwboard)
 
 # Example firmware: C, against the HAL header only.
 add_library(iwfw_examples STATIC examples/joystick.c examples/avoid.c examples/door.c)

@@ -18,6 +18,7 @@
 
 #include "iwhal/hal.h"
 #include "iwhal/sim_control.h"
+#include "iwproto/world_report.h"
 #include "rng.hpp"
 
 namespace {
@@ -108,26 +109,14 @@ bool parse_params(const char* text, std::map<std::string, float>* out) {
   return true;
 }
 
-// The chair's view of the world's readings, with the injected faults.
+// The chair's view of the world's readings (the boards' conversion), with the injected faults.
 void read_channels(Instance& in) {
-  const iws_robot_state* s = iws_world_robot_state(in.sim->world, in.robot_id);
-  const iws_robot_def* d = iws_world_robot_def(in.sim->world, in.robot_id);
-  in.channels = s->proximity_count;
+  iwp_channel ch[IWS_MAX_SENSORS];
+  in.channels = iwp_world_channels(in.sim->world, in.robot_id, ch, IWS_MAX_SENSORS);
   for (int k = 0; k < in.channels; ++k) {
-    const iws_proximity_reading& r = s->proximity[k];
-    const iws_output_kind kind = d->sensors[k].model.kind;
-    const bool seen = r.status == IWS_PROX_OK || r.status == IWS_PROX_TOO_CLOSE;
-    iwh_proximity out{IWH_PROX_OK, 0};
-    if (kind == IWS_OUTPUT_DISTANCE) {  // a sonar: millimetres or no echo
-      in.kinds[k] = IWH_PROX_SONAR_MM;
-      if (seen) out.value = clamp_u16(std::lround(r.value * 1000.0));
-      else out.status = IWH_PROX_NO_ECHO;
-    } else {  // an IR: the ADC always reads something, in range or not
-      in.kinds[k] = IWH_PROX_IR_RAW;
-      // Ciber-Rato IR values (1/d in steps of 0.1) become counts of 0.1.
-      const double scale = kind == IWS_OUTPUT_CIBERRATO ? 10.0 : 1.0;
-      out.value = clamp_u16(std::lround(r.value * scale));
-    }
+    in.kinds[k] = ch[k].kind == 0 ? IWH_PROX_SONAR_MM : IWH_PROX_IR_RAW;
+    iwh_proximity out{ch[k].status == IWP_PROX_OK ? IWH_PROX_OK : IWH_PROX_NO_ECHO,
+                      ch[k].status == IWP_PROX_OK ? (int32_t)ch[k].value : 0};
     const Fault& f = in.faults[k];
     if (f.kind == IWH_FAULT_STUCK) out = iwh_proximity{IWH_PROX_OK, f.value};
     if (f.kind == IWH_FAULT_DROPOUT) out = iwh_proximity{IWH_PROX_NO_ECHO, 0};
