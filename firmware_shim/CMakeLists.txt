@@ -16,3 +16,15 @@ target_link_libraries(iwfw_examples PUBLIC m)
 # The examples by name, for scenarios: simulated side only.
 add_library(iwfw_registry STATIC examples/registry.c)
 target_link_libraries(iwfw_registry PUBLIC iwfw_examples iwhal_sim)
+
+# The serial backend: the same HAL over the boards' protocol on a tty.
+add_library(iwhal_serial STATIC src/serial_backend.c)
+target_include_directories(iwhal_serial PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(iwhal_serial PUBLIC iwproto m)
+
+# The examples linked against the serial backend (exactly one backend per executable).
+add_executable(iwfw_serial examples/serial_main.c)
+set_target_properties(iwfw_serial PROPERTIES OUTPUT_NAME iwfw-serial)
+target_compile_options(iwfw_serial PRIVATE ${IWSIM_FP_FLAGS})
+target_link_libraries(iwfw_serial PRIVATE iwfw_examples iwhal_serial)
+install(TARGETS iwfw_serial RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -168,9 +168,42 @@ void add_body_params(const iws_robot_def& d, std::string* out) {
   *out = buf;
 }
 
+std::string firmware_params(const Robot& r) {
+  std::string params;
+  add_body_params(r.def, &params);
+  for (const auto& p : r.params) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, ",%s=%.17g", p.first.c_str(), p.second);
+    params += buf;
+  }
+  return params;
+}
+
 }  // namespace
 
 extern "C" {
+
+int iwh_scenario_firmware_params(const iwh_scenario* sc, int robot_id, char* out, size_t cap) {
+  if (!sc) return -1;
+  for (const Robot& r : sc->robots)
+    if (r.def.id == robot_id) {
+      const std::string p = firmware_params(r);
+      if (p.size() + 1 > cap) return -1;
+      std::memcpy(out, p.c_str(), p.size() + 1);
+      return (int)p.size();
+    }
+  return -1;
+}
+
+void iwh_scenario_joystick(const iwh_scenario* sc, int robot_id, uint64_t t_us, float* x,
+                           float* y) {
+  float jx = 0, jy = 0;
+  if (sc)
+    for (const JoystickEvent& e : sc->joystick)
+      if (e.robot == robot_id && e.t_us <= t_us) jx = e.x, jy = e.y;
+  if (x) *x = jx;
+  if (y) *y = jy;
+}
 
 iwh_scenario* iwh_scenario_load(const char* path, iws_error* err) {
   XmlDoc doc;
@@ -221,7 +254,7 @@ iwh_sim* iwh_scenario_start(const iwh_scenario* sc, const iwh_firmware_entry* ta
   iwh_sim* sim = iwh_sim_create(world, err);
   if (!sim) return nullptr;
   for (const Robot& r : sc->robots) {
-    if (r.firmware.empty()) continue;
+    if (r.firmware.empty() || (opts && opts->external_robot == r.def.id)) continue;
     iwh_firmware_main fw = nullptr;
     for (int k = 0; k < n; ++k)
       if (r.firmware == table[k].name) fw = table[k].main;
@@ -234,13 +267,7 @@ iwh_sim* iwh_scenario_start(const iwh_scenario* sc, const iwh_firmware_entry* ta
       iwh_sim_destroy(sim);
       return nullptr;
     }
-    std::string params;
-    add_body_params(r.def, &params);
-    for (const auto& p : r.params) {
-      char buf[128];
-      std::snprintf(buf, sizeof buf, ",%s=%.17g", p.first.c_str(), p.second);
-      params += buf;
-    }
+    const std::string params = firmware_params(r);
     if (iwh_sim_attach(sim, r.def.id, fw, params.c_str(), err) != IWS_OK) {
       iwh_sim_destroy(sim);
       return nullptr;

@@ -144,10 +144,16 @@ __attribute__((noinline)) void prepare_context(Instance& in) {
   makecontext(&in.ctx, trampoline, 0);
 }
 
+// The world's power from a HAL command exactly as iwbridge computes it from the wire's integer
+// (n / 10000.0 * 0.15, in double), so a firmware drives the same trajectory either way.
+double world_power(float command) {
+  return (double)std::lround(command * 10000.0f) / 10000.0 * IWS_MOTOR_MAX_POWER;
+}
+
 void apply_motors(iwh_sim* sim) {
   for (const auto& in : sim->instances)
-    iws_world_set_motors(sim->world, in->robot_id, in->motors[0] * IWS_MOTOR_MAX_POWER,
-                         in->motors[1] * IWS_MOTOR_MAX_POWER);
+    iws_world_set_motors(sim->world, in->robot_id, world_power(in->motors[0]),
+                         world_power(in->motors[1]));
 }
 
 void default_sink(void*, int robot_id, uint64_t t_us, const char* line) {
@@ -216,7 +222,7 @@ int iwh_sim_run(iwh_sim* sim, int cycles) {
       g_current = nullptr;
       sim->current = nullptr;
     }
-    if (!any) break;
+    if (!any && !sim->instances.empty()) break;  // every firmware has ended
     apply_motors(sim);
     iws_world_step(sim->world);
     ++sim->cycles;

@@ -29,7 +29,8 @@ void quiet_sink(void*, int, uint64_t, const char*) {}
 int usage() {
   std::fprintf(stderr,
                "usage: iwsim run SCENARIO [--seed N] [--no-noise] [--json] [--quiet] "
-               "[--log FILE.csv] [--annex-c FILE]\n");
+               "[--log FILE.csv] [--annex-c FILE] [--cycles N]\n"
+               "  --cycles N: exactly N cycles, past the checkpoints and the time limit\n");
   return 2;
 }
 
@@ -83,16 +84,40 @@ void annex_c_row(std::FILE* f, const iws_world* w, int id, double t) {
 
 }  // namespace
 
+int cmd_params(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: iwsim params SCENARIO ROBOT_ID\n");
+    return 2;
+  }
+  iws_error err;
+  iwh_scenario* sc = iwh_scenario_load(argv[0], &err);
+  if (!sc) {
+    std::fprintf(stderr, "%s\n", err.message);
+    return 2;
+  }
+  char buf[8192];
+  const int n = iwh_scenario_firmware_params(sc, std::atoi(argv[1]), buf, sizeof buf);
+  iwh_scenario_destroy(sc);
+  if (n < 0) {
+    std::fprintf(stderr, "%s: no robot %s\n", argv[0], argv[1]);
+    return 2;
+  }
+  std::printf("%s\n", buf);
+  return 0;
+}
+
 int cmd_run(int argc, char** argv) {
   const char* path = nullptr;
   const char *log_path = nullptr, *annex_path = nullptr;
   bool json = false, quiet = false;
-  iwh_run_options opts{0, 0, -1};
+  iwh_run_options opts{0, 0, -1, 0};
+  long exact_cycles = -1;
   for (int i = 0; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json")) json = true;
     else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
     else if (!std::strcmp(argv[i], "--no-noise")) opts.noise = 0;
     else if (!std::strcmp(argv[i], "--log") && i + 1 < argc) log_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--cycles") && i + 1 < argc) exact_cycles = std::atol(argv[++i]);
     else if (!std::strcmp(argv[i], "--annex-c") && i + 1 < argc) annex_path = argv[++i];
     else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
       char* end = nullptr;
@@ -157,7 +182,8 @@ int cmd_run(int argc, char** argv) {
     return all;
   };
   bool done = evaluate(0.0);
-  while (!done && cycle < limit) {
+  if (exact_cycles >= 0) done = false;
+  while ((exact_cycles >= 0 ? cycle < exact_cycles : !done && cycle < limit)) {
     iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
     if (iwh_sim_run(sim, 1) == 0) break;
     ++cycle;

@@ -11,6 +11,7 @@ int cmd_map_info(int argc, char** argv);
 int cmd_trace(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_run(int argc, char** argv);
+int cmd_params(int argc, char** argv);
 
 // Where the project's maps are: $IWSIM_MAPS, else the source tree's maps/ folder.
 std::string maps_dir();

@@ -25,7 +25,9 @@ static void usage(std::FILE* f) {
                "        [--dt S] --actions FILE|-   one JSON object per step\n"
                "  bench [--json] [--case NAME] [--steps N]   speed of named cases\n"
                "  run SCENARIO [--seed N] [--no-noise] [--json] [--quiet]\n"
+               "        [--log FILE.csv] [--annex-c FILE] [--cycles N]\n"
                "        firmware and world in lockstep: checkpoints, collisions, path, final pose\n"
+               "  params SCENARIO ROBOT_ID       the parameters that robot's firmware is given\n"
                "  version\n");
 }
 
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(cmd, "trace")) return iwcli::cmd_trace(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "bench")) return iwcli::cmd_bench(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "run")) return iwcli::cmd_run(argc - 2, argv + 2);
+  if (!std::strcmp(cmd, "params")) return iwcli::cmd_params(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "version")) {
     std::printf("iwsim %s\n", iws_version());
     return 0;

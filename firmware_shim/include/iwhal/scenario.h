@@ -36,10 +36,19 @@ iwh_checkpoint iwh_scenario_checkpoint(const iwh_scenario* sc, int i);
 /** The firmware name robot `robot_id` runs ("" for none); valid while the scenario lives. */
 const char* iwh_scenario_robot_firmware(const iwh_scenario* sc, int robot_id);
 
+/** The parameters robot `robot_id`'s firmware gets ("name=value,...": its configuration, then its
+ *  waypoints and <Param>s), into out (cap bytes). Returns the length, or -1 (unknown robot, too
+ *  long). The same string whether the firmware runs in-process or over the serial backend. */
+int iwh_scenario_firmware_params(const iwh_scenario* sc, int robot_id, char* out, size_t cap);
+
+/** The scripted joystick of robot `robot_id` at time t_us (0, 0 before any event). */
+void iwh_scenario_joystick(const iwh_scenario* sc, int robot_id, uint64_t t_us, float* x, float* y);
+
 typedef struct iwh_run_options {
   int override_seed; /* 1: use `seed` instead of the scenario's */
   uint64_t seed;
   int noise;         /* -1: as the scenario says; 0: every noise off; 1: on */
+  int external_robot; /* a robot whose firmware runs elsewhere (over the bridge): not attached */
 } iwh_run_options;
 
 /** A simulation of the scenario with its firmware attached (looked up by name in `table`). The

@@ -31,7 +31,8 @@ void iwh_sim_destroy(iwh_sim* sim);
 iws_status iwh_sim_attach(iwh_sim* sim, int robot_id, iwh_firmware_main fw, const char* params,
                           iws_error* err);
 
-/** Runs n control cycles. Returns the number run (fewer only if every instance has ended). */
+/** Runs n control cycles. Returns the number run: fewer only if firmware was attached and every
+ *  instance has ended. With no firmware attached, the world simply steps n times. */
 int iwh_sim_run(iwh_sim* sim, int cycles);
 
 /** Sets the joystick robot `robot_id`'s firmware reads (x right, y forward, clamped to [-1, 1]). */
