@@ -1,16 +1,23 @@
 // SPDX-License-Identifier: MIT
 // iwbridge: the chair's RS-232 boards emulated on a pty (bridge/PROTOCOL.md).
 //
-//   iwbridge --mode virtual --world SCENARIO --pty LINK --lockstep [--robot ID] [--seed N]
-//            [--no-noise] [--json]
+//   iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] [--seed N]
+//            [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--json]
 //
-// Virtual mode, lockstep: every MOTORS frame from the control software is one control cycle: the
-// command goes to the robot, the world steps once, and a report set (PROXIMITY, ENCODERS, INPUTS,
-// STATUS) goes back. The boards' clock is simulation time, so a hardware-in-the-loop run is as
-// reproducible as an in-process one. When the control software hangs up the motors are zeroed
-// and the run is summarised.
+// Virtual mode, real time (the default): the world steps every dt of wall time and a report set
+// (PROXIMITY, ENCODERS, INPUTS, STATUS) goes out after each step; motor commands take effect at
+// the next step (the latest one wins). Safety: no motor command for --watchdog-ms zeroes the
+// motors and raises IWP_FAULT_WATCHDOG until commands come again; a hang-up of the pty zeroes
+// them too (the bridge then waits for the control software to come back, or exits with
+// --exit-on-hangup); SIGINT and SIGTERM zero them and exit.
+//
+// Virtual mode, --lockstep: every MOTORS frame from the control software is one control cycle: the
+// command goes to the robot, the world steps once, and a report set goes back. The boards' clock
+// is simulation time, so a hardware-in-the-loop run is as reproducible as an in-process one. When
+// the control software hangs up the motors are zeroed and the run is summarised.
 #include <poll.h>
 #include <signal.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,6 +35,13 @@
 
 namespace {
 
+// The bridge's wall clock (the world never reads one; the bridge paces it in real time).
+int64_t now_us() {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (int64_t)t.tv_sec * 1000000 + t.tv_nsec / 1000;
+}
+
 volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
@@ -40,7 +54,12 @@ struct Bridge {
   iwp_decoder dec;
   uint16_t seq = 0;
   bool connected = false, hung_up = false;
+  bool lockstep = false;
   uint64_t cycles = 0, frames_in = 0;
+  int64_t last_command_us = 0;  // real time: when the last motor command came
+  int64_t watchdog_us = 250000;
+  uint16_t faults = 0;
+  double cmd[2] = {0, 0};       // real time: the latest command, fractions of full power
 
   bool send(iwp_msg* m) {
     uint8_t frame[IWP_MAX_FRAME];
@@ -86,7 +105,9 @@ struct Bridge {
     std::memset(&m, 0, sizeof m);
     m.type = IWP_STATUS;
     m.u.status.time_us = t;
-    m.u.status.flags = IWP_STATUS_MOTORS_ENABLED | IWP_STATUS_LOCKSTEP;
+    m.u.status.flags = (uint16_t)((faults & IWP_FAULT_WATCHDOG ? 0 : IWP_STATUS_MOTORS_ENABLED) |
+                                  (lockstep ? IWP_STATUS_LOCKSTEP : 0));
+    m.u.status.faults = faults;
     send(&m);  // STATUS ends a report set
   }
 
@@ -106,16 +127,43 @@ struct Bridge {
       hello.u.hello.board_id = (uint16_t)robot;
       send(&hello);
       connected = true;
+      last_command_us = now_us();  // the watchdog counts from the greeting
       report_set();  // the readings before the first cycle
     } else if (m.type == IWP_MOTORS && !m.u.motors.enable) {
+      cmd[0] = cmd[1] = 0;
       set_motors(0, 0);  // motors off at once; not a control cycle
+    } else if (m.type == IWP_MOTORS && !lockstep) {
+      cmd[0] = m.u.motors.left / 10000.0;  // taken at the next step
+      cmd[1] = m.u.motors.right / 10000.0;
+      last_command_us = now_us();
     } else if (m.type == IWP_MOTORS) {
       set_motors(m.u.motors.left / 10000.0, m.u.motors.right / 10000.0);
-      iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
-      iwh_sim_run(sim, 1);  // the world and any in-process firmware (doors) step once
-      ++cycles;
-      report_set();
+      step();
     }
+  }
+
+  // One step of the world (and of any in-process firmware such as doors), then the reports.
+  void step() {
+    iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+    iwh_sim_run(sim, 1);
+    ++cycles;
+    if (connected) report_set();
+  }
+
+  // Real time: a tick every dt. The watchdog acts here: a silent control software stops the chair.
+  void tick(int64_t now) {
+    const bool silent = !connected || now - last_command_us > watchdog_us;
+    if (silent) {
+      if (connected && !(faults & IWP_FAULT_WATCHDOG))
+        std::fprintf(stderr, "iwbridge: watchdog: no motor command for %lld ms: motors off\n",
+                     (long long)(watchdog_us / 1000));
+      faults |= connected ? IWP_FAULT_WATCHDOG : 0;
+      set_motors(0, 0);
+    } else {
+      faults &= (uint16_t)~IWP_FAULT_WATCHDOG;
+      set_motors(cmd[0], cmd[1]);
+    }
+    step();
   }
 
   static void on_msg(void* user, const iwp_msg* m) { static_cast<Bridge*>(user)->handle(*m); }
@@ -123,8 +171,8 @@ struct Bridge {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: iwbridge --mode virtual --world SCENARIO --pty LINK --lockstep [--robot ID] "
-               "[--seed N] [--no-noise] [--json]\n");
+               "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] "
+               "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--json]\n");
   return 2;
 }
 
@@ -132,7 +180,8 @@ int usage() {
 
 int main(int argc, char** argv) {
   std::string mode, world_path, link;
-  bool lockstep = false, json = false;
+  bool lockstep = false, json = false, exit_on_hangup = false;
+  long watchdog_ms = 250;
   iwh_run_options opts{0, 0, -1, 0};
   int robot = 1;
   for (int i = 1; i < argc; ++i) {
@@ -145,6 +194,8 @@ int main(int argc, char** argv) {
     else if (a == "--seed" && i + 1 < argc) opts.override_seed = 1, opts.seed = std::strtoull(value(), nullptr, 10);
     else if (a == "--no-noise") opts.noise = 0;
     else if (a == "--lockstep") lockstep = true;
+    else if (a == "--exit-on-hangup") exit_on_hangup = true;
+    else if (a == "--watchdog-ms" && i + 1 < argc) watchdog_ms = std::atol(value());
     else if (a == "--json") json = true;
     else return usage();
   }
@@ -154,12 +205,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (world_path.empty() || link.empty()) return usage();
-  if (!lockstep) {
-    std::fprintf(stderr, "iwbridge: only --lockstep is available yet (real time is still to come)\n");
-    return 2;
-  }
+  if (watchdog_ms <= 0) return usage();
   Bridge b;
   b.robot = robot;
+  b.lockstep = lockstep;
+  b.watchdog_us = watchdog_ms * 1000;
   iws_error err;
   b.sc = iwh_scenario_load(world_path.c_str(), &err);
   if (!b.sc) {
@@ -184,12 +234,32 @@ int main(int argc, char** argv) {
   }
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
-  std::fprintf(stderr, "iwbridge: virtual boards of robot %d on %s (%s), lockstep\n", robot,
-               link.c_str(), b.pty.slave_name.c_str());
+  std::fprintf(stderr, "iwbridge: virtual boards of robot %d on %s (%s), %s\n", robot,
+               link.c_str(), b.pty.slave_name.c_str(), lockstep ? "lockstep" : "real time");
   iwp_decoder_init(&b.dec);
-  while (!g_stop && !b.hung_up) {
+  const int64_t period_us = std::llround(iws_world_get_def(b.world)->dt * 1e6);
+  int64_t next_tick = now_us() + period_us;
+  while (!g_stop && !(b.hung_up && (lockstep || exit_on_hangup))) {
+    if (b.hung_up) {  // real time: motors off, wait for the control software to come back
+      std::fprintf(stderr, "iwbridge: the control software hung up: motors off\n");
+      b.cmd[0] = b.cmd[1] = 0;
+      b.set_motors(0, 0);
+      b.connected = b.hung_up = false;
+      iwp_decoder_init(&b.dec);
+    }
+    int timeout_ms = 100;
+    if (!lockstep) {
+      const int64_t now = now_us();
+      if (now >= next_tick) {
+        b.tick(now);
+        next_tick += period_us;
+        if (next_tick < now) next_tick = now + period_us;  // fell behind: do not burst
+        continue;
+      }
+      timeout_ms = (int)((next_tick - now + 999) / 1000);
+    }
     struct pollfd p = {b.pty.master, POLLIN, 0};
-    const int r = poll(&p, 1, 100);
+    const int r = poll(&p, 1, timeout_ms);
     if (r < 0 && errno != EINTR) break;
     if (r <= 0) continue;
     uint8_t buf[1024];
