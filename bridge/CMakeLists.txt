@@ -6,3 +6,36 @@ add_executable(iwbridge src/iwbridge.cpp src/pty.cpp)
 target_compile_options(iwbridge PRIVATE ${IWSIM_FP_FLAGS})
 target_link_libraries(iwbridge PRIVATE iwfw_registry iwboard iwproto util)
 install(TARGETS iwbridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# ---- LCM: message types generated at build time (C for the bridge, Python for tools and tests) ----
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)  # needs libglib2.0-dev (tools/setup)
+# Debian's lcm-gen, not a venv's newer one that may come first on PATH.
+find_program(LCM_GEN lcm-gen HINTS /usr/bin NO_DEFAULT_PATH)
+if(NOT LCM_GEN)
+  find_program(LCM_GEN lcm-gen REQUIRED)
+endif()
+set(IWSIM_LCM_TYPES pose_t motor_cmd_t proximity_t status_t frame_t)
+set(LCMGEN_DIR ${CMAKE_BINARY_DIR}/lcmgen)
+set(LCM_C_SOURCES)
+set(LCM_FILES)
+foreach(t ${IWSIM_LCM_TYPES})
+  list(APPEND LCM_C_SOURCES ${LCMGEN_DIR}/c/iwsim_${t}.c)
+  list(APPEND LCM_FILES ${CMAKE_CURRENT_SOURCE_DIR}/lcm/${t}.lcm)
+endforeach()
+add_custom_command(
+  OUTPUT ${LCM_C_SOURCES} ${LCMGEN_DIR}/python/iwsim/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${LCMGEN_DIR}/c ${LCMGEN_DIR}/python
+  COMMAND ${LCM_GEN} -c --c-cpath ${LCMGEN_DIR}/c --c-hpath ${LCMGEN_DIR}/c ${LCM_FILES}
+  COMMAND ${LCM_GEN} -p --ppath ${LCMGEN_DIR}/python ${LCM_FILES}
+  DEPENDS ${LCM_FILES}
+  COMMENT "lcm-gen: iwsim message types")
+add_library(iwsim_lcmtypes STATIC ${LCM_C_SOURCES})
+target_include_directories(iwsim_lcmtypes PUBLIC ${LCMGEN_DIR}/c)
+target_link_libraries(iwsim_lcmtypes PUBLIC PkgConfig::LCM)
+target_compile_options(iwsim_lcmtypes PRIVATE -w)  # generated code
+add_custom_target(iwsim_lcmtypes_python ALL DEPENDS ${LCMGEN_DIR}/python/iwsim/__init__.py)
+set(IWSIM_LCM_PYTHONPATH ${LCMGEN_DIR}/python PARENT_SCOPE)
+
+target_sources(iwbridge PRIVATE src/lcm_out.cpp)
+target_link_libraries(iwbridge PRIVATE iwsim_lcmtypes)

@@ -2,7 +2,8 @@
 // iwbridge: the chair's RS-232 boards emulated on a pty (bridge/PROTOCOL.md).
 //
 //   iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] [--seed N]
-//            [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--json]
+//            [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL] [--capture FILE]
+//            [--json]
 //
 // Virtual mode, real time (the default): the world steps every dt of wall time and a report set
 // (PROXIMITY, ENCODERS, INPUTS, STATUS) goes out after each step; motor commands take effect at
@@ -26,10 +27,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "iwhal/scenario.h"
 #include "iwproto/protocol.h"
 #include "iwproto/world_report.h"
+#include "lcm_out.hpp"
 #include "pty.hpp"
 #include "registry.h"
 
@@ -60,11 +63,30 @@ struct Bridge {
   int64_t watchdog_us = 250000;
   uint16_t faults = 0;
   double cmd[2] = {0, 0};       // real time: the latest command, fractions of full power
+  iwb::LcmOut out;              // LCM messages and the capture
+  std::vector<uint8_t> in_frame;  // bytes from the pty since the last delimiter (for the capture)
+
+  int64_t sim_us() const { return (int64_t)iwh_sim_time_us(sim); }
+
+  // Bytes from the control software: captured frame by frame as they came (garbage included),
+  // then decoded.
+  void receive(const uint8_t* data, size_t n) {
+    if (out.active())
+      for (size_t i = 0; i < n; ++i) {
+        in_frame.push_back(data[i]);
+        if (data[i] == 0) {
+          out.frame(sim_us(), "pty", 0, in_frame.data(), in_frame.size());
+          in_frame.clear();
+        }
+      }
+    iwp_decoder_feed(&dec, data, n, on_msg, this);
+  }
 
   bool send(iwp_msg* m) {
     uint8_t frame[IWP_MAX_FRAME];
     m->sequence = seq++;
     const size_t n = iwp_encode(m, frame, sizeof frame);
+    out.frame(sim_us(), "pty", 1, frame, n);
     for (size_t at = 0; at < n;) {
       const ssize_t w = write(pty.master, frame + at, n - at);
       if (w < 0 && (errno == EINTR || errno == EAGAIN)) {
@@ -87,6 +109,7 @@ struct Bridge {
     m.u.proximity.time_us = t;
     m.u.proximity.count = (uint8_t)iwp_world_channels(world, robot, m.u.proximity.ch, IWP_MAX_CHANNELS);
     send(&m);
+    out.proximity(sim_us(), m.u.proximity.ch, m.u.proximity.count);
     std::memset(&m, 0, sizeof m);
     m.type = IWP_ENCODERS;
     m.u.encoders.time_us = t;
@@ -109,6 +132,8 @@ struct Bridge {
                                   (lockstep ? IWP_STATUS_LOCKSTEP : 0));
     m.u.status.faults = faults;
     send(&m);  // STATUS ends a report set
+    out.pose(sim_us(), *s);
+    out.status(sim_us(), "virtual", m.u.status.flags, faults, (int64_t)cycles);
   }
 
   // Fractions of full power (n / 10000.0 from the wire) to the world's powers; the simulated HAL
@@ -129,7 +154,10 @@ struct Bridge {
       connected = true;
       last_command_us = now_us();  // the watchdog counts from the greeting
       report_set();  // the readings before the first cycle
-    } else if (m.type == IWP_MOTORS && !m.u.motors.enable) {
+    } else if (m.type == IWP_MOTORS) {
+      out.motors(sim_us(), m.u.motors.left / 10000.0, m.u.motors.right / 10000.0, m.u.motors.enable);
+    }
+    if (m.type == IWP_MOTORS && !m.u.motors.enable) {
       cmd[0] = cmd[1] = 0;
       set_motors(0, 0);  // motors off at once; not a control cycle
     } else if (m.type == IWP_MOTORS && !lockstep) {
@@ -172,7 +200,8 @@ struct Bridge {
 int usage() {
   std::fprintf(stderr,
                "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] "
-               "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--json]\n");
+               "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
+               "       [--capture FILE.lcmlog] [--json]\n");
   return 2;
 }
 
@@ -181,6 +210,7 @@ int usage() {
 int main(int argc, char** argv) {
   std::string mode, world_path, link;
   bool lockstep = false, json = false, exit_on_hangup = false;
+  std::string lcm_url, capture;
   long watchdog_ms = 250;
   iwh_run_options opts{0, 0, -1, 0};
   int robot = 1;
@@ -195,6 +225,8 @@ int main(int argc, char** argv) {
     else if (a == "--no-noise") opts.noise = 0;
     else if (a == "--lockstep") lockstep = true;
     else if (a == "--exit-on-hangup") exit_on_hangup = true;
+    else if (a == "--lcm" && i + 1 < argc) lcm_url = value();
+    else if (a == "--capture" && i + 1 < argc) capture = value();
     else if (a == "--watchdog-ms" && i + 1 < argc) watchdog_ms = std::atol(value());
     else if (a == "--json") json = true;
     else return usage();
@@ -228,6 +260,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::string perr;
+  if (!b.out.open(lcm_url, capture, robot, &perr)) {
+    std::fprintf(stderr, "iwbridge: %s\n", perr.c_str());
+    return 1;
+  }
   if (!iwb::pty_open(&b.pty, link, &perr)) {
     std::fprintf(stderr, "iwbridge: %s\n", perr.c_str());
     return 1;
@@ -265,7 +301,7 @@ int main(int argc, char** argv) {
     uint8_t buf[1024];
     const ssize_t n = read(b.pty.master, buf, sizeof buf);
     if (n > 0) {
-      iwp_decoder_feed(&b.dec, buf, (size_t)n, Bridge::on_msg, &b);
+      b.receive(buf, (size_t)n);
     } else if (n < 0 && errno == EIO) {
       // No one has the slave open: before the control software came, wait; after, it hung up.
       if (b.connected) b.hung_up = true;
@@ -276,6 +312,7 @@ int main(int argc, char** argv) {
   }
   b.set_motors(0, 0);  // safety: hang-up and signals stop the chair
   iwb::pty_close(&b.pty);
+  b.out.close();  // the capture ends with a whole record
   const iws_robot_state* s = iws_world_robot_state(b.world, robot);
   const uint64_t hash = iws_world_hash(b.world);
   const iwp_counters& c = b.dec.counters;

@@ -146,3 +146,91 @@ def test_bridge_bad_world_gives_file_line_col(root, tmp_path):
     p = subprocess.run([bridge, "--mode", "virtual", "--world", str(bad), "--pty", str(tmp_path / "x"),
                         "--lockstep"], capture_output=True, text=True, timeout=30)
     assert p.returncode == 2 and p.stderr.strip() == f"{bad}:1:1: <Scenario> is missing the attribute Map"
+
+
+def lcm_types():
+    sys.path.insert(0, os.environ["IWSIM_LCM_PYTHON"])
+    import lcm
+    import iwsim as types
+    return lcm, types
+
+
+def run_lockstep(root, tmp_path, cycles, *bridge_args):
+    iwsim, bridge, serial = tools()
+    link = tmp_path / "boards"
+    b = start_bridge(bridge, root, link, *bridge_args)
+    params = subprocess.run([iwsim, "params", str(root / SLALOM), "1"], capture_output=True,
+                            text=True, check=True).stdout.strip()
+    fw = subprocess.run([serial, "--tty", str(link), "--firmware", "avoid", "--params", params,
+                         "--cycles", str(cycles)], capture_output=True, text=True, timeout=120)
+    assert fw.returncode == 0, fw.stderr
+    out, err = b.communicate(timeout=30)
+    assert b.returncode == 0, err
+    return json.loads(out)
+
+
+def test_capture_is_an_lcm_log_of_every_frame_and_message(root, tmp_path):
+    lcm, types = lcm_types()
+    cap = tmp_path / "run.lcmlog"
+    summary = run_lockstep(root, tmp_path, 100, "--capture", str(cap))
+    frames = {0: [], 1: []}
+    poses, stamps = [], []
+    for ev in lcm.EventLog(str(cap), "r"):
+        stamps.append(ev.timestamp)
+        if ev.channel == "IWSIM/1/FRAME":
+            f = types.frame_t.decode(ev.data)
+            assert f.port == "pty" and f.length == len(f.data)
+            frames[f.direction].append(bytes(f.data))
+        elif ev.channel == "IWSIM/1/POSE":
+            poses.append(types.pose_t.decode(ev.data))
+    # In: HELLO, 100 cycles, the closing "motors off". Out: HELLO and 101 report sets of 4.
+    assert len(frames[0]) == 102 and len(frames[1]) == 1 + 101 * 4
+    dec = iwproto.Decoder()
+    msgs = dec.feed(b"".join(frames[0] + frames[1]))
+    assert len(msgs) == 102 + 405 and dec.counters["errors"] == 0
+    assert len(poses) == 101 and poses[-1].x == summary["x"]
+    assert [p.utime for p in poses] == [100000 * k for k in range(101)]  # simulation time
+    assert stamps == sorted(stamps)
+
+
+def test_lcm_multicast_inside_a_private_network_namespace(root, tmp_path):
+    """The network rule: multicast only inside a namespace this test creates (loopback only)."""
+    iwsim, bridge, serial = tools()
+    url = "udpm://239.255.76.67:7667?ttl=0"
+    link = tmp_path / "boards"
+    params = subprocess.run([iwsim, "params", str(root / SLALOM), "1"], capture_output=True,
+                            text=True, check=True).stdout.strip()
+    sub = tmp_path / "sub.py"
+    sub.write_text(f"""
+import sys, time
+sys.path.insert(0, {os.environ['IWSIM_LCM_PYTHON']!r})
+import lcm
+from iwsim import pose_t
+lc = lcm.LCM({url!r})
+got = []
+lc.subscribe("IWSIM/1/POSE", lambda ch, data: got.append(pose_t.decode(data)))
+open({str(tmp_path / 'ready')!r}, "w").close()
+end = time.time() + 20
+while len(got) < 31 and time.time() < end:
+    lc.handle_timeout(100)
+print(len(got), got[-1].utime if got else -1)
+""")
+    script = f"""
+set -e
+ip link set lo up
+ip route add 224.0.0.0/4 dev lo
+{sys.executable} {sub} > {tmp_path / 'sub.out'} &
+SUB=$!
+for i in $(seq 100); do [ -e {tmp_path / 'ready'} ] && break; sleep 0.05; done
+{bridge} --mode virtual --world {root / SLALOM} --pty {link} --lockstep --lcm '{url}' > /dev/null &
+B=$!
+for i in $(seq 100); do [ -e {link} ] && break; sleep 0.05; done
+{serial} --tty {link} --firmware avoid --params '{params}' --cycles 30 2> /dev/null
+wait $B
+wait $SUB
+"""
+    p = subprocess.run(["unshare", "-n", "sh", "-c", script], capture_output=True, text=True,
+                       timeout=60)
+    assert p.returncode == 0, p.stderr
+    count, last = (tmp_path / "sub.out").read_text().split()
+    assert int(count) == 31 and int(last) == 3000000  # every pose, the last at 3 s simulated

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+#include "lcm_out.hpp"
+
+#include <cstring>
+
+#include "iwsim_frame_t.h"
+#include "iwsim_motor_cmd_t.h"
+#include "iwsim_pose_t.h"
+#include "iwsim_proximity_t.h"
+#include "iwsim_status_t.h"
+
+namespace iwb {
+
+bool LcmOut::open(const std::string& url, const std::string& capture, int robot, std::string* err) {
+  robot_ = robot;
+  if (!url.empty() && !(lcm_ = lcm_create(url.c_str()))) {
+    *err = "cannot open LCM " + url;
+    return false;
+  }
+  if (!capture.empty() && !(log_ = lcm_eventlog_create(capture.c_str(), "w"))) {
+    *err = capture + ": cannot write the capture";
+    return false;
+  }
+  return true;
+}
+
+void LcmOut::close() {
+  if (log_) lcm_eventlog_destroy(log_);  // flushes: a capture ends with a whole record
+  if (lcm_) lcm_destroy(lcm_);
+  log_ = nullptr;
+  lcm_ = nullptr;
+}
+
+std::string LcmOut::channel(const char* what) const {
+  return "IWSIM/" + std::to_string(robot_) + "/" + what;
+}
+
+void LcmOut::emit(const std::string& ch, int64_t utime, const std::vector<uint8_t>& data) {
+  if (lcm_) lcm_publish(lcm_, ch.c_str(), data.data(), (unsigned)data.size());
+  if (log_) {
+    lcm_eventlog_event_t ev;
+    std::memset(&ev, 0, sizeof ev);
+    ev.eventnum = event_++;
+    ev.timestamp = utime;
+    ev.channellen = (int32_t)ch.size();
+    ev.channel = const_cast<char*>(ch.c_str());
+    ev.datalen = (int32_t)data.size();
+    ev.data = const_cast<uint8_t*>(data.data());
+    lcm_eventlog_write_event(log_, &ev);
+  }
+}
+
+// Encodes a generated type into bytes (the same for publishing and for the capture).
+template <class T>
+std::vector<uint8_t> encode(const T& m, int (*size)(const T*), int (*enc)(void*, int, int, const T*)) {
+  std::vector<uint8_t> bytes((size_t)size(&m));
+  enc(bytes.data(), 0, (int)bytes.size(), &m);
+  return bytes;
+}
+
+void LcmOut::pose(int64_t utime, const iws_robot_state& s) {
+  if (!active()) return;
+  iwsim_pose_t m{utime, robot_, s.x, s.y, s.dir, s.v, s.omega, (int8_t)s.collision,
+                 (int32_t)s.collisions};
+  emit(channel("POSE"), utime, encode(m, iwsim_pose_t_encoded_size, iwsim_pose_t_encode));
+}
+
+void LcmOut::motors(int64_t utime, double left, double right, int enable) {
+  if (!active()) return;
+  iwsim_motor_cmd_t m{utime, robot_, left, right, (int8_t)enable};
+  emit(channel("MOTORS"), utime, encode(m, iwsim_motor_cmd_t_encoded_size, iwsim_motor_cmd_t_encode));
+}
+
+void LcmOut::proximity(int64_t utime, const iwp_channel* ch, int n) {
+  if (!active()) return;
+  std::vector<int8_t> kind((size_t)n + 1), status((size_t)n + 1);
+  std::vector<int32_t> value((size_t)n + 1);
+  for (int k = 0; k < n; ++k) kind[(size_t)k] = (int8_t)ch[k].kind, status[(size_t)k] = (int8_t)ch[k].status, value[(size_t)k] = ch[k].value;
+  iwsim_proximity_t m{utime, robot_, n, kind.data(), status.data(), value.data()};
+  emit(channel("PROXIMITY"), utime, encode(m, iwsim_proximity_t_encoded_size, iwsim_proximity_t_encode));
+}
+
+void LcmOut::status(int64_t utime, const char* mode, int flags, int faults, int64_t cycles) {
+  if (!active()) return;
+  iwsim_status_t m{utime, robot_, const_cast<char*>(mode), flags, faults, cycles};
+  emit(channel("STATUS"), utime, encode(m, iwsim_status_t_encoded_size, iwsim_status_t_encode));
+}
+
+void LcmOut::frame(int64_t utime, const char* port, int direction, const uint8_t* data, size_t n) {
+  if (!active()) return;
+  iwsim_frame_t m{utime, robot_, const_cast<char*>(port), (int8_t)direction, (int32_t)n,
+                  const_cast<uint8_t*>(data)};
+  emit(channel("FRAME"), utime, encode(m, iwsim_frame_t_encoded_size, iwsim_frame_t_encode));
+}
+
+}  // namespace iwb

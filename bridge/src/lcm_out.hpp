@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// What the bridge tells the rest of the system: LCM messages on a URL (optional), and a capture
+// in LCM's own event-log format (optional), holding every serial frame that crossed a port and
+// every message the bridge published, stamped with simulation time. lcm-logplayer and lcm-spy
+// read the capture; so does `python -c "import lcm; lcm.EventLog(path)"`.
+//
+// Channels (per robot N): IWSIM/N/POSE (pose_t), IWSIM/N/MOTORS (motor_cmd_t),
+// IWSIM/N/PROXIMITY (proximity_t), IWSIM/N/STATUS (status_t), IWSIM/N/FRAME (frame_t, captures).
+#pragma once
+#include <lcm/lcm.h>
+#include <lcm/eventlog.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "iwproto/protocol.h"
+#include "iwsim/iwsim.h"
+
+namespace iwb {
+
+class LcmOut {
+ public:
+  // False with *err set when the URL or the capture file cannot be opened.
+  bool open(const std::string& url, const std::string& capture, int robot, std::string* err);
+  void close();
+  bool active() const { return lcm_ || log_; }
+
+  void pose(int64_t utime, const iws_robot_state& s);
+  void motors(int64_t utime, double left, double right, int enable);
+  void proximity(int64_t utime, const iwp_channel* ch, int n);
+  void status(int64_t utime, const char* mode, int flags, int faults, int64_t cycles);
+  // A frame (with its delimiter) that came in (direction 0) or went out (1) of `port`.
+  void frame(int64_t utime, const char* port, int direction, const uint8_t* data, size_t n);
+
+ private:
+  void emit(const std::string& channel, int64_t utime, const std::vector<uint8_t>& data);
+  std::string channel(const char* what) const;
+  lcm_t* lcm_ = nullptr;
+  lcm_eventlog_t* log_ = nullptr;
+  int robot_ = 0;
+  int64_t event_ = 0;
+};
+
+}  // namespace iwb
