@@ -161,3 +161,19 @@ def parse_vector_fields(mtype: int, text: str) -> Message:
         else:
             fields[key] = int(value)
     return Message(mtype, 0, fields, chans)
+
+
+def merge(real, real_fresh, virt, virt_fresh):
+    """The conservative merge (bridge/protocol/include/iwproto/merge.h), for checking captures:
+    readings are (kind, status, value); returns the merged one."""
+    kind = real[0]
+    r = real_fresh and real[1] == PROX_OK
+    v = virt_fresh and virt[1] == PROX_OK and virt[0] == kind
+    if r or v:
+        if r and v:
+            nearer = min if kind == 0 else max
+            return (kind, PROX_OK, nearer(real[2], virt[2]))
+        return (kind, PROX_OK, real[2] if r else virt[2])
+    if real_fresh and real[1] == PROX_NO_ECHO:
+        return (kind, PROX_NO_ECHO, 0)
+    return (kind, PROX_INVALID, 0)

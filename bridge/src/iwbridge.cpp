@@ -26,14 +26,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "iwhal/scenario.h"
 #include "iwproto/protocol.h"
+#include "boards.hpp"
+#include "iwproto/merge.h"
 #include "iwproto/world_report.h"
 #include "lcm_out.hpp"
 #include "pty.hpp"
+#include "replay.hpp"
 #include "registry.h"
 
 namespace {
@@ -64,6 +68,14 @@ struct Bridge {
   uint16_t faults = 0;
   double cmd[2] = {0, 0};       // real time: the latest command, fractions of full power
   iwb::LcmOut out;              // LCM messages and the capture
+  // Augmented mode: the real boards, the chair's odometry, and this cycle's readings.
+  bool augmented = false;
+  std::string boards_path;
+  iwb::Boards boards;
+  bool boards_ok = false;
+  iwb::Odometry odo;
+  iwp_channel real_ch[IWP_MAX_CHANNELS], virt_ch[IWP_MAX_CHANNELS];
+  int real_n = 0, virt_n = 0;
   std::vector<uint8_t> in_frame;  // bytes from the pty since the last delimiter (for the capture)
 
   int64_t sim_us() const { return (int64_t)iwh_sim_time_us(sim); }
@@ -107,21 +119,39 @@ struct Bridge {
     std::memset(&m, 0, sizeof m);
     m.type = IWP_PROXIMITY;
     m.u.proximity.time_us = t;
-    m.u.proximity.count = (uint8_t)iwp_world_channels(world, robot, m.u.proximity.ch, IWP_MAX_CHANNELS);
+    if (augmented) {
+      // Per channel, the conservative merge of the real and the virtual reading. Both are this
+      // cycle's (lockstep); the real ones are unusable while the boards are silent.
+      m.u.proximity.count = (uint8_t)real_n;
+      for (int k = 0; k < real_n; ++k) {
+        const iwp_channel none{real_ch[k].kind, IWP_PROX_INVALID, 0};
+        m.u.proximity.ch[k] = iwp_merge(real_ch[k], boards_ok, k < virt_n ? virt_ch[k] : none, k < virt_n);
+      }
+      out.proximity_as(sim_us(), "PROXIMITY_REAL", real_ch, real_n);
+      out.proximity_as(sim_us(), "PROXIMITY_VIRTUAL", virt_ch, virt_n);
+    } else {
+      m.u.proximity.count = (uint8_t)iwp_world_channels(world, robot, m.u.proximity.ch, IWP_MAX_CHANNELS);
+    }
     send(&m);
     out.proximity(sim_us(), m.u.proximity.ch, m.u.proximity.count);
     std::memset(&m, 0, sizeof m);
     m.type = IWP_ENCODERS;
     m.u.encoders.time_us = t;
-    m.u.encoders.left = (int32_t)s->encoder_ticks[0];
-    m.u.encoders.right = (int32_t)s->encoder_ticks[1];
+    if (augmented) {
+      m.u.encoders.left = boards.reports().encoders.u.encoders.left;
+      m.u.encoders.right = boards.reports().encoders.u.encoders.right;
+    } else {
+      m.u.encoders.left = (int32_t)s->encoder_ticks[0];
+      m.u.encoders.right = (int32_t)s->encoder_ticks[1];
+    }
     send(&m);
     float jx, jy;
     iwh_scenario_joystick(sc, robot, iwh_sim_time_us(sim), &jx, &jy);
     std::memset(&m, 0, sizeof m);
     m.type = IWP_INPUTS;
     m.u.inputs.time_us = t;
-    m.u.inputs.bumper = (uint8_t)s->collision;
+    // Augmented: the real bumper, or a touch of a virtual body.
+    m.u.inputs.bumper = (uint8_t)(s->collision || (augmented && boards.reports().inputs.u.inputs.bumper));
     m.u.inputs.joy_x = (int16_t)std::lround(jx * 10000.0f);
     m.u.inputs.joy_y = (int16_t)std::lround(jy * 10000.0f);
     send(&m);
@@ -133,7 +163,7 @@ struct Bridge {
     m.u.status.faults = faults;
     send(&m);  // STATUS ends a report set
     out.pose(sim_us(), *s);
-    out.status(sim_us(), "virtual", m.u.status.flags, faults, (int64_t)cycles);
+    out.status(sim_us(), augmented ? "augmented" : "virtual", m.u.status.flags, faults, (int64_t)cycles);
   }
 
   // Fractions of full power (n / 10000.0 from the wire) to the world's powers; the simulated HAL
@@ -153,6 +183,7 @@ struct Bridge {
       send(&hello);
       connected = true;
       last_command_us = now_us();  // the watchdog counts from the greeting
+      if (augmented) take_real();
       report_set();  // the readings before the first cycle
     } else if (m.type == IWP_MOTORS) {
       out.motors(sim_us(), m.u.motors.left / 10000.0, m.u.motors.right / 10000.0, m.u.motors.enable);
@@ -164,10 +195,53 @@ struct Bridge {
       cmd[0] = m.u.motors.left / 10000.0;  // taken at the next step
       cmd[1] = m.u.motors.right / 10000.0;
       last_command_us = now_us();
+    } else if (m.type == IWP_MOTORS && augmented) {
+      augmented_cycle(m.u.motors.left, m.u.motors.right);
     } else if (m.type == IWP_MOTORS) {
       set_motors(m.u.motors.left / 10000.0, m.u.motors.right / 10000.0);
       step();
     }
+  }
+
+  // The real boards' latest readings, and the chair's odometry pose from their encoders.
+  void take_real() {
+    const iwp_msg& p = boards.reports().proximity;
+    real_n = p.u.proximity.count;
+    std::memcpy(real_ch, p.u.proximity.ch, sizeof real_ch[0] * (size_t)real_n);
+    odo.update(boards.reports().encoders.u.encoders.left, boards.reports().encoders.u.encoders.right);
+  }
+
+  // Augmented, lockstep: the command goes to the real boards; their encoders place the chair in
+  // the virtual world (a Real robot); the world's readings for that pose are merged with the real
+  // ones. Silent boards: a fault, the real readings unusable, a reconnection tried every cycle.
+  void augmented_cycle(int16_t left, int16_t right) {
+    if (!boards_ok) {
+      std::string err;
+      boards_ok = boards.open(boards_path, capture_hook(), &err);
+      if (boards_ok) std::fprintf(stderr, "iwbridge: the real boards are back\n");
+    }
+    if (boards_ok && !boards.exchange(left, right, 1, 5000)) {
+      std::fprintf(stderr, "iwbridge: the real boards stopped answering: fault\n");
+      boards.close();
+      boards_ok = false;
+    }
+    if (boards_ok) {
+      faults &= (uint16_t)~IWP_FAULT_BOARDS_SILENT;
+      take_real();
+    } else {
+      faults |= IWP_FAULT_BOARDS_SILENT;
+      for (int k = 0; k < real_n; ++k) real_ch[k].status = IWP_PROX_INVALID, real_ch[k].value = 0;
+    }
+    iws_world_set_pose(world, robot, odo.x, odo.y, odo.dir);
+    iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+    iwh_sim_run(sim, 1);
+    ++cycles;
+    virt_n = iwp_world_channels(world, robot, virt_ch, IWP_MAX_CHANNELS);
+    report_set();
+  }
+
+  std::function<void(int, const uint8_t*, size_t)> capture_hook() {
+    return [this](int dir, const uint8_t* d, size_t n) { out.frame(sim_us(), "boards", dir, d, n); };
   }
 
   // One step of the world (and of any in-process firmware such as doors), then the reports.
@@ -201,16 +275,20 @@ int usage() {
   std::fprintf(stderr,
                "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] "
                "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
-               "       [--capture FILE.lcmlog] [--json]\n");
+               "       [--capture FILE.lcmlog] [--json]\n"
+               "       iwbridge --mode augmented --boards TTY ... --lockstep\n"
+               "       iwbridge replay CAPTURE.lcmlog [--robot ID]\n");
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 3 && !std::strcmp(argv[1], "replay"))
+    return iwb::replay_main(argv[2], argc >= 5 && !std::strcmp(argv[3], "--robot") ? std::atoi(argv[4]) : 1);
   std::string mode, world_path, link;
   bool lockstep = false, json = false, exit_on_hangup = false;
-  std::string lcm_url, capture;
+  std::string lcm_url, capture, boards_path;
   long watchdog_ms = 250;
   iwh_run_options opts{0, 0, -1, 0};
   int robot = 1;
@@ -227,13 +305,18 @@ int main(int argc, char** argv) {
     else if (a == "--exit-on-hangup") exit_on_hangup = true;
     else if (a == "--lcm" && i + 1 < argc) lcm_url = value();
     else if (a == "--capture" && i + 1 < argc) capture = value();
+    else if (a == "--boards" && i + 1 < argc) boards_path = value();
     else if (a == "--watchdog-ms" && i + 1 < argc) watchdog_ms = std::atol(value());
     else if (a == "--json") json = true;
     else return usage();
   }
-  if (mode != "virtual") {
-    std::fprintf(stderr, "iwbridge: only --mode virtual is available yet (real and augmented "
-                         "modes are still to come)\n");
+  if (mode != "virtual" && mode != "augmented") {
+    std::fprintf(stderr, "iwbridge: only --mode virtual and --mode augmented are available yet "
+                         "(real mode is still to come)\n");
+    return 2;
+  }
+  if (mode == "augmented" && (!lockstep || boards_path.empty())) {
+    std::fprintf(stderr, "iwbridge: --mode augmented needs --boards TTY and, for now, --lockstep\n");
     return 2;
   }
   if (world_path.empty() || link.empty()) return usage();
@@ -259,10 +342,30 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "iwbridge: %s has no robot %d\n", world_path.c_str(), robot);
     return 2;
   }
+  b.augmented = mode == "augmented";
+  b.boards_path = boards_path;
+  if (b.augmented) {
+    const iws_robot_def* d = iws_world_robot_def(b.world, robot);
+    if (d->type != IWS_ROBOT_REAL) {
+      std::fprintf(stderr, "iwbridge: %s: in augmented mode robot %d must be Type=\"Real\" (its "
+                           "pose comes from the real chair's odometry)\n", world_path.c_str(), robot);
+      return 2;
+    }
+    b.odo.x = d->x, b.odo.y = d->y, b.odo.dir = d->dir;
+    b.odo.per_tick = 2 * 3.14159265358979323846 * d->encoder.wheel_radius / d->encoder.ticks_per_rev;
+    b.odo.track = d->height;
+  }
   std::string perr;
   if (!b.out.open(lcm_url, capture, robot, &perr)) {
     std::fprintf(stderr, "iwbridge: %s\n", perr.c_str());
     return 1;
+  }
+  if (b.augmented) {
+    b.boards_ok = b.boards.open(boards_path, b.capture_hook(), &perr);
+    if (!b.boards_ok) {
+      std::fprintf(stderr, "iwbridge: %s\n", perr.c_str());
+      return 1;
+    }
   }
   if (!iwb::pty_open(&b.pty, link, &perr)) {
     std::fprintf(stderr, "iwbridge: %s\n", perr.c_str());
@@ -270,7 +373,7 @@ int main(int argc, char** argv) {
   }
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
-  std::fprintf(stderr, "iwbridge: virtual boards of robot %d on %s (%s), %s\n", robot,
+  std::fprintf(stderr, "iwbridge: %s boards of robot %d on %s (%s), %s\n", mode.c_str(), robot,
                link.c_str(), b.pty.slave_name.c_str(), lockstep ? "lockstep" : "real time");
   iwp_decoder_init(&b.dec);
   const int64_t period_us = std::llround(iws_world_get_def(b.world)->dt * 1e6);
@@ -311,6 +414,7 @@ int main(int argc, char** argv) {
     }
   }
   b.set_motors(0, 0);  // safety: hang-up and signals stop the chair
+  if (b.augmented) b.boards.close();  // its last word: motors off
   iwb::pty_close(&b.pty);
   b.out.close();  // the capture ends with a whole record
   const iws_robot_state* s = iws_world_robot_state(b.world, robot);

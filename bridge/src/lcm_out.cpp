@@ -71,13 +71,13 @@ void LcmOut::motors(int64_t utime, double left, double right, int enable) {
   emit(channel("MOTORS"), utime, encode(m, iwsim_motor_cmd_t_encoded_size, iwsim_motor_cmd_t_encode));
 }
 
-void LcmOut::proximity(int64_t utime, const iwp_channel* ch, int n) {
+void LcmOut::proximity_as(int64_t utime, const char* what, const iwp_channel* ch, int n) {
   if (!active()) return;
   std::vector<int8_t> kind((size_t)n + 1), status((size_t)n + 1);
   std::vector<int32_t> value((size_t)n + 1);
   for (int k = 0; k < n; ++k) kind[(size_t)k] = (int8_t)ch[k].kind, status[(size_t)k] = (int8_t)ch[k].status, value[(size_t)k] = ch[k].value;
   iwsim_proximity_t m{utime, robot_, n, kind.data(), status.data(), value.data()};
-  emit(channel("PROXIMITY"), utime, encode(m, iwsim_proximity_t_encoded_size, iwsim_proximity_t_encode));
+  emit(channel(what), utime, encode(m, iwsim_proximity_t_encoded_size, iwsim_proximity_t_encode));
 }
 
 void LcmOut::status(int64_t utime, const char* mode, int flags, int faults, int64_t cycles) {

@@ -28,7 +28,9 @@ class LcmOut {
 
   void pose(int64_t utime, const iws_robot_state& s);
   void motors(int64_t utime, double left, double right, int enable);
-  void proximity(int64_t utime, const iwp_channel* ch, int n);
+  void proximity(int64_t utime, const iwp_channel* ch, int n) { proximity_as(utime, "PROXIMITY", ch, n); }
+  // Augmented mode logs its sources too: PROXIMITY_REAL and PROXIMITY_VIRTUAL.
+  void proximity_as(int64_t utime, const char* what, const iwp_channel* ch, int n);
   void status(int64_t utime, const char* mode, int flags, int faults, int64_t cycles);
   // A frame (with its delimiter) that came in (direction 0) or went out (1) of `port`.
   void frame(int64_t utime, const char* port, int direction, const uint8_t* data, size_t n);

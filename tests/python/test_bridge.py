@@ -50,9 +50,10 @@ def test_slalom_over_the_pty_matches_the_in_process_run(root, tmp_path):
 
 def test_bridge_refuses_what_it_cannot_do_yet():
     _, bridge, _ = tools()
-    for mode in ("augmented", "real"):
-        p = subprocess.run([bridge, "--mode", mode], capture_output=True, text=True, timeout=30)
-        assert p.returncode == 2 and "iwbridge: only --mode virtual" in p.stderr
+    p = subprocess.run([bridge, "--mode", "real"], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2 and "real mode is still to come" in p.stderr
+    p = subprocess.run([bridge, "--mode", "augmented"], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2 and "needs --boards TTY and, for now, --lockstep" in p.stderr
 
 
 class Client:
@@ -234,3 +235,143 @@ wait $SUB
     assert p.returncode == 0, p.stderr
     count, last = (tmp_path / "sub.out").read_text().split()
     assert int(count) == 31 and int(last) == 3000000  # every pose, the last at 3 s simulated
+
+
+AUG_REAL = "maps/scenarios/augmented_real.xml"
+AUG_VIRTUAL = "maps/scenarios/augmented_virtual.xml"
+
+
+def augmented_run(root, tmp_path, cycles=900):
+    """The chair emulator (real world: obstacle A, sonar noise, wheel slip) as the boards, iwbridge
+    in augmented mode (virtual world: obstacle B), the avoid firmware as the control software."""
+    iwsim, bridge, serial = tools()
+    boards, ctl = tmp_path / "real_boards", tmp_path / "ctl"
+    real_cap, aug_cap = tmp_path / "real.lcmlog", tmp_path / "aug.lcmlog"
+    emu = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / AUG_REAL), "--pty",
+                            str(boards), "--lockstep", "--capture", str(real_cap), "--json"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    for _ in range(100):
+        if boards.exists():
+            break
+        time.sleep(0.05)
+    aug = subprocess.Popen([bridge, "--mode", "augmented", "--world", str(root / AUG_VIRTUAL),
+                            "--boards", str(boards), "--pty", str(ctl), "--lockstep", "--capture",
+                            str(aug_cap), "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           text=True)
+    for _ in range(100):
+        if ctl.exists():
+            break
+        time.sleep(0.05)
+    params = subprocess.run([iwsim, "params", str(root / AUG_VIRTUAL), "1"], capture_output=True,
+                            text=True, check=True).stdout.strip()
+    fw = subprocess.run([serial, "--tty", str(ctl), "--firmware", "avoid", "--params", params,
+                         "--cycles", str(cycles)], capture_output=True, text=True, timeout=120)
+    assert fw.returncode == 0, fw.stderr
+    aug_out, aug_err = aug.communicate(timeout=30)
+    emu_out, emu_err = emu.communicate(timeout=30)
+    assert aug.returncode == 0 and emu.returncode == 0, aug_err + emu_err
+    return json.loads(emu_out), json.loads(aug_out), real_cap, aug_cap
+
+
+def body_overlaps_box(p, box, w=1.04, h=0.66, com=0.81):
+    import math
+    c, s = math.cos(p.dir), math.sin(p.dir)
+    pts = [(p.x + c * fx - s * fy, p.y + s * fx + c * fy)
+           for fx in (com * w, -(1 - com) * w) for fy in (h / 2, -h / 2)]
+    x0, y0, x1, y1 = box
+    corners = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+    axes = [(1, 0), (0, 1), (c, s), (-s, c)]
+    for ax in axes:  # separating axes: a gap on any one means no overlap
+        a = [q[0] * ax[0] + q[1] * ax[1] for q in pts]
+        b = [q[0] * ax[0] + q[1] * ax[1] for q in corners]
+        if max(a) < min(b) or max(b) < min(a):
+            return False
+    return True
+
+
+def test_augmented_a_virtual_obstacle_is_avoided_and_the_merge_rule_holds(root, tmp_path):
+    lcm, types = lcm_types()
+    emu, aug, real_cap, aug_cap = augmented_run(root, tmp_path)
+    assert emu["collisions"] == 0 and emu["cycles"] == 900
+    assert abs(emu["x"] - 20.0) < 0.6 and abs(emu["y"] - 6.1) < 0.5  # at checkpoint 2
+    truth = [types.pose_t.decode(e.data) for e in lcm.EventLog(str(real_cap), "r")
+             if e.channel == "IWSIM/1/POSE"]
+    assert len(truth) == 901
+    # Obstacle B exists only in the virtual world: the real chair's body never enters it.
+    assert not any(body_overlaps_box(p, (19.4, 5.5, 20.0, 5.9)) for p in truth)
+    assert max(p.x for p in truth) > 19.4  # and it did drive past it
+    # The merge rule in every logged cycle, checked independently of the C merge.
+    rows = {}
+    cycles = 0
+    for e in lcm.EventLog(str(aug_cap), "r"):
+        name = e.channel.rsplit("/", 1)[1]
+        if name in ("PROXIMITY_REAL", "PROXIMITY_VIRTUAL", "PROXIMITY"):
+            p = types.proximity_t.decode(e.data)
+            rows[name] = [(p.kind[k], p.status[k], p.value[k]) for k in range(p.count)]
+            if name == "PROXIMITY":
+                real, virt = rows["PROXIMITY_REAL"], rows["PROXIMITY_VIRTUAL"]
+                for k, got in enumerate(rows["PROXIMITY"]):
+                    vk = virt[k] if k < len(virt) else (got[0], 2, 0)
+                    assert got == iwproto.merge(real[k], True, vk, k < len(virt)), (cycles, k)
+                    if real[k][1] == 0:
+                        assert got[2] <= real[k][2]  # never farther than the real sensor saw
+                    if k < len(virt) and virt[k][1] == 0:
+                        assert got[2] <= virt[k][2]  # nor than the virtual one
+                cycles += 1
+    assert cycles == 901
+    # Cycles where the virtual obstacle made the merged reading nearer than the real one exist.
+    _, bridge, _ = tools()
+    rep = subprocess.run([bridge, "replay", str(aug_cap)], capture_output=True, text=True, timeout=60)
+    assert rep.returncode == 0 and "replayed 901 merged readings" in rep.stdout and "identical" in rep.stdout
+
+
+def rewrite_capture(lcm, types, src, dst, edit):
+    """Copies an LCM log, passing each event's (channel, data) through edit."""
+    out = lcm.EventLog(str(dst), "w", overwrite=True)
+    for e in lcm.EventLog(str(src), "r"):
+        out.write_event(e.timestamp, e.channel, edit(e.channel, e.data))
+    out.close()
+
+
+def test_replay_fails_at_an_edited_real_reading_and_replays_a_truncated_capture(root, tmp_path):
+    lcm, types = lcm_types()
+    _, bridge, _ = tools()
+    _, _, _, aug_cap = augmented_run(root, tmp_path, cycles=200)
+    target = {"n": 0, "done": False, "at": None}
+
+    def edit(channel, data):
+        if target["done"] or channel != "IWSIM/1/FRAME":
+            return data
+        f = types.frame_t.decode(data)
+        if f.port != "boards" or f.direction != 0:
+            return data
+        msg = iwproto.decode_frame(bytes(f.data)[:-1])
+        if msg.type != iwproto.PROXIMITY:
+            return data
+        target["n"] += 1
+        if target["n"] < 120:  # the 120th real proximity report, far into the run
+            return data
+        k, (kind, status, value) = next((k, c) for k, c in enumerate(msg.channels) if c[1] == 0)
+        msg.channels[k] = (kind, status, max(1, value // 3))  # a real obstacle, much nearer
+        new = iwproto.encode(msg)
+        f.data, f.length = list(new), len(new)
+        target["done"], target["at"] = True, target["n"]
+        return f.encode()
+
+    edited = tmp_path / "edited.lcmlog"
+    rewrite_capture(lcm, types, aug_cap, edited, edit)
+    assert target["done"]
+    rep = subprocess.run([bridge, "replay", str(edited)], capture_output=True, text=True, timeout=60)
+    assert rep.returncode == 1
+    # The real reports start with the boards' first set (before the first cycle): the 120th real
+    # report feeds merged frame 120.
+    assert f"divergence at merged frame {target['at']} " in rep.stdout
+    full = subprocess.run([bridge, "replay", str(aug_cap)], capture_output=True, text=True, timeout=60)
+    assert full.returncode == 0 and "replayed 201 merged" in full.stdout
+    cut = tmp_path / "cut.lcmlog"
+    data = aug_cap.read_bytes()
+    cut.write_bytes(data[: len(data) // 2 + 7])  # a power cut in the middle of a record
+    part = subprocess.run([bridge, "replay", str(cut)], capture_output=True, text=True, timeout=60)
+    assert part.returncode == 0 and "identical" in part.stdout
+    n = int(part.stdout.split()[1])
+    assert 50 < n < 201

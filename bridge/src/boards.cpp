@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+#include "boards.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+namespace iwb {
+
+bool Boards::open(const std::string& path,
+                  std::function<void(int, const uint8_t*, size_t)> on_frame, std::string* err) {
+  on_frame_ = std::move(on_frame);
+  fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY);
+  if (fd_ < 0) {
+    *err = path + ": cannot open the boards: " + std::strerror(errno);
+    return false;
+  }
+  struct termios t;
+  if (tcgetattr(fd_, &t) == 0) {
+    cfmakeraw(&t);
+    t.c_cflag |= CLOCAL | CREAD;
+    cfsetispeed(&t, B115200);
+    cfsetospeed(&t, B115200);
+    tcsetattr(fd_, TCSANOW, &t);
+  }
+  iwp_decoder_init(&dec_);
+  iwp_msg hello;
+  std::memset(&hello, 0, sizeof hello);
+  hello.type = IWP_HELLO;
+  hello.u.hello.version_major = IWP_VERSION;
+  set_done_ = hello_ = false;
+  if (!send(&hello) || !wait_set(5000) || !hello_) {
+    *err = path + ": the boards did not answer";
+    return false;
+  }
+  return true;
+}
+
+void Boards::close() {
+  if (fd_ < 0) return;
+  iwp_msg off;
+  std::memset(&off, 0, sizeof off);
+  off.type = IWP_MOTORS;  // enable 0: the motors off, not a cycle
+  send(&off);
+  ::close(fd_);
+  fd_ = -1;
+}
+
+bool Boards::send(iwp_msg* m) {
+  uint8_t frame[IWP_MAX_FRAME];
+  m->sequence = seq_++;
+  const size_t n = iwp_encode(m, frame, sizeof frame);
+  if (on_frame_) on_frame_(1, frame, n);
+  for (size_t at = 0; at < n;) {
+    const ssize_t w = write(fd_, frame + at, n - at);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    at += (size_t)w;
+  }
+  return true;
+}
+
+void Boards::on_msg(void* user, const iwp_msg* m) {
+  Boards* b = static_cast<Boards*>(user);
+  switch (m->type) {
+    case IWP_HELLO: b->hello_ = true; break;
+    case IWP_PROXIMITY: b->reports_.proximity = *m; break;
+    case IWP_ENCODERS: b->reports_.encoders = *m; break;
+    case IWP_INPUTS: b->reports_.inputs = *m; break;
+    case IWP_STATUS: b->reports_.status = *m; b->set_done_ = true; break;
+    default: break;
+  }
+}
+
+bool Boards::wait_set(int timeout_ms) {
+  while (!set_done_) {
+    struct pollfd p = {fd_, POLLIN, 0};
+    const int r = poll(&p, 1, timeout_ms);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    uint8_t buf[1024];
+    const ssize_t n = read(fd_, buf, sizeof buf);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+    if (n <= 0) return false;
+    for (ssize_t i = 0; i < n; ++i) {  // frame by frame for the capture, then decoded
+      in_frame_.push_back((char)buf[i]);
+      if (buf[i] == 0) {
+        if (on_frame_) on_frame_(0, (const uint8_t*)in_frame_.data(), in_frame_.size());
+        iwp_decoder_feed(&dec_, (const uint8_t*)in_frame_.data(), in_frame_.size(), on_msg, this);
+        in_frame_.clear();
+      }
+    }
+  }
+  return true;
+}
+
+bool Boards::exchange(int16_t left, int16_t right, int enable, int timeout_ms) {
+  iwp_msg m;
+  std::memset(&m, 0, sizeof m);
+  m.type = IWP_MOTORS;
+  m.u.motors.left = left;
+  m.u.motors.right = right;
+  m.u.motors.enable = (uint8_t)enable;
+  set_done_ = false;
+  return send(&m) && wait_set(timeout_ms);
+}
+
+void Odometry::update(int32_t left, int32_t right) {
+  if (!started) {
+    last[0] = left, last[1] = right;
+    started = true;
+    return;
+  }
+  const double dl = (left - last[0]) * per_tick, dr = (right - last[1]) * per_tick;
+  last[0] = left, last[1] = right;
+  const double ds = 0.5 * (dl + dr), dth = (dr - dl) / track;
+  x += ds * std::cos(dir + 0.5 * dth);
+  y += ds * std::sin(dir + 0.5 * dth);
+  dir = std::remainder(dir + dth, 2 * 3.14159265358979323846);
+}
+
+}  // namespace iwb

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// The link from the bridge to the chair's real boards (or to a chair emulator playing them): a
+// tty, the boards' protocol, one report set per exchange.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "iwproto/protocol.h"
+
+namespace iwb {
+
+struct ReportSet {
+  iwp_msg proximity, encoders, inputs, status;  // the last of each in the set
+};
+
+class Boards {
+ public:
+  // Opens the tty (raw, 115200 8N1) and greets the boards; reads their first report set. On_frame
+  // sees every frame in (0) and out (1), for the capture.
+  bool open(const std::string& path, std::function<void(int, const uint8_t*, size_t)> on_frame,
+            std::string* err);
+  void close();
+  // Sends a motor command and waits (up to timeout_ms) for the next report set.
+  bool exchange(int16_t left, int16_t right, int enable, int timeout_ms);
+  const ReportSet& reports() const { return reports_; }
+  const iwp_counters& counters() const { return dec_.counters; }
+
+ private:
+  bool send(iwp_msg* m);
+  bool wait_set(int timeout_ms);
+  static void on_msg(void* user, const iwp_msg* m);
+  int fd_ = -1;
+  iwp_decoder dec_;
+  uint16_t seq_ = 0;
+  bool set_done_ = false, hello_ = false;
+  ReportSet reports_{};
+  std::function<void(int, const uint8_t*, size_t)> on_frame_;
+  std::string in_frame_;
+};
+
+// Dead reckoning from encoder ticks (midpoint heading), as the chair's control software does.
+struct Odometry {
+  double x = 0, y = 0, dir = 0;  // m, m, rad
+  double per_tick = 0, track = 0;
+  int32_t last[2] = {0, 0};
+  bool started = false;
+  void update(int32_t left, int32_t right);
+};
+
+}  // namespace iwb
