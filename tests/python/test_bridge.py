@@ -375,3 +375,58 @@ def test_replay_fails_at_an_edited_real_reading_and_replays_a_truncated_capture(
     assert part.returncode == 0 and "identical" in part.stdout
     n = int(part.stdout.split()[1])
     assert 50 < n < 201
+
+
+def test_augmented_boards_unplugged_fault_then_reconnection(root, tmp_path):
+    _, bridge, _ = tools()
+    boards, ctl = tmp_path / "real_boards", tmp_path / "ctl"
+
+    def emulator():
+        e = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / AUG_REAL), "--pty",
+                              str(boards), "--lockstep"], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+        for _ in range(100):
+            if boards.exists():
+                return e
+            time.sleep(0.05)
+        raise AssertionError("no emulator pty")
+
+    emu = emulator()
+    aug = subprocess.Popen([bridge, "--mode", "augmented", "--world", str(root / AUG_VIRTUAL),
+                            "--boards", str(boards), "--pty", str(ctl), "--lockstep", "--json"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    for _ in range(100):
+        if ctl.exists():
+            break
+        time.sleep(0.05)
+    c = Client(ctl)
+    c.send(iwproto.HELLO, major=1, minor=0, board=0)
+    c.read_until_status()
+
+    def cycle():
+        c.send(iwproto.MOTORS, left=2000, right=2000, enable=1)
+        rs = c.read_until_status(timeout=15)
+        prox = next(m for m in rs if m.type == iwproto.PROXIMITY)
+        return rs[-1].fields, prox.channels
+
+    for _ in range(5):
+        status, _ = cycle()
+        assert status["faults"] & 2 == 0
+    emu.kill()  # the real boards unplugged
+    emu.wait()
+    status, chans = cycle()
+    assert status["faults"] & 2  # IWP_FAULT_BOARDS_SILENT, told to the control software
+    # No real sensor to vouch for a clear way: only virtual distances, or invalid.
+    assert all(ch[1] != iwproto.PROX_NO_ECHO for ch in chans)
+    status, _ = cycle()
+    assert status["faults"] & 2
+    emu = emulator()  # plugged in again (a fresh emulator: its motors start at zero)
+    status, chans = cycle()
+    assert status["faults"] & 2 == 0  # reconnected
+    assert any(ch[1] == iwproto.PROX_OK for ch in chans)
+    c.close()
+    out, err = aug.communicate(timeout=30)
+    assert aug.returncode == 0, err
+    assert "stopped answering" in err and "are back" in err
+    emu.kill()
+    emu.wait()
