@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: MIT
 // iwbridge: the chair's RS-232 boards emulated on a pty (bridge/PROTOCOL.md).
 //
+// Augmented (--boards TTY, lockstep for now): motor commands go to the real boards; their encoders
+// give the chair's odometry pose, which places it (a Real robot) in the virtual world; the control
+// software gets, per channel, the conservative merge of the real and virtual readings (merge.h).
+// Real (--boards TTY, lockstep for now): a passthrough between the control software and the
+// boards, captured, with the odometry pose on LCM. The world file then only gives the chair's
+// configuration.
+//
 //   iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] [--seed N]
 //            [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL] [--capture FILE]
 //            [--json]
@@ -69,7 +76,8 @@ struct Bridge {
   double cmd[2] = {0, 0};       // real time: the latest command, fractions of full power
   iwb::LcmOut out;              // LCM messages and the capture
   // Augmented mode: the real boards, the chair's odometry, and this cycle's readings.
-  bool augmented = false;
+  bool augmented = false;  // augmented or real mode: there are real boards
+  bool real_only = false;  // real mode: passthrough, no merge, no world step
   std::string boards_path;
   iwb::Boards boards;
   bool boards_ok = false;
@@ -78,7 +86,11 @@ struct Bridge {
   int real_n = 0, virt_n = 0;
   std::vector<uint8_t> in_frame;  // bytes from the pty since the last delimiter (for the capture)
 
-  int64_t sim_us() const { return (int64_t)iwh_sim_time_us(sim); }
+  // The capture's clock: simulation time, or in real mode (no world steps) the cycles' count.
+  int64_t sim_us() const {
+    return real_only ? (int64_t)cycles * period_us : (int64_t)iwh_sim_time_us(sim);
+  }
+  int64_t period_us = 100000;
 
   // Bytes from the control software: captured frame by frame as they came (garbage included),
   // then decoded.
@@ -114,12 +126,18 @@ struct Bridge {
 
   void report_set() {
     const iws_robot_state* s = iws_world_robot_state(world, robot);
-    const uint32_t t = (uint32_t)iwh_sim_time_us(sim);
+    // Real mode passes the boards' clock through; otherwise the world's (in lockstep augmented
+    // mode the two step together).
+    const uint32_t t = real_only ? boards.reports().status.u.status.time_us
+                                 : (uint32_t)iwh_sim_time_us(sim);
     iwp_msg m;
     std::memset(&m, 0, sizeof m);
     m.type = IWP_PROXIMITY;
     m.u.proximity.time_us = t;
-    if (augmented) {
+    if (real_only) {
+      m.u.proximity.count = (uint8_t)real_n;  // passthrough
+      std::memcpy(m.u.proximity.ch, real_ch, sizeof real_ch[0] * (size_t)real_n);
+    } else if (augmented) {
       // Per channel, the conservative merge of the real and the virtual reading. Both are this
       // cycle's (lockstep); the real ones are unusable while the boards are silent.
       m.u.proximity.count = (uint8_t)real_n;
@@ -162,8 +180,15 @@ struct Bridge {
                                   (lockstep ? IWP_STATUS_LOCKSTEP : 0));
     m.u.status.faults = faults;
     send(&m);  // STATUS ends a report set
-    out.pose(sim_us(), *s);
-    out.status(sim_us(), augmented ? "augmented" : "virtual", m.u.status.flags, faults, (int64_t)cycles);
+    if (augmented) {  // the chair's pose is its odometry
+      iws_robot_state o = *s;
+      o.x = odo.x, o.y = odo.y, o.dir = odo.dir;
+      out.pose(sim_us(), o);
+    } else {
+      out.pose(sim_us(), *s);
+    }
+    out.status(sim_us(), real_only ? "real" : (augmented ? "augmented" : "virtual"),
+               m.u.status.flags, faults, (int64_t)cycles);
   }
 
   // Fractions of full power (n / 10000.0 from the wire) to the world's powers; the simulated HAL
@@ -232,11 +257,13 @@ struct Bridge {
       faults |= IWP_FAULT_BOARDS_SILENT;
       for (int k = 0; k < real_n; ++k) real_ch[k].status = IWP_PROX_INVALID, real_ch[k].value = 0;
     }
-    iws_world_set_pose(world, robot, odo.x, odo.y, odo.dir);
-    iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
-    iwh_sim_run(sim, 1);
+    if (!real_only) {
+      iws_world_set_pose(world, robot, odo.x, odo.y, odo.dir);
+      iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+      iwh_sim_run(sim, 1);
+      virt_n = iwp_world_channels(world, robot, virt_ch, IWP_MAX_CHANNELS);
+    }
     ++cycles;
-    virt_n = iwp_world_channels(world, robot, virt_ch, IWP_MAX_CHANNELS);
     report_set();
   }
 
@@ -276,7 +303,7 @@ int usage() {
                "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] "
                "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
                "       [--capture FILE.lcmlog] [--json]\n"
-               "       iwbridge --mode augmented --boards TTY ... --lockstep\n"
+               "       iwbridge --mode augmented|real --boards TTY ... --lockstep\n"
                "       iwbridge replay CAPTURE.lcmlog [--robot ID]\n");
   return 2;
 }
@@ -310,13 +337,10 @@ int main(int argc, char** argv) {
     else if (a == "--json") json = true;
     else return usage();
   }
-  if (mode != "virtual" && mode != "augmented") {
-    std::fprintf(stderr, "iwbridge: only --mode virtual and --mode augmented are available yet "
-                         "(real mode is still to come)\n");
-    return 2;
-  }
-  if (mode == "augmented" && (!lockstep || boards_path.empty())) {
-    std::fprintf(stderr, "iwbridge: --mode augmented needs --boards TTY and, for now, --lockstep\n");
+  if (mode != "virtual" && mode != "augmented" && mode != "real") return usage();
+  if (mode != "virtual" && (!lockstep || boards_path.empty())) {
+    std::fprintf(stderr, "iwbridge: --mode %s needs --boards TTY and, for now, --lockstep\n",
+                 mode.c_str());
     return 2;
   }
   if (world_path.empty() || link.empty()) return usage();
@@ -342,11 +366,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "iwbridge: %s has no robot %d\n", world_path.c_str(), robot);
     return 2;
   }
-  b.augmented = mode == "augmented";
+  b.augmented = mode != "virtual";
+  b.real_only = mode == "real";
+  b.period_us = std::llround(iws_world_get_def(b.world)->dt * 1e6);
   b.boards_path = boards_path;
   if (b.augmented) {
+    // The chair's configuration (start pose, wheels) comes from the world file's robot.
     const iws_robot_def* d = iws_world_robot_def(b.world, robot);
-    if (d->type != IWS_ROBOT_REAL) {
+    if (!b.real_only && d->type != IWS_ROBOT_REAL) {
       std::fprintf(stderr, "iwbridge: %s: in augmented mode robot %d must be Type=\"Real\" (its "
                            "pose comes from the real chair's odometry)\n", world_path.c_str(), robot);
       return 2;

@@ -50,10 +50,9 @@ def test_slalom_over_the_pty_matches_the_in_process_run(root, tmp_path):
 
 def test_bridge_refuses_what_it_cannot_do_yet():
     _, bridge, _ = tools()
-    p = subprocess.run([bridge, "--mode", "real"], capture_output=True, text=True, timeout=30)
-    assert p.returncode == 2 and "real mode is still to come" in p.stderr
-    p = subprocess.run([bridge, "--mode", "augmented"], capture_output=True, text=True, timeout=30)
-    assert p.returncode == 2 and "needs --boards TTY and, for now, --lockstep" in p.stderr
+    for mode in ("real", "augmented"):
+        p = subprocess.run([bridge, "--mode", mode], capture_output=True, text=True, timeout=30)
+        assert p.returncode == 2 and "needs --boards TTY and, for now, --lockstep" in p.stderr
 
 
 class Client:
@@ -430,3 +429,51 @@ def test_augmented_boards_unplugged_fault_then_reconnection(root, tmp_path):
     assert "stopped answering" in err and "are back" in err
     emu.kill()
     emu.wait()
+
+
+def test_real_mode_passes_the_boards_through_and_publishes_odometry(root, tmp_path):
+    lcm, types = lcm_types()
+    _, bridge, _ = tools()
+    boards, ctl, cap, truth_cap = tmp_path / "b", tmp_path / "c", tmp_path / "r.lcmlog", tmp_path / "t.lcmlog"
+    emu = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / AUG_REAL), "--pty",
+                            str(boards), "--lockstep", "--capture", str(truth_cap)],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    for _ in range(100):
+        if boards.exists():
+            break
+        time.sleep(0.05)
+    real = subprocess.Popen([bridge, "--mode", "real", "--world", str(root / AUG_REAL), "--boards",
+                             str(boards), "--pty", str(ctl), "--lockstep", "--capture", str(cap)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    for _ in range(100):
+        if ctl.exists():
+            break
+        time.sleep(0.05)
+    c = Client(ctl)
+    c.send(iwproto.HELLO, major=1, minor=0, board=0)
+    c.read_until_status()
+    times = []
+    for k in range(40):  # a gentle left arc
+        c.send(iwproto.MOTORS, left=3000, right=4000, enable=1)
+        times.append(c.read_until_status()[-1].fields["time"])
+    c.close()
+    real.communicate(timeout=30)
+    emu.communicate(timeout=30)
+    assert times == [100000 * (k + 1) for k in range(40)]  # the boards' clock, passed through
+    got = {"boards": [], "pty": []}
+    poses = []
+    for e in lcm.EventLog(str(cap), "r"):
+        if e.channel == "IWSIM/1/FRAME":
+            f = types.frame_t.decode(e.data)
+            if (f.port, f.direction) in (("boards", 0), ("pty", 1)):
+                for m in iwproto.Decoder().feed(bytes(f.data)):
+                    if m.type == iwproto.PROXIMITY:
+                        got[f.port].append(m.channels)
+        elif e.channel == "IWSIM/1/POSE":
+            poses.append(types.pose_t.decode(e.data))
+    assert len(got["pty"]) == 41 and got["pty"] == got["boards"]  # every reading as the boards gave it
+    truth = [types.pose_t.decode(e.data) for e in lcm.EventLog(str(truth_cap), "r")
+             if e.channel == "IWSIM/1/POSE"]
+    # The published pose is the encoders' dead reckoning: near the truth, not equal (wheel slip).
+    assert abs(poses[-1].x - truth[-1].x) < 0.05 and abs(poses[-1].y - truth[-1].y) < 0.05
+    assert poses[-1].x != truth[-1].x
