@@ -39,3 +39,8 @@ set(IWSIM_LCM_PYTHONPATH ${LCMGEN_DIR}/python PARENT_SCOPE)
 
 target_sources(iwbridge PRIVATE src/lcm_out.cpp)
 target_link_libraries(iwbridge PRIVATE iwsim_lcmtypes)
+
+# The bridge's benchmark (not a test): latency against a raw pty echo, and a 1 kHz stream.
+add_executable(iwbridge_bench bench/bench_bridge.cpp)
+set_target_properties(iwbridge_bench PROPERTIES OUTPUT_NAME iwbridge-bench)
+target_link_libraries(iwbridge_bench PRIVATE iwproto)

@@ -310,7 +310,42 @@ int usage() {
 
 }  // namespace
 
+// The benchmark's baseline: a raw echo on a pty, with the same poll loop and nothing else.
+int echo_main(const std::string& link) {
+  iwb::Pty pty;
+  std::string err;
+  if (!iwb::pty_open(&pty, link, &err)) {
+    std::fprintf(stderr, "iwbridge: %s\n", err.c_str());
+    return 1;
+  }
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  bool connected = false;
+  while (!g_stop) {
+    struct pollfd p = {pty.master, POLLIN, 0};
+    if (poll(&p, 1, 100) <= 0) continue;
+    uint8_t buf[1024];
+    const ssize_t n = read(pty.master, buf, sizeof buf);
+    if (n > 0) {
+      connected = true;
+      for (ssize_t at = 0; at < n;) {
+        const ssize_t w = write(pty.master, buf + at, (size_t)(n - at));
+        if (w > 0) at += w;
+        else if (errno != EAGAIN && errno != EINTR) break;
+      }
+    } else if (n < 0 && errno == EIO) {
+      if (connected) break;
+      usleep(10000);
+    }
+  }
+  iwb::pty_close(&pty);
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 5 && !std::strcmp(argv[1], "--mode") && !std::strcmp(argv[2], "echo") &&
+      !std::strcmp(argv[3], "--pty"))
+    return echo_main(argv[4]);
   if (argc >= 3 && !std::strcmp(argv[1], "replay"))
     return iwb::replay_main(argv[2], argc >= 5 && !std::strcmp(argv[3], "--robot") ? std::atoi(argv[4]) : 1);
   std::string mode, world_path, link;
