@@ -13,7 +13,8 @@
 namespace iwb {
 
 bool Boards::open(const std::string& path,
-                  std::function<void(int, const uint8_t*, size_t)> on_frame, std::string* err) {
+                  std::function<void(int, const uint8_t*, size_t)> on_frame, std::string* err,
+                  int timeout_ms) {
   on_frame_ = std::move(on_frame);
   fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY);
   if (fd_ < 0) {
@@ -34,8 +35,10 @@ bool Boards::open(const std::string& path,
   hello.type = IWP_HELLO;
   hello.u.hello.version_major = IWP_VERSION;
   set_done_ = hello_ = false;
-  if (!send(&hello) || !wait_set(5000) || !hello_) {
+  if (!send(&hello) || !wait_set(timeout_ms) || !hello_) {
     *err = path + ": the boards did not answer";
+    ::close(fd_);
+    fd_ = -1;
     return false;
   }
   return true;
@@ -87,27 +90,47 @@ bool Boards::wait_set(int timeout_ms) {
     const ssize_t n = read(fd_, buf, sizeof buf);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (n <= 0) return false;
-    for (ssize_t i = 0; i < n; ++i) {  // frame by frame for the capture, then decoded
-      in_frame_.push_back((char)buf[i]);
-      if (buf[i] == 0) {
-        if (on_frame_) on_frame_(0, (const uint8_t*)in_frame_.data(), in_frame_.size());
-        iwp_decoder_feed(&dec_, (const uint8_t*)in_frame_.data(), in_frame_.size(), on_msg, this);
-        in_frame_.clear();
-      }
-    }
+    consume(buf, (size_t)n);
   }
   return true;
 }
 
-bool Boards::exchange(int16_t left, int16_t right, int enable, int timeout_ms) {
+void Boards::consume(const uint8_t* buf, size_t n) {
+  for (size_t i = 0; i < n; ++i) {  // frame by frame for the capture, then decoded
+    in_frame_.push_back((char)buf[i]);
+    if (buf[i] == 0) {
+      if (on_frame_) on_frame_(0, (const uint8_t*)in_frame_.data(), in_frame_.size());
+      iwp_decoder_feed(&dec_, (const uint8_t*)in_frame_.data(), in_frame_.size(), on_msg, this);
+      in_frame_.clear();
+    }
+  }
+}
+
+bool Boards::read_available() {
+  for (;;) {
+    struct pollfd p = {fd_, POLLIN, 0};
+    if (poll(&p, 1, 0) <= 0) return !(p.revents & (POLLHUP | POLLERR));
+    uint8_t buf[1024];
+    const ssize_t n = read(fd_, buf, sizeof buf);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) return true;
+    if (n <= 0) return false;
+    consume(buf, (size_t)n);
+  }
+}
+
+bool Boards::send_motors(int16_t left, int16_t right, int enable) {
   iwp_msg m;
   std::memset(&m, 0, sizeof m);
   m.type = IWP_MOTORS;
   m.u.motors.left = left;
   m.u.motors.right = right;
   m.u.motors.enable = (uint8_t)enable;
+  return send(&m);
+}
+
+bool Boards::exchange(int16_t left, int16_t right, int enable, int timeout_ms) {
   set_done_ = false;
-  return send(&m) && wait_set(timeout_ms);
+  return send_motors(left, right, enable) && wait_set(timeout_ms);
 }
 
 void Odometry::update(int32_t left, int32_t right) {

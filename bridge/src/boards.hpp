@@ -19,16 +19,27 @@ class Boards {
   // Opens the tty (raw, 115200 8N1) and greets the boards; reads their first report set. On_frame
   // sees every frame in (0) and out (1), for the capture.
   bool open(const std::string& path, std::function<void(int, const uint8_t*, size_t)> on_frame,
-            std::string* err);
+            std::string* err, int timeout_ms = 5000);
   void close();
   // Sends a motor command and waits (up to timeout_ms) for the next report set.
   bool exchange(int16_t left, int16_t right, int enable, int timeout_ms);
+  // Real time: send a command without waiting; read what has arrived (false: the boards are
+  // gone); take_set() is true once per complete report set.
+  bool send_motors(int16_t left, int16_t right, int enable);
+  bool read_available();
+  bool take_set() {
+    const bool done = set_done_;
+    set_done_ = false;
+    return done;
+  }
+  int fd() const { return fd_; }
   const ReportSet& reports() const { return reports_; }
   const iwp_counters& counters() const { return dec_.counters; }
 
  private:
   bool send(iwp_msg* m);
   bool wait_set(int timeout_ms);
+  void consume(const uint8_t* buf, size_t n);
   static void on_msg(void* user, const iwp_msg* m);
   int fd_ = -1;
   iwp_decoder dec_;

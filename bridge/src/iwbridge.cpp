@@ -217,9 +217,11 @@ struct Bridge {
       cmd[0] = cmd[1] = 0;
       set_motors(0, 0);  // motors off at once; not a control cycle
     } else if (m.type == IWP_MOTORS && !lockstep) {
-      cmd[0] = m.u.motors.left / 10000.0;  // taken at the next step
+      cmd[0] = m.u.motors.left / 10000.0;  // taken at the next step (virtual) or forwarded now
       cmd[1] = m.u.motors.right / 10000.0;
       last_command_us = now_us();
+      if (augmented && boards_ok && !(faults & IWP_FAULT_WATCHDOG))
+        boards.send_motors(m.u.motors.left, m.u.motors.right, 1);
     } else if (m.type == IWP_MOTORS && augmented) {
       augmented_cycle(m.u.motors.left, m.u.motors.right);
     } else if (m.type == IWP_MOTORS) {
@@ -265,6 +267,63 @@ struct Bridge {
     }
     ++cycles;
     report_set();
+  }
+
+  // Real time, augmented or real: the boards' report sets pace the cycles. Each one is merged
+  // and sent on, and the current command goes back to the boards (a controller keeps commanding:
+  // the boards have a watchdog of their own).
+  void realtime_boards_set() {
+    take_real();
+    faults &= (uint16_t)~IWP_FAULT_BOARDS_SILENT;
+    if (!real_only) {
+      iws_world_set_pose(world, robot, odo.x, odo.y, odo.dir);
+      iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+      iwh_sim_run(sim, 1);
+      virt_n = iwp_world_channels(world, robot, virt_ch, IWP_MAX_CHANNELS);
+    }
+    ++cycles;
+    if (connected) report_set();
+    const bool quiet = faults & IWP_FAULT_WATCHDOG;
+    boards.send_motors(quiet ? 0 : (int16_t)std::lround(cmd[0] * 10000),
+                       quiet ? 0 : (int16_t)std::lround(cmd[1] * 10000), 1);
+  }
+
+  // Real time, augmented or real: the watchdog (commands to the boards zeroed), and silent boards
+  // (a fault, the real readings unusable, report sets of the bridge's own, a reconnection tried
+  // every second).
+  void realtime_checks(int64_t now, int64_t* last_boards, int64_t* next_own_set,
+                       int64_t* next_reconnect) {
+    if (connected && now - last_command_us > watchdog_us && !(faults & IWP_FAULT_WATCHDOG)) {
+      std::fprintf(stderr, "iwbridge: watchdog: no motor command for %lld ms: motors off\n",
+                   (long long)(watchdog_us / 1000));
+      faults |= IWP_FAULT_WATCHDOG;
+      cmd[0] = cmd[1] = 0;
+      if (boards_ok) boards.send_motors(0, 0, 1);
+    }
+    if (connected && now - last_command_us <= watchdog_us) faults &= (uint16_t)~IWP_FAULT_WATCHDOG;
+    if (boards_ok && now - *last_boards > 5 * period_us) {
+      std::fprintf(stderr, "iwbridge: the real boards stopped answering: fault\n");
+      boards.close();
+      boards_ok = false;
+    }
+    if (!boards_ok) {
+      faults |= IWP_FAULT_BOARDS_SILENT;
+      if (now >= *next_reconnect) {
+        std::string err;
+        boards_ok = boards.open(boards_path, capture_hook(), &err, 200);
+        *next_reconnect = now + 1000000;
+        if (boards_ok) {
+          std::fprintf(stderr, "iwbridge: the real boards are back\n");
+          *last_boards = now_us();
+          return;
+        }
+      }
+      if (now >= *next_own_set) {  // keep the control software informed, at the cycle's pace
+        for (int k = 0; k < real_n; ++k) real_ch[k].status = IWP_PROX_INVALID, real_ch[k].value = 0;
+        if (connected) report_set();
+        *next_own_set = now + period_us;
+      }
+    }
   }
 
   std::function<void(int, const uint8_t*, size_t)> capture_hook() {
@@ -373,9 +432,8 @@ int main(int argc, char** argv) {
     else return usage();
   }
   if (mode != "virtual" && mode != "augmented" && mode != "real") return usage();
-  if (mode != "virtual" && (!lockstep || boards_path.empty())) {
-    std::fprintf(stderr, "iwbridge: --mode %s needs --boards TTY and, for now, --lockstep\n",
-                 mode.c_str());
+  if (mode != "virtual" && boards_path.empty()) {
+    std::fprintf(stderr, "iwbridge: --mode %s needs --boards TTY\n", mode.c_str());
     return 2;
   }
   if (world_path.empty() || link.empty()) return usage();
@@ -440,7 +498,43 @@ int main(int argc, char** argv) {
   iwp_decoder_init(&b.dec);
   const int64_t period_us = std::llround(iws_world_get_def(b.world)->dt * 1e6);
   int64_t next_tick = now_us() + period_us;
+  int64_t last_boards = now_us(), next_own_set = 0, next_reconnect = 0;
+  if (b.augmented && !lockstep) b.boards.send_motors(0, 0, 1);  // start the boards' cycle
   while (!g_stop && !(b.hung_up && (lockstep || exit_on_hangup))) {
+    if (b.augmented && !lockstep) {  // real time with real boards
+      if (b.hung_up) {
+        std::fprintf(stderr, "iwbridge: the control software hung up: motors off\n");
+        b.cmd[0] = b.cmd[1] = 0;
+        if (b.boards_ok) b.boards.send_motors(0, 0, 1);
+        b.connected = b.hung_up = false;
+        iwp_decoder_init(&b.dec);
+      }
+      struct pollfd p[2] = {{b.pty.master, POLLIN, 0}, {b.boards_ok ? b.boards.fd() : -1, POLLIN, 0}};
+      poll(p, 2, 20);
+      if (p[0].revents & POLLIN) {
+        uint8_t buf[1024];
+        const ssize_t n = read(b.pty.master, buf, sizeof buf);
+        if (n > 0) b.receive(buf, (size_t)n);
+        else if (n < 0 && errno == EIO && b.connected) b.hung_up = true;
+      } else if ((p[0].revents & POLLHUP) && b.connected) {
+        b.hung_up = true;
+      } else if (p[0].revents & POLLHUP) {
+        usleep(10000);
+      }
+      if (b.boards_ok && (p[1].revents & (POLLIN | POLLHUP | POLLERR))) {
+        if (!b.boards.read_available()) {
+          std::fprintf(stderr, "iwbridge: the real boards stopped answering: fault\n");
+          b.boards.close();
+          b.boards_ok = false;
+        }
+        while (b.boards_ok && b.boards.take_set()) {
+          b.realtime_boards_set();
+          last_boards = now_us();
+        }
+      }
+      b.realtime_checks(now_us(), &last_boards, &next_own_set, &next_reconnect);
+      continue;
+    }
     if (b.hung_up) {  // real time: motors off, wait for the control software to come back
       std::fprintf(stderr, "iwbridge: the control software hung up: motors off\n");
       b.cmd[0] = b.cmd[1] = 0;

@@ -52,7 +52,7 @@ def test_bridge_refuses_what_it_cannot_do_yet():
     _, bridge, _ = tools()
     for mode in ("real", "augmented"):
         p = subprocess.run([bridge, "--mode", mode], capture_output=True, text=True, timeout=30)
-        assert p.returncode == 2 and "needs --boards TTY and, for now, --lockstep" in p.stderr
+        assert p.returncode == 2 and "needs --boards TTY" in p.stderr
 
 
 class Client:
@@ -477,3 +477,71 @@ def test_real_mode_passes_the_boards_through_and_publishes_odometry(root, tmp_pa
     # The published pose is the encoders' dead reckoning: near the truth, not equal (wheel slip).
     assert abs(poses[-1].x - truth[-1].x) < 0.05 and abs(poses[-1].y - truth[-1].y) < 0.05
     assert poses[-1].x != truth[-1].x
+
+
+def test_augmented_real_time_watchdog_boards_silent_and_back(root, tmp_path):
+    _, bridge, _ = tools()
+    boards, ctl = tmp_path / "real_boards", tmp_path / "ctl"
+
+    def emulator():  # the real boards, in real time with a watchdog of their own
+        e = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / AUG_REAL), "--pty",
+                              str(boards)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        for _ in range(100):
+            if boards.exists():
+                return e
+            time.sleep(0.05)
+        raise AssertionError("no emulator pty")
+
+    emu = emulator()
+    aug = subprocess.Popen([bridge, "--mode", "augmented", "--world", str(root / AUG_VIRTUAL),
+                            "--boards", str(boards), "--pty", str(ctl), "--json"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    for _ in range(100):
+        if ctl.exists():
+            break
+        time.sleep(0.05)
+    c = Client(ctl)
+    c.send(iwproto.HELLO, major=1, minor=0, board=0)
+    c.read_until_status()
+    for _ in range(20):  # two seconds of driving
+        c.send(iwproto.MOTORS, left=4000, right=4000, enable=1)
+        rs = c.read_until_status()
+        assert rs[-1].fields["faults"] == 0
+        assert next(m for m in rs if m.type == iwproto.PROXIMITY).fields and len(
+            next(m for m in rs if m.type == iwproto.PROXIMITY).channels) == 8
+    last_t = rs[-1].fields["time"]
+    fault_t, enc = None, []
+    for _ in range(30):  # silence
+        rs = c.read_until_status()
+        enc += [m.fields["left"] for m in rs if m.type == iwproto.ENCODERS]
+        if fault_t is None and rs[-1].fields["faults"] & 1:
+            fault_t = rs[-1].fields["time"]
+    assert fault_t is not None and fault_t - last_t <= 250000 + 2 * 100000
+    assert enc[-1] == enc[-5] and enc[-1] > 0  # the real chair came to rest: its motors are off
+    emu.kill()  # the boards unplugged
+    emu.wait()
+    silent = 0
+    for _ in range(15):
+        c.send(iwproto.MOTORS, left=1000, right=1000, enable=1)
+        rs = c.read_until_status(timeout=5)
+        if rs[-1].fields["faults"] & 2:
+            silent += 1
+            prox = next(m for m in rs if m.type == iwproto.PROXIMITY)
+            assert all(ch[1] != iwproto.PROX_NO_ECHO for ch in prox.channels)
+    assert silent >= 5  # the fault, in report sets the bridge makes itself
+    emu = emulator()  # back
+    back = False
+    for _ in range(40):
+        c.send(iwproto.MOTORS, left=1000, right=1000, enable=1)
+        rs = c.read_until_status(timeout=5)
+        if rs[-1].fields["faults"] & 2 == 0:
+            back = True
+            break
+    assert back
+    c.close()
+    aug.send_signal(15)
+    out, err = aug.communicate(timeout=30)
+    assert aug.returncode == 0, err
+    assert "watchdog" in err and "stopped answering" in err and "are back" in err
+    emu.kill()
+    emu.wait()
