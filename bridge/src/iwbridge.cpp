@@ -259,22 +259,12 @@ struct Bridge {
       faults |= IWP_FAULT_BOARDS_SILENT;
       for (int k = 0; k < real_n; ++k) real_ch[k].status = IWP_PROX_INVALID, real_ch[k].value = 0;
     }
-    if (!real_only) {
-      iws_world_set_pose(world, robot, odo.x, odo.y, odo.dir);
-      iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
-      iwh_sim_run(sim, 1);
-      virt_n = iwp_world_channels(world, robot, virt_ch, IWP_MAX_CHANNELS);
-    }
-    ++cycles;
-    report_set();
+    boards_cycle();
   }
 
-  // Real time, augmented or real: the boards' report sets pace the cycles. Each one is merged
-  // and sent on, and the current command goes back to the boards (a controller keeps commanding:
-  // the boards have a watchdog of their own).
-  void realtime_boards_set() {
-    take_real();
-    faults &= (uint16_t)~IWP_FAULT_BOARDS_SILENT;
+  // A cycle with real boards: the chair placed in the virtual world by its odometry, the world
+  // stepped, its readings for that pose taken (all skipped in real mode), the reports sent.
+  void boards_cycle() {
     if (!real_only) {
       iws_world_set_pose(world, robot, odo.x, odo.y, odo.dir);
       iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
@@ -283,6 +273,15 @@ struct Bridge {
     }
     ++cycles;
     if (connected) report_set();
+  }
+
+  // Real time, augmented or real: the boards' report sets pace the cycles. Each one is merged
+  // and sent on, and the current command goes back to the boards (a controller keeps commanding:
+  // the boards have a watchdog of their own).
+  void realtime_boards_set() {
+    take_real();
+    faults &= (uint16_t)~IWP_FAULT_BOARDS_SILENT;
+    boards_cycle();
     const bool quiet = faults & IWP_FAULT_WATCHDOG;
     boards.send_motors(quiet ? 0 : (int16_t)std::lround(cmd[0] * 10000),
                        quiet ? 0 : (int16_t)std::lround(cmd[1] * 10000), 1);

@@ -14,16 +14,21 @@ def tools():
     return os.environ["IWSIM"], os.environ["IWBRIDGE"], os.environ["IWFW_SERIAL"]
 
 
-def start_bridge(bridge, root, link, *extra, lockstep=True):
-    p = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / SLALOM), "--pty", str(link),
-                          *(["--lockstep"] if lockstep else []), "--json", *extra], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
+def launch(args, link):
+    """Starts a process that makes a pty link, and waits for the link."""
+    p = subprocess.Popen([str(a) for a in args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
     for _ in range(100):
         if link.exists():
             return p
         time.sleep(0.05)
     p.kill()
-    raise AssertionError("iwbridge made no pty: " + p.communicate()[1])
+    raise AssertionError(f"{args[0]} made no pty at {link}: " + p.communicate()[1])
+
+
+def start_bridge(bridge, root, link, *extra, lockstep=True):
+    return launch([bridge, "--mode", "virtual", "--world", root / SLALOM, "--pty", link,
+                   *(["--lockstep"] if lockstep else []), "--json", *extra], link)
 
 
 def test_slalom_over_the_pty_matches_the_in_process_run(root, tmp_path):
@@ -246,21 +251,10 @@ def augmented_run(root, tmp_path, cycles=900):
     iwsim, bridge, serial = tools()
     boards, ctl = tmp_path / "real_boards", tmp_path / "ctl"
     real_cap, aug_cap = tmp_path / "real.lcmlog", tmp_path / "aug.lcmlog"
-    emu = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / AUG_REAL), "--pty",
-                            str(boards), "--lockstep", "--capture", str(real_cap), "--json"],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    for _ in range(100):
-        if boards.exists():
-            break
-        time.sleep(0.05)
-    aug = subprocess.Popen([bridge, "--mode", "augmented", "--world", str(root / AUG_VIRTUAL),
-                            "--boards", str(boards), "--pty", str(ctl), "--lockstep", "--capture",
-                            str(aug_cap), "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           text=True)
-    for _ in range(100):
-        if ctl.exists():
-            break
-        time.sleep(0.05)
+    emu = launch([bridge, "--mode", "virtual", "--world", root / AUG_REAL, "--pty", boards,
+                  "--lockstep", "--capture", real_cap, "--json"], boards)
+    aug = launch([bridge, "--mode", "augmented", "--world", root / AUG_VIRTUAL, "--boards", boards,
+                  "--pty", ctl, "--lockstep", "--capture", aug_cap, "--json"], ctl)
     params = subprocess.run([iwsim, "params", str(root / AUG_VIRTUAL), "1"], capture_output=True,
                             text=True, check=True).stdout.strip()
     fw = subprocess.run([serial, "--tty", str(ctl), "--firmware", "avoid", "--params", params,
@@ -381,23 +375,12 @@ def test_augmented_boards_unplugged_fault_then_reconnection(root, tmp_path):
     boards, ctl = tmp_path / "real_boards", tmp_path / "ctl"
 
     def emulator():
-        e = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / AUG_REAL), "--pty",
-                              str(boards), "--lockstep"], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True)
-        for _ in range(100):
-            if boards.exists():
-                return e
-            time.sleep(0.05)
-        raise AssertionError("no emulator pty")
+        return launch([bridge, "--mode", "virtual", "--world", root / AUG_REAL, "--pty", boards,
+                       "--lockstep"], boards)
 
     emu = emulator()
-    aug = subprocess.Popen([bridge, "--mode", "augmented", "--world", str(root / AUG_VIRTUAL),
-                            "--boards", str(boards), "--pty", str(ctl), "--lockstep", "--json"],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    for _ in range(100):
-        if ctl.exists():
-            break
-        time.sleep(0.05)
+    aug = launch([bridge, "--mode", "augmented", "--world", root / AUG_VIRTUAL, "--boards", boards,
+                  "--pty", ctl, "--lockstep", "--json"], ctl)
     c = Client(ctl)
     c.send(iwproto.HELLO, major=1, minor=0, board=0)
     c.read_until_status()
@@ -435,20 +418,10 @@ def test_real_mode_passes_the_boards_through_and_publishes_odometry(root, tmp_pa
     lcm, types = lcm_types()
     _, bridge, _ = tools()
     boards, ctl, cap, truth_cap = tmp_path / "b", tmp_path / "c", tmp_path / "r.lcmlog", tmp_path / "t.lcmlog"
-    emu = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / AUG_REAL), "--pty",
-                            str(boards), "--lockstep", "--capture", str(truth_cap)],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    for _ in range(100):
-        if boards.exists():
-            break
-        time.sleep(0.05)
-    real = subprocess.Popen([bridge, "--mode", "real", "--world", str(root / AUG_REAL), "--boards",
-                             str(boards), "--pty", str(ctl), "--lockstep", "--capture", str(cap)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    for _ in range(100):
-        if ctl.exists():
-            break
-        time.sleep(0.05)
+    emu = launch([bridge, "--mode", "virtual", "--world", root / AUG_REAL, "--pty", boards,
+                  "--lockstep", "--capture", truth_cap], boards)
+    real = launch([bridge, "--mode", "real", "--world", root / AUG_REAL, "--boards", boards, "--pty",
+                   ctl, "--lockstep", "--capture", cap], ctl)
     c = Client(ctl)
     c.send(iwproto.HELLO, major=1, minor=0, board=0)
     c.read_until_status()
@@ -484,22 +457,11 @@ def test_augmented_real_time_watchdog_boards_silent_and_back(root, tmp_path):
     boards, ctl = tmp_path / "real_boards", tmp_path / "ctl"
 
     def emulator():  # the real boards, in real time with a watchdog of their own
-        e = subprocess.Popen([bridge, "--mode", "virtual", "--world", str(root / AUG_REAL), "--pty",
-                              str(boards)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        for _ in range(100):
-            if boards.exists():
-                return e
-            time.sleep(0.05)
-        raise AssertionError("no emulator pty")
+        return launch([bridge, "--mode", "virtual", "--world", root / AUG_REAL, "--pty", boards], boards)
 
     emu = emulator()
-    aug = subprocess.Popen([bridge, "--mode", "augmented", "--world", str(root / AUG_VIRTUAL),
-                            "--boards", str(boards), "--pty", str(ctl), "--json"],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    for _ in range(100):
-        if ctl.exists():
-            break
-        time.sleep(0.05)
+    aug = launch([bridge, "--mode", "augmented", "--world", root / AUG_VIRTUAL, "--boards", boards,
+                  "--pty", ctl, "--json"], ctl)
     c = Client(ctl)
     c.send(iwproto.HELLO, major=1, minor=0, board=0)
     c.read_until_status()
