@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // iwbridge: the chair's RS-232 boards emulated on a pty (bridge/PROTOCOL.md).
 //
-// Augmented (--boards TTY, lockstep for now): motor commands go to the real boards; their encoders
-// give the chair's odometry pose, which places it (a Real robot) in the virtual world; the control
-// software gets, per channel, the conservative merge of the real and virtual readings (merge.h).
-// Real (--boards TTY, lockstep for now): a passthrough between the control software and the
-// boards, captured, with the odometry pose on LCM. The world file then only gives the chair's
-// configuration.
+// Augmented (--boards TTY): motor commands go to the real boards; their encoders give the chair's
+// odometry pose, which places it (a Real robot) in the virtual world; the control software gets,
+// per channel, the conservative merge of the real and virtual readings (merge.h).
+// Real (--boards TTY): a passthrough between the control software and the boards, captured, with
+// the odometry pose on LCM. The world file then only gives the chair's configuration. Both run in
+// lockstep (one MOTORS frame, one exchange with the boards) or in real time (the boards' report
+// sets pace the cycles).
 //
 //   iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] [--seed N]
 //            [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL] [--capture FILE]
@@ -230,6 +231,57 @@ struct Bridge {
     }
   }
 
+  // Silent boards: a fault, and the link closed (a reconnection is tried later).
+  void lose_boards() {
+    std::fprintf(stderr, "iwbridge: the real boards stopped answering: fault\n");
+    boards.close();
+    boards_ok = false;
+  }
+
+  // While the boards are silent their readings are unusable (the merge then takes the virtual).
+  void invalidate_real() {
+    for (int k = 0; k < real_n; ++k) real_ch[k].status = IWP_PROX_INVALID, real_ch[k].value = 0;
+  }
+
+  // The watchdog: true while the control software is silent (or not there). Raising the fault
+  // zeroes the latest command; the caller stops the motors (world or boards).
+  bool watchdog(int64_t now) {
+    const bool silent = !connected || now - last_command_us > watchdog_us;
+    if (silent && connected && !(faults & IWP_FAULT_WATCHDOG)) {
+      std::fprintf(stderr, "iwbridge: watchdog: no motor command for %lld ms: motors off\n",
+                   (long long)(watchdog_us / 1000));
+      faults |= IWP_FAULT_WATCHDOG;
+      cmd[0] = cmd[1] = 0;
+    }
+    if (!silent) faults &= (uint16_t)~IWP_FAULT_WATCHDOG;
+    return silent;
+  }
+
+  // Real time: the control software hung up: motors off (world and boards), then wait for it to
+  // come back with a fresh decoder.
+  void hang_up() {
+    std::fprintf(stderr, "iwbridge: the control software hung up: motors off\n");
+    cmd[0] = cmd[1] = 0;
+    set_motors(0, 0);
+    if (boards_ok) boards.send_motors(0, 0, 1);
+    connected = hung_up = false;
+    iwp_decoder_init(&dec);
+  }
+
+  // Bytes from the control software, if any; a hang-up is noted (before it came: wait).
+  void read_pty() {
+    uint8_t buf[1024];
+    const ssize_t n = read(pty.master, buf, sizeof buf);
+    if (n > 0) {
+      receive(buf, (size_t)n);
+    } else if (n < 0 && errno == EIO) {  // no one has the slave open
+      if (connected) hung_up = true;
+      else usleep(10000);
+    } else if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
+      hung_up = connected;
+    }
+  }
+
   // The real boards' latest readings, and the chair's odometry pose from their encoders.
   void take_real() {
     const iwp_msg& p = boards.reports().proximity;
@@ -247,17 +299,13 @@ struct Bridge {
       boards_ok = boards.open(boards_path, capture_hook(), &err);
       if (boards_ok) std::fprintf(stderr, "iwbridge: the real boards are back\n");
     }
-    if (boards_ok && !boards.exchange(left, right, 1, 5000)) {
-      std::fprintf(stderr, "iwbridge: the real boards stopped answering: fault\n");
-      boards.close();
-      boards_ok = false;
-    }
+    if (boards_ok && !boards.exchange(left, right, 1, 5000)) lose_boards();
     if (boards_ok) {
       faults &= (uint16_t)~IWP_FAULT_BOARDS_SILENT;
       take_real();
     } else {
       faults |= IWP_FAULT_BOARDS_SILENT;
-      for (int k = 0; k < real_n; ++k) real_ch[k].status = IWP_PROX_INVALID, real_ch[k].value = 0;
+      invalidate_real();
     }
     boards_cycle();
   }
@@ -292,19 +340,9 @@ struct Bridge {
   // every second).
   void realtime_checks(int64_t now, int64_t* last_boards, int64_t* next_own_set,
                        int64_t* next_reconnect) {
-    if (connected && now - last_command_us > watchdog_us && !(faults & IWP_FAULT_WATCHDOG)) {
-      std::fprintf(stderr, "iwbridge: watchdog: no motor command for %lld ms: motors off\n",
-                   (long long)(watchdog_us / 1000));
-      faults |= IWP_FAULT_WATCHDOG;
-      cmd[0] = cmd[1] = 0;
-      if (boards_ok) boards.send_motors(0, 0, 1);
-    }
-    if (connected && now - last_command_us <= watchdog_us) faults &= (uint16_t)~IWP_FAULT_WATCHDOG;
-    if (boards_ok && now - *last_boards > 5 * period_us) {
-      std::fprintf(stderr, "iwbridge: the real boards stopped answering: fault\n");
-      boards.close();
-      boards_ok = false;
-    }
+    const bool was_quiet = faults & IWP_FAULT_WATCHDOG;
+    if (watchdog(now) && connected && !was_quiet && boards_ok) boards.send_motors(0, 0, 1);
+    if (boards_ok && now - *last_boards > 5 * period_us) lose_boards();
     if (!boards_ok) {
       faults |= IWP_FAULT_BOARDS_SILENT;
       if (now >= *next_reconnect) {
@@ -318,7 +356,7 @@ struct Bridge {
         }
       }
       if (now >= *next_own_set) {  // keep the control software informed, at the cycle's pace
-        for (int k = 0; k < real_n; ++k) real_ch[k].status = IWP_PROX_INVALID, real_ch[k].value = 0;
+        invalidate_real();
         if (connected) report_set();
         *next_own_set = now + period_us;
       }
@@ -339,17 +377,8 @@ struct Bridge {
 
   // Real time: a tick every dt. The watchdog acts here: a silent control software stops the chair.
   void tick(int64_t now) {
-    const bool silent = !connected || now - last_command_us > watchdog_us;
-    if (silent) {
-      if (connected && !(faults & IWP_FAULT_WATCHDOG))
-        std::fprintf(stderr, "iwbridge: watchdog: no motor command for %lld ms: motors off\n",
-                     (long long)(watchdog_us / 1000));
-      faults |= connected ? IWP_FAULT_WATCHDOG : 0;
-      set_motors(0, 0);
-    } else {
-      faults &= (uint16_t)~IWP_FAULT_WATCHDOG;
-      set_motors(cmd[0], cmd[1]);
-    }
+    if (watchdog(now)) set_motors(0, 0);
+    else set_motors(cmd[0], cmd[1]);
     step();
   }
 
@@ -361,7 +390,7 @@ int usage() {
                "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] "
                "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
                "       [--capture FILE.lcmlog] [--json]\n"
-               "       iwbridge --mode augmented|real --boards TTY ... --lockstep\n"
+               "       iwbridge --mode augmented|real --boards TTY ... [--lockstep]\n"
                "       iwbridge replay CAPTURE.lcmlog [--robot ID]\n");
   return 2;
 }
@@ -495,37 +524,18 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "iwbridge: %s boards of robot %d on %s (%s), %s\n", mode.c_str(), robot,
                link.c_str(), b.pty.slave_name.c_str(), lockstep ? "lockstep" : "real time");
   iwp_decoder_init(&b.dec);
-  const int64_t period_us = std::llround(iws_world_get_def(b.world)->dt * 1e6);
+  const int64_t period_us = b.period_us;
   int64_t next_tick = now_us() + period_us;
   int64_t last_boards = now_us(), next_own_set = 0, next_reconnect = 0;
   if (b.augmented && !lockstep) b.boards.send_motors(0, 0, 1);  // start the boards' cycle
   while (!g_stop && !(b.hung_up && (lockstep || exit_on_hangup))) {
     if (b.augmented && !lockstep) {  // real time with real boards
-      if (b.hung_up) {
-        std::fprintf(stderr, "iwbridge: the control software hung up: motors off\n");
-        b.cmd[0] = b.cmd[1] = 0;
-        if (b.boards_ok) b.boards.send_motors(0, 0, 1);
-        b.connected = b.hung_up = false;
-        iwp_decoder_init(&b.dec);
-      }
+      if (b.hung_up) b.hang_up();
       struct pollfd p[2] = {{b.pty.master, POLLIN, 0}, {b.boards_ok ? b.boards.fd() : -1, POLLIN, 0}};
       poll(p, 2, 20);
-      if (p[0].revents & POLLIN) {
-        uint8_t buf[1024];
-        const ssize_t n = read(b.pty.master, buf, sizeof buf);
-        if (n > 0) b.receive(buf, (size_t)n);
-        else if (n < 0 && errno == EIO && b.connected) b.hung_up = true;
-      } else if ((p[0].revents & POLLHUP) && b.connected) {
-        b.hung_up = true;
-      } else if (p[0].revents & POLLHUP) {
-        usleep(10000);
-      }
+      if (p[0].revents & (POLLIN | POLLHUP)) b.read_pty();
       if (b.boards_ok && (p[1].revents & (POLLIN | POLLHUP | POLLERR))) {
-        if (!b.boards.read_available()) {
-          std::fprintf(stderr, "iwbridge: the real boards stopped answering: fault\n");
-          b.boards.close();
-          b.boards_ok = false;
-        }
+        if (!b.boards.read_available()) b.lose_boards();
         while (b.boards_ok && b.boards.take_set()) {
           b.realtime_boards_set();
           last_boards = now_us();
@@ -534,13 +544,7 @@ int main(int argc, char** argv) {
       b.realtime_checks(now_us(), &last_boards, &next_own_set, &next_reconnect);
       continue;
     }
-    if (b.hung_up) {  // real time: motors off, wait for the control software to come back
-      std::fprintf(stderr, "iwbridge: the control software hung up: motors off\n");
-      b.cmd[0] = b.cmd[1] = 0;
-      b.set_motors(0, 0);
-      b.connected = b.hung_up = false;
-      iwp_decoder_init(&b.dec);
-    }
+    if (b.hung_up) b.hang_up();  // real time: wait for the control software to come back
     int timeout_ms = 100;
     if (!lockstep) {
       const int64_t now = now_us();
@@ -556,17 +560,7 @@ int main(int argc, char** argv) {
     const int r = poll(&p, 1, timeout_ms);
     if (r < 0 && errno != EINTR) break;
     if (r <= 0) continue;
-    uint8_t buf[1024];
-    const ssize_t n = read(b.pty.master, buf, sizeof buf);
-    if (n > 0) {
-      b.receive(buf, (size_t)n);
-    } else if (n < 0 && errno == EIO) {
-      // No one has the slave open: before the control software came, wait; after, it hung up.
-      if (b.connected) b.hung_up = true;
-      else usleep(10000);
-    } else if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
-      b.hung_up = b.connected;
-    }
+    b.read_pty();
   }
   b.set_motors(0, 0);  // safety: hang-up and signals stop the chair
   if (b.augmented) b.boards.close();  // its last word: motors off
