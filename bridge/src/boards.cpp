@@ -144,7 +144,7 @@ void Odometry::update(int32_t left, int32_t right) {
   const double ds = 0.5 * (dl + dr), dth = (dr - dl) / track;
   x += ds * std::cos(dir + 0.5 * dth);
   y += ds * std::sin(dir + 0.5 * dth);
-  dir = std::remainder(dir + dth, 2 * 3.14159265358979323846);
+  dir = std::remainder(dir + dth, 2 * kPi);
 }
 
 }  // namespace iwb

@@ -10,6 +10,8 @@
 
 namespace iwb {
 
+constexpr double kPi = 3.14159265358979323846;
+
 struct ReportSet {
   iwp_msg proximity, encoders, inputs, status;  // the last of each in the set
 };

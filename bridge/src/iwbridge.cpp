@@ -500,7 +500,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     b.odo.x = d->x, b.odo.y = d->y, b.odo.dir = d->dir;
-    b.odo.per_tick = 2 * 3.14159265358979323846 * d->encoder.wheel_radius / d->encoder.ticks_per_rev;
+    b.odo.per_tick = 2 * iwb::kPi * d->encoder.wheel_radius / d->encoder.ticks_per_rev;
     b.odo.track = d->height;
   }
   std::string perr;
