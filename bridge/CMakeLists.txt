@@ -44,3 +44,9 @@ target_link_libraries(iwbridge PRIVATE iwsim_lcmtypes)
 add_executable(iwbridge_bench bench/bench_bridge.cpp)
 set_target_properties(iwbridge_bench PROPERTIES OUTPUT_NAME iwbridge-bench)
 target_link_libraries(iwbridge_bench PRIVATE iwproto)
+
+# iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
+add_executable(iwsimd server/iwsimd.cpp server/messages.cpp)
+target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
+target_link_libraries(iwsimd PRIVATE iwsim_internal pugixml::static)
+install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

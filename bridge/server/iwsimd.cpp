@@ -1,0 +1,391 @@
+// SPDX-License-Identifier: MIT
+// iwsimd: the world server. Agents register over UDP with the Ciber-Rato / Intellwheels XML
+// protocol (../../shared/CIBERRATO-PROTOCOL.md) and drive robots in one iwsim world.
+//
+//   iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind 127.0.0.1]
+//          [--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise]
+//          [--agent-timeout-ms 1000] [--json]
+//
+// The core so far (issue 5 is open): registration of robots (the seed's <Robot> with its body and
+// sensors, or Ciber-Rato's Name/Id/IRSensor angles) and viewers (<View/>); the reply from a new
+// per-agent socket; Actions (motors, a Real robot's pose, Say, LEDs); Measures every cycle; the
+// viewer's LabReq, GridReq, Start, Stop and robot removal, and a <Robot> status per robot per cycle.
+// Only the registered source may drive a robot (others are dropped and counted). The port is
+// refused when taken (no SO_REUSEADDR).
+//
+// Time: real time steps every cycle; --lockstep steps as soon as every robot agent has answered
+// the last Measures (or, counted, after --agent-timeout-ms), so a run does not depend on wall time.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "iwsim/iwsim.h"
+#include "messages.hpp"
+
+namespace {
+
+constexpr size_t kMaxDatagram = 1023;  // what Ciber-Rato reads; longer ones are counted and dropped
+constexpr double kPi = 3.14159265358979323846;
+
+volatile sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+// The server's wall clock, for pacing only (the world never reads one).
+int64_t now_us() {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (int64_t)t.tv_sec * 1000000 + t.tv_nsec / 1000;
+}
+
+struct Agent {
+  int fd = -1;          // its own server socket
+  sockaddr_in addr{};   // the only source that may drive it
+  int robot = 0;        // 0: a viewer
+  bool ciber = false;   // registered the Ciber-Rato way: Measures without the Intellwheels fields
+  bool answered = false;
+  int leds = 0;
+  int64_t last_heard_us = 0;
+};
+
+struct Counters {
+  uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
+           spoofed = 0, actions = 0, lockstep_timeouts = 0;
+};
+
+struct Server {
+  iws_map* map = nullptr;
+  iws_grid grid{};
+  iws_params params{};
+  iws_world* world = nullptr;
+  std::string lab_path, grid_path;
+  sockaddr_in bind_addr{};
+  int reception = -1;
+  std::vector<Agent> agents;
+  Counters c;
+  bool running = false;
+  int time = 0;  // cycles stepped
+
+  void send_to(int fd, const sockaddr_in& to, const std::string& xml) {
+    // Every server datagram ends with a NUL (libRobSock relies on it).
+    sendto(fd, xml.c_str(), xml.size() + 1, 0, (const sockaddr*)&to, sizeof to);
+  }
+
+  int new_socket() {
+    const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    sockaddr_in a = bind_addr;
+    a.sin_port = 0;
+    if (fd >= 0 && bind(fd, (const sockaddr*)&a, sizeof a) == 0) return fd;
+    if (fd >= 0) close(fd);
+    return -1;
+  }
+
+  void refuse(const sockaddr_in& from, const std::string& why) {
+    ++c.refused;
+    std::fprintf(stderr, "iwsimd: registration refused: %s\n", why.c_str());
+    const int fd = new_socket();  // from a throw-away socket, as Ciber-Rato does
+    if (fd < 0) return;
+    send_to(fd, from, iwsd::reply_refused(why));
+    close(fd);
+  }
+
+  void accept_agent(const sockaddr_in& from, int robot, bool ciber) {
+    Agent a;
+    a.fd = new_socket();
+    if (a.fd < 0) {
+      if (robot) iws_world_remove_robot(world, robot);
+      refuse(from, std::string("no socket: ") + std::strerror(errno));
+      return;
+    }
+    a.addr = from;
+    a.robot = robot;
+    a.ciber = ciber;
+    a.last_heard_us = now_us();
+    a.answered = true;  // ready for its first Measures
+    ++c.registrations;
+    send_to(a.fd, from, iwsd::reply_ok(params, lab_path, grid_path));
+    agents.push_back(a);
+  }
+
+  // A <Robot> registration: the seed's body and sensors, or Ciber-Rato's name, id and IR angles.
+  void register_robot(const char* data, size_t n, const sockaddr_in& from) {
+    iws_robot_def d;
+    int has_pose = 0;
+    iws_error err;
+    if (iws_robot_def_parse(data, n, "registration", &d, &has_pose, &err) != IWS_OK)
+      return refuse(from, err.message);
+    // Ciber-Rato's form names no body: it gets the default body and sensors, and its Measures
+    // keep Ciber-Rato's fields only.
+    const bool ciber = std::strstr(std::string(data, n).c_str(), "Width=") == nullptr;
+    if (d.id == 0)
+      for (int id = 1; id <= grid.count && d.id == 0; ++id)
+        if (!iws_world_robot_state(world, id)) d.id = id;
+    if (d.id < 1 || (!has_pose && d.id > grid.count))
+      return refuse(from, "Id " + std::to_string(d.id) + " is outside the grid (" +
+                              std::to_string(grid.count) + " positions)");
+    if (iws_world_robot_state(world, d.id))
+      return refuse(from, "Id " + std::to_string(d.id) + " is taken");
+    if (!has_pose) {
+      const iws_grid_position& p = grid.positions[d.id - 1];
+      d.x = p.x, d.y = p.y, d.dir = p.dir;
+    }
+    int id = 0;
+    if (iws_world_add_robot(world, &d, &id, &err) != IWS_OK) return refuse(from, err.message);
+    std::fprintf(stderr, "iwsimd: robot %d \"%s\" registered%s\n", id, d.name,
+                 ciber ? " (Ciber-Rato form)" : "");
+    accept_agent(from, id, ciber);
+  }
+
+  void on_reception(const char* data, size_t n, const sockaddr_in& from) {
+    std::string root;
+    if (!iwsd::parse_root(data, n, &root)) {
+      ++c.malformed;
+      return;
+    }
+    if (root == "Robot") register_robot(data, iwsd::datagram_length(data, n), from);
+    else if (root == "View") accept_agent(from, 0, false);
+    else ++c.unknown_root;  // Ciber-Rato drops these without a reply
+  }
+
+  void on_robot_agent(Agent& a, const char* data, size_t n) {
+    iwsd::Actions act;
+    if (!iwsd::parse_actions(data, n, &act)) {
+      ++c.malformed;
+      return;
+    }
+    ++c.actions;
+    a.answered = true;
+    const iws_robot_def* d = iws_world_robot_def(world, a.robot);
+    if (!d) return;  // removed by a viewer
+    if (act.has_motors && d->type != IWS_ROBOT_REAL) iws_world_set_motors(world, a.robot, act.left, act.right);
+    if (act.has_pose && d->type == IWS_ROBOT_REAL)
+      iws_world_set_pose(world, a.robot, act.x, act.y, act.dir * kPi / 180.0);
+    if (act.has_say) iws_world_say(world, a.robot, act.say.data(), act.say.size());
+    if (act.leds >= 0) a.leds = (a.leds & ~act.led_mask) | act.leds;
+  }
+
+  void on_viewer(Agent& a, const char* data, size_t n) {
+    std::string root;
+    if (!iwsd::parse_root(data, n, &root)) {
+      ++c.malformed;
+      return;
+    }
+    if (root == "LabReq") send_to(a.fd, a.addr, iwsd::lab_xml(map));
+    else if (root == "GridReq") send_to(a.fd, a.addr, iwsd::grid_xml(grid));
+    else if (root == "Start") running = true;
+    else if (root == "Stop") running = false;
+    else if (const int id = iwsd::parse_removal(data, n)) iws_world_remove_robot(world, id);
+    else ++c.unknown_root;
+  }
+
+  // Reads what has come on one socket; false when nothing was there.
+  bool drain(int fd, Agent* agent) {
+    char buf[kMaxDatagram + 2];
+    sockaddr_in from{};
+    socklen_t len = sizeof from;
+    const ssize_t n = recvfrom(fd, buf, sizeof buf, 0, (sockaddr*)&from, &len);
+    if (n < 0) return false;
+    if ((size_t)n > kMaxDatagram) {
+      ++c.oversize;
+      return true;
+    }
+    if (!agent) {
+      on_reception(buf, (size_t)n, from);
+      return true;
+    }
+    if (from.sin_addr.s_addr != agent->addr.sin_addr.s_addr || from.sin_port != agent->addr.sin_port) {
+      ++c.spoofed;
+      return true;
+    }
+    agent->last_heard_us = now_us();
+    if (agent->robot) on_robot_agent(*agent, buf, (size_t)n);
+    else on_viewer(*agent, buf, (size_t)n);
+    return true;
+  }
+
+  // Waits up to timeout_ms for datagrams and reads all that are there.
+  void receive(int timeout_ms) {
+    std::vector<pollfd> p;
+    p.push_back({reception, POLLIN, 0});
+    for (const Agent& a : agents) p.push_back({a.fd, POLLIN, 0});
+    if (poll(p.data(), p.size(), timeout_ms) <= 0) return;
+    while (drain(reception, nullptr)) {}
+    // Indexes, not references: a registration above may have grown the vector.
+    for (size_t i = 0; i + 1 < p.size(); ++i)
+      while (drain(agents[i].fd, &agents[i])) {}
+  }
+
+  int robot_agents() const {
+    int n = 0;
+    for (const Agent& a : agents) n += a.robot && iws_world_robot_state(world, a.robot);
+    return n;
+  }
+
+  bool all_answered() const {
+    bool any = false;
+    for (const Agent& a : agents)
+      if (a.robot && iws_world_robot_state(world, a.robot)) {
+        any = true;
+        if (!a.answered) return false;
+      }
+    return any;
+  }
+
+  // One cycle: the world steps (if asked), then every agent hears of it.
+  void cycle(bool step) {
+    if (step) {
+      iws_world_step(world);
+      ++time;
+    }
+    for (Agent& a : agents) {
+      a.answered = false;
+      if (a.robot) {
+        const iws_robot_state* s = iws_world_robot_state(world, a.robot);
+        if (!s) continue;
+        iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
+        iws_message msgs[8];
+        const int k = iws_world_messages(world, a.robot, msgs, 8);
+        for (int i = 0; i < k && i < 8; ++i)
+          m.heard.emplace_back(msgs[i].from, std::string(msgs[i].text, msgs[i].length));
+        send_to(a.fd, a.addr, iwsd::measures(m));
+      } else {
+        int ids[IWS_MAX_GRID_POSITIONS];
+        const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+        for (int i = 0; i < k; ++i)
+          send_to(a.fd, a.addr,
+                  iwsd::robot_status(*iws_world_robot_state(world, ids[i]),
+                                     *iws_world_robot_def(world, ids[i]), time,
+                                     running ? "Running" : "Stopped"));
+      }
+    }
+  }
+};
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind ADDR] "
+               "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
+               "[--agent-timeout-ms 1000] [--json]\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Server sv;
+  std::string param_path, bind = "127.0.0.1";
+  int port = 6000, cycle_ms = 0;
+  long max_cycles = -1, agent_timeout_ms = 1000;
+  bool lockstep = false, json = false;
+  iws_world_def wd = iws_world_def_default();
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool more = i + 1 < argc;
+    if (a == "--lab" && more) sv.lab_path = argv[++i];
+    else if (a == "--grid" && more) sv.grid_path = argv[++i];
+    else if (a == "--param" && more) param_path = argv[++i];
+    else if (a == "--port" && more) port = std::atoi(argv[++i]);
+    else if (a == "--bind" && more) bind = argv[++i];
+    else if (a == "--cycle-ms" && more) cycle_ms = std::atoi(argv[++i]);
+    else if (a == "--cycles" && more) max_cycles = std::atol(argv[++i]);
+    else if (a == "--seed" && more) wd.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--agent-timeout-ms" && more) agent_timeout_ms = std::atol(argv[++i]);
+    else if (a == "--no-noise") wd.noise = 0;
+    else if (a == "--lockstep") lockstep = true;
+    else if (a == "--autostart") sv.running = true;
+    else if (a == "--json") json = true;
+    else return usage();
+  }
+  if (sv.lab_path.empty() || sv.grid_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
+      agent_timeout_ms <= 0)
+    return usage();
+  iws_error err;
+  sv.params = iws_params_default();
+  if ((!param_path.empty() && iws_params_load(param_path.c_str(), &sv.params, &err) != IWS_OK) ||
+      iws_map_load_lab(sv.lab_path.c_str(), &sv.map, &err) != IWS_OK ||
+      iws_grid_load(sv.grid_path.c_str(), &sv.grid, &err) != IWS_OK) {
+    std::fprintf(stderr, "%s\n", err.message);
+    return 2;
+  }
+  if (cycle_ms == 0) cycle_ms = sv.params.cycle_time_ms;
+  wd.dt = cycle_ms / 1000.0;
+  wd.max_robots = IWS_MAX_GRID_POSITIONS;
+  if (iws_world_create(&wd, sv.map, &sv.world, &err) != IWS_OK) {
+    std::fprintf(stderr, "iwsimd: %s\n", err.message);
+    return 2;
+  }
+  sv.bind_addr.sin_family = AF_INET;
+  sv.bind_addr.sin_port = htons((uint16_t)port);
+  if (inet_pton(AF_INET, bind.c_str(), &sv.bind_addr.sin_addr) != 1) {
+    std::fprintf(stderr, "iwsimd: --bind %s is not an IPv4 address\n", bind.c_str());
+    return 2;
+  }
+  // No SO_REUSEADDR: a second server on a taken port is an error, not a silent share.
+  sv.reception = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (sv.reception < 0 || ::bind(sv.reception, (const sockaddr*)&sv.bind_addr, sizeof sv.bind_addr) != 0) {
+    std::fprintf(stderr, "iwsimd: cannot listen on %s:%d: %s\n", bind.c_str(), port,
+                 std::strerror(errno));
+    return 1;
+  }
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  std::fprintf(stderr, "iwsimd: listening on %s:%d, cycle %d ms, %s\n", bind.c_str(), port, cycle_ms,
+               lockstep ? "lockstep" : "real time");
+  const int64_t period_us = (int64_t)cycle_ms * 1000;
+  int64_t next = now_us() + period_us;
+  while (!g_stop && (max_cycles < 0 || sv.time < max_cycles)) {
+    const int64_t now = now_us();
+    // Lockstep, running: a step as soon as every robot agent has answered. Otherwise (real time,
+    // or stopped) a cycle every period; a lockstep agent silent past the timeout is counted.
+    const bool exact = lockstep && sv.running;
+    if (exact && sv.all_answered()) {
+      sv.cycle(true);
+      next = now + agent_timeout_ms * 1000;
+      continue;
+    }
+    if (now >= next) {
+      // Lockstep never steps a world without robot agents: how many such steps there would be
+      // depends on wall time.
+      const bool step = sv.running && (!lockstep || sv.robot_agents() > 0);
+      if (exact && step) ++sv.c.lockstep_timeouts;
+      sv.cycle(step);
+      next = (exact ? now : std::max(next, now - period_us)) + (exact ? agent_timeout_ms * 1000 : period_us);
+      continue;
+    }
+    sv.receive((int)((next - now + 999) / 1000));
+  }
+  const Counters& c = sv.c;
+  if (json)
+    std::printf("{\"cycles\":%d,\"robots\":%d,\"registrations\":%llu,\"refused\":%llu,"
+                "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
+                "\"actions\":%llu,\"lockstep_timeouts\":%llu,\"hash\":\"%016llx\"}\n",
+                sv.time, iws_world_robot_count(sv.world), (unsigned long long)c.registrations,
+                (unsigned long long)c.refused, (unsigned long long)c.malformed,
+                (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
+                (unsigned long long)c.spoofed, (unsigned long long)c.actions,
+                (unsigned long long)c.lockstep_timeouts, (unsigned long long)iws_world_hash(sv.world));
+  else
+    std::printf("iwsimd: %d cycles, %d robots; %llu registrations, %llu refused, %llu malformed, "
+                "%llu unknown, %llu oversize, %llu spoofed; hash %016llx\n",
+                sv.time, iws_world_robot_count(sv.world), (unsigned long long)c.registrations,
+                (unsigned long long)c.refused, (unsigned long long)c.malformed,
+                (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
+                (unsigned long long)c.spoofed, (unsigned long long)iws_world_hash(sv.world));
+  for (const Agent& a : sv.agents) close(a.fd);
+  close(sv.reception);
+  iws_world_destroy(sv.world);
+  iws_map_destroy(sv.map);
+  return 0;
+}

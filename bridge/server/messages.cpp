@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+#include "messages.hpp"
+
+#include <pugixml.hpp>
+
+#include "xml_doc.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+namespace iwsd {
+namespace {
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+// A document from a datagram, through the project's XML reader (no DOCTYPE, size limit, numbers
+// consumed whole). A trailing NUL is allowed (Ciber-Rato's C clients send one).
+bool load(iws::XmlDoc* doc, const char* data, size_t n) {
+  n = datagram_length(data, n);
+  if (std::memchr(data, '\0', n)) return false;
+  iws_error err;
+  return doc->load_buffer(data, n, "datagram", &err);
+}
+
+bool number(const iws::XmlDoc& doc, pugi::xml_node node, const char* name, double* out) {
+  iws_error err;
+  return node.attribute(name) && doc.number(node, name, true, out, &err);
+}
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+size_t datagram_length(const char* data, size_t n) {
+  while (n > 0 && data[n - 1] == '\0') --n;
+  return n;
+}
+
+bool parse_root(const char* data, size_t n, std::string* root) {
+  iws::XmlDoc doc;
+  if (!load(&doc, data, n)) return false;
+  *root = doc.root().name();
+  return true;
+}
+
+bool parse_actions(const char* data, size_t n, Actions* out) {
+  iws::XmlDoc doc;
+  if (!load(&doc, data, n)) return false;
+  pugi::xml_node a = doc.root();
+  if (std::strcmp(a.name(), "Actions") != 0) return false;
+  double l, r;
+  if (number(doc, a, "LeftMotor", &l) && number(doc, a, "RightMotor", &r))
+    out->has_motors = true, out->left = l, out->right = r;
+  double x, y, dir;
+  if (number(doc, a, "X", &x) && number(doc, a, "Y", &y) && number(doc, a, "DIR", &dir))
+    out->has_pose = true, out->x = x, out->y = y, out->dir = dir;
+  const char* leds[3] = {"EndLed", "ReturningLed", "VisitingLed"};
+  for (int k = 0; k < 3; ++k)
+    if (pugi::xml_attribute led = a.attribute(leds[k])) {
+      if (out->leds < 0) out->leds = 0;
+      out->led_mask |= 1 << k;
+      if (!std::strcmp(led.value(), "On")) out->leds |= 1 << k;  // any other value: off
+    }
+  if (pugi::xml_node say = a.child("Say")) {
+    const std::string text = say.child_value();
+    if (text.size() <= IWS_MESSAGE_MAX_SEND && !text.empty()) out->has_say = true, out->say = text;
+  }
+  if (pugi::xml_node req = a.child("SensorRequests"))
+    for (pugi::xml_attribute at = req.first_attribute(); at; at = at.next_attribute())
+      if (!std::strcmp(at.value(), "Yes")) out->requests.push_back(at.name());
+  return true;
+}
+
+int parse_removal(const char* data, size_t n) {
+  iws::XmlDoc doc;
+  if (!load(&doc, data, n)) return 0;
+  pugi::xml_node r = doc.root();
+  if (std::strcmp(r.name(), "Robot") != 0 || std::strcmp(r.attribute("Removed").value(), "Yes") != 0)
+    return 0;
+  return r.attribute("Id").as_int(0);
+}
+
+std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid) {
+  char buf[1024];
+  auto onoff = [](int v) { return v ? "On" : "Off"; };
+  std::snprintf(buf, sizeof buf,
+                "<Reply Status=\"Ok\">\n\t<Parameters SimTime=\"%d\" CycleTime=\"%d\" "
+                "CompassNoise=\"%g\" BeaconNoise=\"%g\" ObstacleNoise=\"%g\" MotorsNoise=\"%g\" "
+                "KeyTime=\"%d\" GPS=\"%s\" GPSLinNoise=\"%g\" GPSDirNoise=\"%g\" BeaconSensor=\"%s\" "
+                "CompassSensor=\"%s\" ScoreSensor=\"%s\" ShowActions=\"False\" NBeacons=\"%d\" "
+                "NRequestsPerCycle=\"%d\" ObstacleRequestable=\"%s\" BeaconRequestable=\"%s\" "
+                "GroundRequestable=\"%s\" CompassRequestable=\"%s\" CollisionRequestable=\"%s\" "
+                "ObstacleLatency=\"%d\" BeaconLatency=\"%d\" GroundLatency=\"%d\" "
+                "CompassLatency=\"%d\" CollisionLatency=\"%d\" BeaconAperture=\"%f\"",
+                p.sim_time, p.cycle_time_ms, p.compass_noise, p.beacon_noise, p.obstacle_noise,
+                p.motors_noise, p.key_time, onoff(p.gps), p.gps_lin_noise, p.gps_dir_noise,
+                onoff(p.beacon_sensor), onoff(p.compass_sensor), onoff(p.score_sensor), 0,
+                p.n_requests_per_cycle, onoff(p.obstacle_requestable), onoff(p.beacon_requestable),
+                onoff(p.ground_requestable), onoff(p.compass_requestable),
+                onoff(p.collision_requestable), p.obstacle_latency, p.beacon_latency,
+                p.ground_latency, p.compass_latency, p.collision_latency, p.beacon_aperture);
+  std::string s = buf;
+  // Paths only while the Reply stays under 1024 bytes (pClient reads it with recvfrom(1024)).
+  std::string paths;
+  if (!lab.empty()) paths += " Lab=\"" + lab + "\"";
+  if (!grid.empty()) paths += " Grid=\"" + grid + "\"";
+  if (s.size() + paths.size() + 20 < 1024) s += paths;
+  s += "\n/>\n</Reply>\n";
+  return s;
+}
+
+std::string reply_refused(const std::string& why) {
+  std::string w;
+  for (char c : why) w += c == '"' ? '\'' : (c == '<' || c == '>' || c == '&' ? ' ' : c);
+  return "<Reply Status=\"Refused\" Reason=\"" + w + "\"></Reply>\n";
+}
+
+std::string measures(const MeasureInput& m) {
+  const iws_robot_state& s = *m.s;
+  std::string out = "<Measures Time=\"" + std::to_string(m.time) + "\">\n\t<Sensors Collision=\"";
+  out += s.collision ? "Yes" : "No";
+  out += "\" Compass=\"" + g(std::round(s.compass * kDeg)) + "\" Ground=\"" + std::to_string(s.ground) + "\">\n";
+  for (int k = 0; k < s.proximity_count; ++k) {
+    const iws_proximity_reading& r = s.proximity[k];
+    out += "\t\t<IRSensor Id=\"" + std::to_string(r.id) + "\" Value=\"" + g(r.value) + "\"/>\n";
+  }
+  for (int b = 0; b < s.beacon_count; ++b)
+    out += "\t\t<BeaconSensor Id=\"" + std::to_string(b) + "\" Value=\"" +
+           (s.beacon_visible[b] ? g(std::round(s.beacon_angle[b] * kDeg)) : std::string("NotVisible")) + "\"/>\n";
+  if (!m.ciber) {  // Intellwheels extensions: encoders, GPS with heading
+    out += "\t\t<Encoders Left=\"" + std::to_string(s.encoder_ticks[0]) + "\" Right=\"" +
+           std::to_string(s.encoder_ticks[1]) + "\"/>\n";
+    out += "\t\t<GPS X=\"" + g(s.gps_x) + "\" Y=\"" + g(s.gps_y) + "\" Dir=\"" + g(s.gps_dir * kDeg) + "\" />\n";
+  }
+  for (const auto& h : m.heard)
+    out += "\t\t<Message From=\"" + std::to_string(h.first) + "\"><![CDATA[" + h.second + "]]></Message>\n";
+  out += "\t</Sensors>\n\t<Leds EndLed=\"";
+  out += (m.leds & 1) ? "On" : "Off";
+  out += "\" ReturningLed=\"";
+  out += (m.leds & 2) ? "On" : "Off";
+  out += "\" VisitingLed=\"";
+  out += (m.leds & 4) ? "On" : "Off";
+  out += "\"/>\n\t<Buttons Start=\"";
+  out += m.running ? "On" : "Off";
+  out += "\" Stop=\"";
+  out += m.running ? "Off" : "On";
+  out += "\"/>\n</Measures>\n";
+  return out;
+}
+
+std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, const char* state) {
+  const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
+  std::string out = "<Robot Name=\"" + std::string(d.name) + "\" Id=\"" + std::to_string(s.id) +
+                    "\" Height=\"" + g(d.height) + "\" Width=\"" + g(d.width) +
+                    "\" CenterOfMovement=\"" + g(d.com) + "\" Type=\"" + type + "\" Time=\"" +
+                    std::to_string(time) + "\" Score=\"0\" Collisions=\"" + std::to_string(s.collisions) +
+                    "\" Collision=\"" + (s.collision ? "True" : "False") + "\" State=\"" + state + "\">\n";
+  out += "\t<Position X=\"" + g(s.x) + "\" Y=\"" + g(s.y) + "\" Dir=\"" + g(s.dir * kDeg) + "\"/>\n</Robot>\n";
+  return out;
+}
+
+std::string lab_xml(const iws_map* map) {
+  std::string out = "<Lab Name=\"" + std::string(iws_map_name(map)) + "\" Height=\"" +
+                    g(iws_map_height(map)) + "\" Width=\"" + g(iws_map_width(map)) + "\">\n";
+  for (int i = 0; i < iws_map_beacon_count(map); ++i) {
+    const iws_beacon b = iws_map_beacon(map, i);
+    out += "\t<Beacon X=\"" + g(b.x) + "\" Y=\"" + g(b.y) + "\" Height=\"" + g(b.height) + "\"/>\n";
+  }
+  for (int i = 0; i < iws_map_target_count(map); ++i) {
+    const iws_target t = iws_map_target(map, i);
+    out += "\t<Target X=\"" + g(t.x) + "\" Y=\"" + g(t.y) + "\" Radius=\"" + g(t.radius) + "\"/>\n";
+  }
+  std::vector<iws_vec2> pts;
+  for (int i = 0; i < iws_map_wall_count(map); ++i) {
+    double h = 0;
+    const int n = iws_map_wall(map, i, &h, nullptr, 0);
+    pts.resize((size_t)n);
+    iws_map_wall(map, i, &h, pts.data(), n);
+    out += "\t<Wall Height=\"" + g(h) + "\">\n";
+    for (const iws_vec2& p : pts) out += "\t\t<Corner X=\"" + g(p.x) + "\" Y=\"" + g(p.y) + "\"/>\n";
+    out += "\t</Wall>\n";
+  }
+  return out + "</Lab>\n";
+}
+
+std::string grid_xml(const iws_grid& gr) {
+  std::string out = "<Grid>\n";
+  for (int i = 0; i < gr.count; ++i)
+    out += "\t<Position X=\"" + g(gr.positions[i].x) + "\" Y=\"" + g(gr.positions[i].y) + "\" Dir=\"" +
+           g(gr.positions[i].dir * kDeg) + "\"/>\n";
+  return out + "</Grid>\n";
+}
+
+}  // namespace iwsd

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// The Ciber-Rato / Intellwheels XML messages of iwsimd (see ../../shared/CIBERRATO-PROTOCOL.md):
+// what agents send (parsed) and what the server sends (formatted, Ciber-Rato's layout: tabs,
+// newlines and %g numbers, so existing agents and viewers read them unmodified).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "iwsim/iwsim.h"
+
+namespace iwsd {
+
+// What one Actions datagram carries; absent fields are not set.
+struct Actions {
+  bool has_motors = false;
+  double left = 0, right = 0;   // power, clamped to +-0.15 by the world
+  bool has_pose = false;        // a Real robot's pose: m, m, deg
+  double x = 0, y = 0, dir = 0;
+  bool has_say = false;
+  std::string say;              // at most 100 bytes (longer is ignored, as Ciber-Rato does)
+  int leds = -1;                // bits: 1 end, 2 returning, 4 visiting; -1 absent
+  int led_mask = 0;             // which LEDs were named
+  std::vector<std::string> requests;  // SensorRequests with "Yes"
+};
+
+// The datagram's length without its trailing NULs.
+size_t datagram_length(const char* data, size_t n);
+// Parses an agent's datagram. The root names the kind: "Actions", "Robot", "View", "Start",
+// "Stop", "LabReq", "GridReq", ... (returned in *root); false for malformed XML.
+bool parse_root(const char* data, size_t n, std::string* root);
+bool parse_actions(const char* data, size_t n, Actions* out);
+// A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
+int parse_removal(const char* data, size_t n);
+
+std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid);
+std::string reply_refused(const std::string& why);
+
+struct MeasureInput {
+  int time;                       // cycle number
+  const iws_robot_state* s;
+  const iws_robot_def* d;
+  bool ciber;                     // a Ciber-Rato robot: IR values as it prints them
+  bool running;                   // the Start/Stop buttons
+  int leds;
+  std::vector<std::pair<int, std::string>> heard;  // (from, text)
+};
+std::string measures(const MeasureInput& m);
+
+std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
+                         const char* state);
+std::string lab_xml(const iws_map* map);
+std::string grid_xml(const iws_grid& g);
+
+}  // namespace iwsd

@@ -1,0 +1,72 @@
+# SPDX-License-Identifier: MIT
+"""A small client for iwsimd (and the Ciber-Rato server): the Ciber-Rato / Intellwheels
+XML-over-UDP protocol, written from ../shared/CIBERRATO-PROTOCOL.md.
+
+    agent = Agent.robot(("127.0.0.1", 6000), '<Robot Name="a" Id="1"/>')
+    m = agent.measures()              # a parsed <Measures>
+    agent.actions(0.1, 0.1)           # <Actions LeftMotor RightMotor/>
+
+Every datagram the server sends ends with a NUL; it is stripped here. Registration goes to the
+server's port, everything after to the port the reply came from.
+"""
+import socket
+import xml.etree.ElementTree as ET
+
+
+class Refused(Exception):
+    pass
+
+
+class Agent:
+    def __init__(self, server, registration, timeout=5.0):
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.settimeout(timeout)
+        self.sock.sendto(registration.encode(), server)
+        root, self.peer = self.receive()
+        if root.tag != "Reply" or root.get("Status") != "Ok":
+            raise Refused(root.get("Reason", ET.tostring(root, encoding="unicode")))
+        self.parameters = root.find("Parameters")
+
+    @classmethod
+    def robot(cls, server, registration, timeout=5.0):
+        return cls(server, registration, timeout)
+
+    @classmethod
+    def viewer(cls, server, timeout=5.0):
+        return cls(server, "<View/>", timeout)
+
+    def receive(self):
+        data, peer = self.sock.recvfrom(65536)
+        if not data.endswith(b"\0"):
+            raise ValueError("server datagram without its trailing NUL: %r" % data[:60])
+        return ET.fromstring(data[:-1].decode()), peer
+
+    def receive_root(self, tag):
+        """The next datagram with this root (others, e.g. Robot status lines, are skipped)."""
+        while True:
+            root, _ = self.receive()
+            if root.tag == tag:
+                return root
+
+    def measures(self):
+        return self.receive_root("Measures")
+
+    def send(self, xml):
+        self.sock.sendto(xml.encode() if isinstance(xml, str) else xml, self.peer)
+
+    def actions(self, left=None, right=None, say=None, x=None, y=None, dir=None):
+        attrs = ""
+        if left is not None:
+            attrs += ' LeftMotor="%g" RightMotor="%g"' % (left, right)
+        if x is not None:
+            attrs += ' X="%r" Y="%r" DIR="%r"' % (x, y, dir)
+        body = "<Say><![CDATA[%s]]></Say>" % say if say else ""
+        self.send("<Actions%s>%s</Actions>" % (attrs, body))
+
+    def close(self):
+        self.sock.close()
+
+
+def ir_values(measures):
+    """{sensor id: value} of a Measures."""
+    return {int(e.get("Id")): float(e.get("Value")) for e in measures.iter("IRSensor")}
