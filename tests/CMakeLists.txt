@@ -45,7 +45,7 @@ set(IWSIM_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "Python w
 add_test(NAME cli_pytest
   COMMAND ${IWSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(cli_pytest PROPERTIES
-  ENVIRONMENT "IWSIM=$<TARGET_FILE:iwsim_cli>;IWBRIDGE=$<TARGET_FILE:iwbridge>;IWFW_SERIAL=$<TARGET_FILE:iwfw_serial>;IWSIM_LCM_PYTHON=${IWSIM_LCM_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
+  ENVIRONMENT "IWSIM=$<TARGET_FILE:iwsim_cli>;IWBRIDGE=$<TARGET_FILE:iwbridge>;IWSIMD=$<TARGET_FILE:iwsimd>;IWFW_SERIAL=$<TARGET_FILE:iwfw_serial>;IWSIM_LCM_PYTHON=${IWSIM_LCM_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
 
 # The XML parsers under libFuzzer with ASan and UBSan: a bounded smoke run (tests/fuzz/run_fuzz.sh
 # with a larger RUNS for a real campaign).

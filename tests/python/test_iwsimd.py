@@ -1,0 +1,178 @@
+# SPDX-License-Identifier: MIT
+"""iwsimd over real UDP on loopback, driven by tools/iwclient.py (a Ciber-Rato-style client written
+from the protocol description)."""
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+
+import pytest
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+import iwclient  # noqa: E402
+
+LABS = "tests/data/ciberrato-labs/CiberRato2008"
+LAB = LABS + "/Ciber2008_FinalLab.xml"
+GRID = LABS + "/Ciber2008_FinalGrid.xml"
+CIBER = ('<Robot Name="c{id}" Id="{id}"><IRSensor Id="0" Angle="0"/><IRSensor Id="1" Angle="60"/>'
+         '<IRSensor Id="2" Angle="-60"/><IRSensor Id="3" Angle="180"/></Robot>')
+
+
+def free_port():
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+class Server:
+    def __init__(self, root, *extra):
+        self.port = free_port()
+        self.p = subprocess.Popen(
+            [os.environ["IWSIMD"], "--lab", str(root / LAB), "--grid", str(root / GRID),
+             "--port", str(self.port), "--json", *[str(a) for a in extra]],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        line = self.p.stderr.readline()
+        assert "listening on 127.0.0.1:%d" % self.port in line, line + self.p.stderr.read()
+        self.addr = ("127.0.0.1", self.port)
+
+    def finish(self, stop=False):
+        """The server's summary; stop=True ends a server that has no --cycles."""
+        if stop:
+            self.p.send_signal(signal.SIGTERM)
+        out, err = self.p.communicate(timeout=20)
+        assert self.p.returncode == 0, err
+        return json.loads(out)
+
+
+def gps(m):
+    g = m.find("Sensors/GPS")
+    return float(g.get("X")), float(g.get("Y"))
+
+
+def test_a_taken_port_is_refused_with_a_clear_message(root):
+    holder = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    holder.bind(("127.0.0.1", 0))
+    port = holder.getsockname()[1]
+    r = subprocess.run([os.environ["IWSIMD"], "--lab", str(root / LAB), "--grid", str(root / GRID),
+                        "--port", str(port)], capture_output=True, text=True, timeout=10)
+    holder.close()
+    assert r.returncode == 1
+    assert "cannot listen on 127.0.0.1:%d" % port in r.stderr
+
+
+def test_a_ciber_rato_client_registers_gets_measures_every_cycle_drives_and_collides(root):
+    sv = Server(root, "--lockstep", "--autostart", "--cycles", 400, "--no-noise")
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    assert a.peer[1] != sv.port  # the reply came from the agent's own socket
+    assert a.parameters.get("CycleTime") == "50"
+    times, collided = [], False
+    for _ in range(400):
+        m = a.measures()
+        times.append(int(m.get("Time")))
+        assert sorted(iwclient.ir_values(m)) == [0, 1, 2, 3]
+        assert m.find("Sensors/GPS") is None  # the Ciber-Rato form: its own fields only
+        collided = collided or m.find("Sensors").get("Collision") == "Yes"
+        a.actions(0.15, 0.15)
+    assert times == list(range(1, 401))
+    assert collided  # straight ahead from the grid's first position ends against a wall
+    s = sv.finish()
+    assert s["cycles"] == 400 and s["registrations"] == 1 and s["actions"] == 399
+    assert s["lockstep_timeouts"] == 0
+
+
+def test_refusals_say_why(root):
+    sv = Server(root)
+    iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    with pytest.raises(iwclient.Refused, match="Id 1 is taken"):
+        iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    with pytest.raises(iwclient.Refused, match="Id 9 is outside the grid"):
+        iwclient.Agent.robot(sv.addr, CIBER.format(id=9))
+    with pytest.raises(iwclient.Refused, match="Width"):
+        iwclient.Agent.robot(sv.addr, '<Robot Name="w" Id="2" Width="-1"/>')
+    s = sv.finish(stop=True)
+    assert s["registrations"] == 1 and s["refused"] == 3
+
+
+def test_spoofed_malformed_and_oversize_datagrams_are_dropped_and_counted(root):
+    sv = Server(root, "--lockstep", "--autostart", "--cycles", 30, "--no-noise")
+    chair = open(root / "tests/data/robots/prototype.xml").read()
+    a = iwclient.Agent.robot(sv.addr, chair)
+    spoof = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    start = gps(a.measures())
+    for _ in range(29):
+        spoof.sendto(b'<Actions LeftMotor="0.15" RightMotor="0.15"/>', a.peer)
+        a.send(b"<Actions LeftMotor=")   # malformed
+        a.send(b"<Actions>" + b" " * 2000 + b"</Actions>")  # oversize
+        a.send(b"<Hello/>")              # an unknown root is malformed Actions too
+        a.actions(0, 0)
+        last = gps(a.measures())
+    assert last == start  # nobody but the agent drives its robot
+    s = sv.finish()
+    assert s["spoofed"] == 29 and s["oversize"] == 29 and s["malformed"] == 58
+
+
+def test_say_is_heard_by_a_robot_in_range(root):
+    sv = Server(root, "--lockstep", "--autostart", "--cycles", 20, "--no-noise")
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    b = iwclient.Agent.robot(sv.addr, CIBER.format(id=2))
+    heard = []
+    for n in range(19):
+        a.measures()
+        a.actions(0, 0, say="hello %d" % n if n == 5 else None)
+        mb = b.measures()
+        heard += [(e.get("From"), e.text) for e in mb.iter("Message")]
+        b.actions(0, 0)
+    assert heard == [("1", "hello 5")]
+    sv.finish()
+
+
+def test_a_viewer_session(root):
+    sv = Server(root, "--no-noise", "--cycle-ms", 10)
+    v = iwclient.Agent.viewer(sv.addr)
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    v.send("<LabReq/>")
+    lab = v.receive_root("Lab")
+    assert lab.get("Name") == "lab de teste" and len(lab.findall("Wall")) > 0
+    v.send("<GridReq/>")
+    assert len(v.receive_root("Grid").findall("Position")) == 3
+    status = v.receive_root("Robot")
+    assert status.get("Id") == "1" and status.get("State") == "Stopped"
+    assert a.measures().find("Buttons").get("Stop") == "On"
+    v.send("<Start/>")
+    while v.receive_root("Robot").get("State") != "Running":
+        pass
+    t0 = int(a.measures().get("Time"))
+    assert int(a.measures().get("Time")) > t0  # the clock runs
+    v.send("<Stop/>")
+    while v.receive_root("Robot").get("State") != "Stopped":
+        pass
+    a.measures()
+    t1 = int(a.measures().get("Time"))
+    assert int(a.measures().get("Time")) == t1  # and stops
+    v.send('<Robot Id="1" Removed="Yes"/>')
+    s = sv.finish(stop=True)
+    assert s["robots"] == 0
+
+
+def drive_lockstep(root, seed, delay=0.0):
+    """One agent wandering with noise on; the final state hash."""
+    import time
+    sv = Server(root, "--lockstep", "--autostart", "--cycles", 200, "--seed", seed)
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    for n in range(199):
+        ir = iwclient.ir_values(a.measures())
+        if delay:
+            time.sleep(delay)
+        a.actions(0.1, 0.1) if ir[0] < 1.0 else a.actions(-0.05, 0.05)
+    a.measures()
+    return sv.finish()["hash"]
+
+
+def test_lockstep_runs_do_not_depend_on_wall_time(root):
+    first = drive_lockstep(root, 7)
+    assert drive_lockstep(root, 7, delay=0.003) == first
+    assert drive_lockstep(root, 8) != first  # the seed matters: the hash sees the noise
