@@ -46,7 +46,8 @@ set_target_properties(iwbridge_bench PROPERTIES OUTPUT_NAME iwbridge-bench)
 target_link_libraries(iwbridge_bench PRIVATE iwproto)
 
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
-add_executable(iwsimd server/iwsimd.cpp server/messages.cpp)
+add_executable(iwsimd server/iwsimd.cpp server/messages.cpp src/lcm_out.cpp)
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
-target_link_libraries(iwsimd PRIVATE iwsim_internal pugixml::static)
+target_include_directories(iwsimd PRIVATE src)
+target_link_libraries(iwsimd PRIVATE iwsim_internal pugixml::static iwproto iwsim_lcmtypes)
 install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,17 +4,19 @@
 //
 //   iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind 127.0.0.1]
 //          [--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise]
-//          [--agent-timeout-ms 1000] [--json]
+//          [--agents N] [--agent-timeout-ms 1000] [--lcm URL] [--json]
 //
 // The core so far (issue 5 is open): registration of robots (the seed's <Robot> with its body and
 // sensors, or Ciber-Rato's Name/Id/IRSensor angles) and viewers (<View/>); the reply from a new
 // per-agent socket; Actions (motors, a Real robot's pose, Say, LEDs); Measures every cycle; the
 // viewer's LabReq, GridReq, Start, Stop and robot removal, and a <Robot> status per robot per cycle.
+// With --lcm, every body's pose every cycle on IWSIM/<id>/POSE (pose_t, simulation time).
 // Only the registered source may drive a robot (others are dropped and counted). The port is
 // refused when taken (no SO_REUSEADDR).
 //
 // Time: real time steps every cycle; --lockstep steps as soon as every robot agent has answered
-// the last Measures (or, counted, after --agent-timeout-ms), so a run does not depend on wall time.
+// the last Measures (or, counted, after --agent-timeout-ms), so a run does not depend on wall time;
+// it starts once --agents N robot agents have registered (until then cycles go by, not stepping).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -33,6 +35,7 @@
 #include <vector>
 
 #include "iwsim/iwsim.h"
+#include "lcm_out.hpp"
 #include "messages.hpp"
 
 namespace {
@@ -77,6 +80,7 @@ struct Server {
   Counters c;
   bool running = false;
   int time = 0;  // cycles stepped
+  iwb::LcmOut out;  // every body's pose each cycle, stamped with simulation time
 
   void send_to(int fd, const sockaddr_in& to, const std::string& xml) {
     // Every server datagram ends with a NUL (libRobSock relies on it).
@@ -249,6 +253,12 @@ struct Server {
       iws_world_step(world);
       ++time;
     }
+    if (out.active()) {
+      int ids[IWS_MAX_GRID_POSITIONS];
+      const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+      const int64_t utime = std::llround(iws_world_time(world) * 1e6);
+      for (int i = 0; i < k; ++i) out.pose(utime, *iws_world_robot_state(world, ids[i]));
+    }
     for (Agent& a : agents) {
       a.answered = false;
       if (a.robot) {
@@ -277,7 +287,7 @@ int usage() {
   std::fprintf(stderr,
                "usage: iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind ADDR] "
                "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
-               "[--agent-timeout-ms 1000] [--json]\n");
+               "[--agents N] [--agent-timeout-ms 1000] [--lcm URL] [--json]\n");
   return 2;
 }
 
@@ -285,9 +295,10 @@ int usage() {
 
 int main(int argc, char** argv) {
   Server sv;
-  std::string param_path, bind = "127.0.0.1";
+  std::string param_path, bind = "127.0.0.1", lcm_url;
   int port = 6000, cycle_ms = 0;
   long max_cycles = -1, agent_timeout_ms = 1000;
+  int min_agents = 1;
   bool lockstep = false, json = false;
   iws_world_def wd = iws_world_def_default();
   for (int i = 1; i < argc; ++i) {
@@ -302,6 +313,8 @@ int main(int argc, char** argv) {
     else if (a == "--cycles" && more) max_cycles = std::atol(argv[++i]);
     else if (a == "--seed" && more) wd.seed = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--agent-timeout-ms" && more) agent_timeout_ms = std::atol(argv[++i]);
+    else if (a == "--agents" && more) min_agents = std::atoi(argv[++i]);
+    else if (a == "--lcm" && more) lcm_url = argv[++i];
     else if (a == "--no-noise") wd.noise = 0;
     else if (a == "--lockstep") lockstep = true;
     else if (a == "--autostart") sv.running = true;
@@ -309,7 +322,7 @@ int main(int argc, char** argv) {
     else return usage();
   }
   if (sv.lab_path.empty() || sv.grid_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
-      agent_timeout_ms <= 0)
+      agent_timeout_ms <= 0 || min_agents < 1)
     return usage();
   iws_error err;
   sv.params = iws_params_default();
@@ -325,6 +338,11 @@ int main(int argc, char** argv) {
   if (iws_world_create(&wd, sv.map, &sv.world, &err) != IWS_OK) {
     std::fprintf(stderr, "iwsimd: %s\n", err.message);
     return 2;
+  }
+  std::string lerr;
+  if (!sv.out.open(lcm_url, "", 0, &lerr)) {
+    std::fprintf(stderr, "iwsimd: %s\n", lerr.c_str());
+    return 1;
   }
   sv.bind_addr.sin_family = AF_INET;
   sv.bind_addr.sin_port = htons((uint16_t)port);
@@ -349,7 +367,7 @@ int main(int argc, char** argv) {
     const int64_t now = now_us();
     // Lockstep, running: a step as soon as every robot agent has answered. Otherwise (real time,
     // or stopped) a cycle every period; a lockstep agent silent past the timeout is counted.
-    const bool exact = lockstep && sv.running;
+    const bool exact = lockstep && sv.running && sv.robot_agents() >= min_agents;
     if (exact && sv.all_answered()) {
       sv.cycle(true);
       next = now + agent_timeout_ms * 1000;
@@ -358,7 +376,7 @@ int main(int argc, char** argv) {
     if (now >= next) {
       // Lockstep never steps a world without robot agents: how many such steps there would be
       // depends on wall time.
-      const bool step = sv.running && (!lockstep || sv.robot_agents() > 0);
+      const bool step = sv.running && (!lockstep || exact);
       if (exact && step) ++sv.c.lockstep_timeouts;
       sv.cycle(step);
       next = (exact ? now : std::max(next, now - period_us)) + (exact ? agent_timeout_ms * 1000 : period_us);
@@ -383,6 +401,7 @@ int main(int argc, char** argv) {
                 (unsigned long long)c.refused, (unsigned long long)c.malformed,
                 (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
                 (unsigned long long)c.spoofed, (unsigned long long)iws_world_hash(sv.world));
+  sv.out.close();
   for (const Agent& a : sv.agents) close(a.fd);
   close(sv.reception);
   iws_world_destroy(sv.world);

@@ -31,8 +31,8 @@ void LcmOut::close() {
   lcm_ = nullptr;
 }
 
-std::string LcmOut::channel(const char* what) const {
-  return "IWSIM/" + std::to_string(robot_) + "/" + what;
+std::string LcmOut::channel(const char* what, int robot) const {
+  return "IWSIM/" + std::to_string(robot) + "/" + what;
 }
 
 void LcmOut::emit(const std::string& ch, int64_t utime, const std::vector<uint8_t>& data) {
@@ -60,15 +60,15 @@ std::vector<uint8_t> encode(const T& m, int (*size)(const T*), int (*enc)(void*,
 
 void LcmOut::pose(int64_t utime, const iws_robot_state& s) {
   if (!active()) return;
-  iwsim_pose_t m{utime, robot_, s.x, s.y, s.dir, s.v, s.omega, (int8_t)s.collision,
+  iwsim_pose_t m{utime, s.id, s.x, s.y, s.dir, s.v, s.omega, (int8_t)s.collision,
                  (int32_t)s.collisions};
-  emit(channel("POSE"), utime, encode(m, iwsim_pose_t_encoded_size, iwsim_pose_t_encode));
+  emit(channel("POSE", s.id), utime, encode(m, iwsim_pose_t_encoded_size, iwsim_pose_t_encode));
 }
 
 void LcmOut::motors(int64_t utime, double left, double right, int enable) {
   if (!active()) return;
   iwsim_motor_cmd_t m{utime, robot_, left, right, (int8_t)enable};
-  emit(channel("MOTORS"), utime, encode(m, iwsim_motor_cmd_t_encoded_size, iwsim_motor_cmd_t_encode));
+  emit(channel("MOTORS", robot_), utime, encode(m, iwsim_motor_cmd_t_encoded_size, iwsim_motor_cmd_t_encode));
 }
 
 void LcmOut::proximity_as(int64_t utime, const char* what, const iwp_channel* ch, int n) {
@@ -77,20 +77,20 @@ void LcmOut::proximity_as(int64_t utime, const char* what, const iwp_channel* ch
   std::vector<int32_t> value((size_t)n + 1);
   for (int k = 0; k < n; ++k) kind[(size_t)k] = (int8_t)ch[k].kind, status[(size_t)k] = (int8_t)ch[k].status, value[(size_t)k] = ch[k].value;
   iwsim_proximity_t m{utime, robot_, n, kind.data(), status.data(), value.data()};
-  emit(channel(what), utime, encode(m, iwsim_proximity_t_encoded_size, iwsim_proximity_t_encode));
+  emit(channel(what, robot_), utime, encode(m, iwsim_proximity_t_encoded_size, iwsim_proximity_t_encode));
 }
 
 void LcmOut::status(int64_t utime, const char* mode, int flags, int faults, int64_t cycles) {
   if (!active()) return;
   iwsim_status_t m{utime, robot_, const_cast<char*>(mode), flags, faults, cycles};
-  emit(channel("STATUS"), utime, encode(m, iwsim_status_t_encoded_size, iwsim_status_t_encode));
+  emit(channel("STATUS", robot_), utime, encode(m, iwsim_status_t_encoded_size, iwsim_status_t_encode));
 }
 
 void LcmOut::frame(int64_t utime, const char* port, int direction, const uint8_t* data, size_t n) {
   if (!active()) return;
   iwsim_frame_t m{utime, robot_, const_cast<char*>(port), (int8_t)direction, (int32_t)n,
                   const_cast<uint8_t*>(data)};
-  emit(channel("FRAME"), utime, encode(m, iwsim_frame_t_encoded_size, iwsim_frame_t_encode));
+  emit(channel("FRAME", robot_), utime, encode(m, iwsim_frame_t_encoded_size, iwsim_frame_t_encode));
 }
 
 }  // namespace iwb

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// What the bridge tells the rest of the system: LCM messages on a URL (optional), and a capture
+// What the bridge and the world server tell the rest of the system: LCM messages on a URL (optional), and a capture
 // in LCM's own event-log format (optional), holding every serial frame that crossed a port and
 // every message the bridge published, stamped with simulation time. lcm-logplayer and lcm-spy
 // read the capture; so does `python -c "import lcm; lcm.EventLog(path)"`.
@@ -21,7 +21,8 @@ namespace iwb {
 
 class LcmOut {
  public:
-  // False with *err set when the URL or the capture file cannot be opened.
+  // False with *err set when the URL or the capture file cannot be opened. `robot` names the
+  // channels of everything but poses (a pose carries its robot: a world server publishes all).
   bool open(const std::string& url, const std::string& capture, int robot, std::string* err);
   void close();
   bool active() const { return lcm_ || log_; }
@@ -37,7 +38,7 @@ class LcmOut {
 
  private:
   void emit(const std::string& channel, int64_t utime, const std::vector<uint8_t>& data);
-  std::string channel(const char* what) const;
+  std::string channel(const char* what, int robot) const;
   lcm_t* lcm_ = nullptr;
   lcm_eventlog_t* log_ = nullptr;
   int robot_ = 0;

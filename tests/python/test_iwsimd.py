@@ -176,3 +176,30 @@ def test_lockstep_runs_do_not_depend_on_wall_time(root):
     first = drive_lockstep(root, 7)
     assert drive_lockstep(root, 7, delay=0.003) == first
     assert drive_lockstep(root, 8) != first  # the seed matters: the hash sees the noise
+
+
+def test_every_body_is_published_on_lcm_every_cycle(root, tmp_path):
+    sys.path.insert(0, os.environ["IWSIM_LCM_PYTHON"])
+    import lcm
+    import iwsim as types
+    log = tmp_path / "poses.lcmlog"
+    sv = Server(root, "--lockstep", "--agents", 2, "--autostart", "--cycles", 20, "--no-noise",
+                "--lcm", "file://%s?mode=w" % log)
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    b = iwclient.Agent.robot(sv.addr, CIBER.format(id=2))
+    for _ in range(19):
+        for agent, turn in ((a, 0.1), (b, -0.1)):  # turning on the spot, opposite ways
+            agent.measures()
+            agent.actions(turn, -turn)
+    sv.finish()
+    poses = {1: [], 2: []}
+    for ev in lcm.EventLog(str(log), "r"):
+        p = types.pose_t.decode(ev.data)
+        assert ev.channel == "IWSIM/%d/POSE" % p.robot
+        poses[p.robot].append(p)
+    for rid in (1, 2):
+        times = [p.utime for p in poses[rid]]
+        assert times[-1] == 20 * 50000  # simulation time, us
+        # one pose per cycle once both agents are in (before, cycles go by without a step)
+        assert [t for t in times if t > 0] == [50000 * k for k in range(1, 21)]
+    assert poses[1][-1].omega != 0 and poses[1][-1].omega == -poses[2][-1].omega
