@@ -4,14 +4,15 @@
 //
 //   iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind 127.0.0.1]
 //          [--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise]
-//          [--agents N] [--agent-timeout-ms 1000] [--lcm URL] [--json]
+//          [--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--lcm URL] [--json]
 //
 // The core so far (issue 5 is open): registration of robots (the seed's <Robot> with its body and
 // sensors, or Ciber-Rato's Name/Id/IRSensor angles) and viewers (<View/>); the reply from a new
 // per-agent socket; Actions (motors, a Real robot's pose, Say, LEDs); Measures every cycle; the
 // viewer's LabReq, GridReq, Start, Stop and robot removal, and a <Robot> status per robot per cycle.
 // With --lcm, every body's pose every cycle on IWSIM/<id>/POSE (pose_t, simulation time).
-// Only the registered source may drive a robot (others are dropped and counted). The port is
+// Only the registered source may drive a robot (others are dropped and counted); an agent may
+// send --max-per-cycle datagrams a cycle (a flood beyond is dropped and counted). The port is
 // refused when taken (no SO_REUSEADDR).
 //
 // Time: real time steps every cycle; --lockstep steps as soon as every robot agent has answered
@@ -59,13 +60,14 @@ struct Agent {
   int robot = 0;        // 0: a viewer
   bool ciber = false;   // registered the Ciber-Rato way: Measures without the Intellwheels fields
   bool answered = false;
+  int budget = 0;       // datagrams it may still send this cycle (a flood beyond is dropped)
   int leds = 0;
   int64_t last_heard_us = 0;
 };
 
 struct Counters {
   uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
-           spoofed = 0, actions = 0, lockstep_timeouts = 0;
+           spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0;
 };
 
 struct Server {
@@ -80,6 +82,7 @@ struct Server {
   Counters c;
   bool running = false;
   int time = 0;  // cycles stepped
+  int max_per_cycle = 16;  // datagrams one agent may send per cycle
   iwb::LcmOut out;  // every body's pose each cycle, stamped with simulation time
 
   void send_to(int fd, const sockaddr_in& to, const std::string& xml) {
@@ -118,6 +121,7 @@ struct Server {
     a.ciber = ciber;
     a.last_heard_us = now_us();
     a.answered = true;  // ready for its first Measures
+    a.budget = max_per_cycle;
     ++c.registrations;
     send_to(a.fd, from, iwsd::reply_ok(params, lab_path, grid_path));
     agents.push_back(a);
@@ -214,6 +218,11 @@ struct Server {
       return true;
     }
     agent->last_heard_us = now_us();
+    if (agent->budget <= 0) {
+      ++c.flooded;
+      return true;
+    }
+    --agent->budget;
     if (agent->robot) on_robot_agent(*agent, buf, (size_t)n);
     else on_viewer(*agent, buf, (size_t)n);
     return true;
@@ -261,6 +270,7 @@ struct Server {
     }
     for (Agent& a : agents) {
       a.answered = false;
+      a.budget = max_per_cycle;
       if (a.robot) {
         const iws_robot_state* s = iws_world_robot_state(world, a.robot);
         if (!s) continue;
@@ -287,7 +297,7 @@ int usage() {
   std::fprintf(stderr,
                "usage: iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind ADDR] "
                "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
-               "[--agents N] [--agent-timeout-ms 1000] [--lcm URL] [--json]\n");
+               "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--lcm URL] [--json]\n");
   return 2;
 }
 
@@ -313,6 +323,7 @@ int main(int argc, char** argv) {
     else if (a == "--cycles" && more) max_cycles = std::atol(argv[++i]);
     else if (a == "--seed" && more) wd.seed = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--agent-timeout-ms" && more) agent_timeout_ms = std::atol(argv[++i]);
+    else if (a == "--max-per-cycle" && more) sv.max_per_cycle = std::atoi(argv[++i]);
     else if (a == "--agents" && more) min_agents = std::atoi(argv[++i]);
     else if (a == "--lcm" && more) lcm_url = argv[++i];
     else if (a == "--no-noise") wd.noise = 0;
@@ -322,7 +333,8 @@ int main(int argc, char** argv) {
     else return usage();
   }
   if (sv.lab_path.empty() || sv.grid_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
-      agent_timeout_ms <= 0 || min_agents < 1)
+      agent_timeout_ms <= 0 || min_agents < 1 ||
+      sv.max_per_cycle < 1)
     return usage();
   iws_error err;
   sv.params = iws_params_default();
@@ -388,19 +400,20 @@ int main(int argc, char** argv) {
   if (json)
     std::printf("{\"cycles\":%d,\"robots\":%d,\"registrations\":%llu,\"refused\":%llu,"
                 "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
-                "\"actions\":%llu,\"lockstep_timeouts\":%llu,\"hash\":\"%016llx\"}\n",
+                "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"hash\":\"%016llx\"}\n",
                 sv.time, iws_world_robot_count(sv.world), (unsigned long long)c.registrations,
                 (unsigned long long)c.refused, (unsigned long long)c.malformed,
                 (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
-                (unsigned long long)c.spoofed, (unsigned long long)c.actions,
+                (unsigned long long)c.spoofed, (unsigned long long)c.flooded, (unsigned long long)c.actions,
                 (unsigned long long)c.lockstep_timeouts, (unsigned long long)iws_world_hash(sv.world));
   else
     std::printf("iwsimd: %d cycles, %d robots; %llu registrations, %llu refused, %llu malformed, "
-                "%llu unknown, %llu oversize, %llu spoofed; hash %016llx\n",
+                "%llu unknown, %llu oversize, %llu spoofed, %llu flooded; hash %016llx\n",
                 sv.time, iws_world_robot_count(sv.world), (unsigned long long)c.registrations,
                 (unsigned long long)c.refused, (unsigned long long)c.malformed,
                 (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
-                (unsigned long long)c.spoofed, (unsigned long long)iws_world_hash(sv.world));
+                (unsigned long long)c.spoofed, (unsigned long long)c.flooded,
+                (unsigned long long)iws_world_hash(sv.world));
   sv.out.close();
   for (const Agent& a : sv.agents) close(a.fd);
   close(sv.reception);

@@ -203,3 +203,22 @@ def test_every_body_is_published_on_lcm_every_cycle(root, tmp_path):
         # one pose per cycle once both agents are in (before, cycles go by without a step)
         assert [t for t in times if t > 0] == [50000 * k for k in range(1, 21)]
     assert poses[1][-1].omega != 0 and poses[1][-1].omega == -poses[2][-1].omega
+
+
+def test_a_flood_from_one_agent_is_cut_to_its_budget_and_the_others_miss_no_cycle(root):
+    sv = Server(root, "--lockstep", "--agents", 2, "--autostart", "--cycles", 30, "--no-noise")
+    flooder = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    good = iwclient.Agent.robot(sv.addr, CIBER.format(id=2))
+    flood = b'<Actions LeftMotor="0.15" RightMotor="0.15"/>'
+    times = []
+    for _ in range(29):
+        flooder.measures()
+        for _ in range(300):
+            flooder.send(flood)
+        times.append(int(good.measures().get("Time")))
+        good.actions(0, 0)
+    s = sv.finish()
+    assert times == list(range(1, 30))  # every cycle, in order
+    assert s["flooded"] > 0
+    # 16 a cycle at most from the flooder (the kernel may drop some of the rest), 1 from the other
+    assert s["actions"] <= 16 * 30 + 29
