@@ -134,9 +134,15 @@ struct Server {
     iws_error err;
     if (iws_robot_def_parse(data, n, "registration", &d, &has_pose, &err) != IWS_OK)
       return refuse(from, err.message);
-    // Ciber-Rato's form names no body: it gets the default body and sensors, and its Measures
-    // keep Ciber-Rato's fields only.
+    // Ciber-Rato's form names no body: it gets the default body (a 1 x 1 square, not yet
+    // Ciber-Rato's disc of diameter 1) and its Measures keep Ciber-Rato's fields only.
     const bool ciber = std::strstr(std::string(data, n).c_str(), "Width=") == nullptr;
+    if (ciber)  // Ciber-Rato's IR sensors sit on the rim of its body (radius 0.5) at their angle
+      for (int k = 0; k < d.sensor_count; ++k)
+        if (d.sensors[k].x == 0 && d.sensors[k].y == 0) {
+          d.sensors[k].x = 0.5 * std::cos(d.sensors[k].angle);
+          d.sensors[k].y = 0.5 * std::sin(d.sensors[k].angle);
+        }
     if (d.id == 0)
       for (int id = 1; id <= grid.count && d.id == 0; ++id)
         if (!iws_world_robot_state(world, id)) d.id = id;

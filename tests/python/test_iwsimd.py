@@ -222,3 +222,41 @@ def test_a_flood_from_one_agent_is_cut_to_its_budget_and_the_others_miss_no_cycl
     assert s["flooded"] > 0
     # 16 a cycle at most from the flooder (the kernel may drop some of the rest), 1 from the other
     assert s["actions"] <= 16 * 30 + 29
+
+
+def test_the_seeds_registrations_are_accepted_with_their_values(root):
+    sv = Server(root, "--no-noise", "--cycle-ms", 10)
+    v = iwclient.Agent.viewer(sv.addr)
+    # Fig 5.12, the prototype chair; Fig 4.13 with its typos (Heigth, COMass) and Table 4.3's
+    # AccerelationCurve
+    iwclient.Agent.robot(sv.addr, open(root / "tests/data/robots/prototype.xml").read())
+    iwclient.Agent.robot(sv.addr, '<Robot Name="Teste" Id="2" Type="Simulated" Heigth="0.8" '
+                                  'Width="1.2" COMass="0.7" MaxSpeed="0.4" AccerelationCurve="0.5">'
+                                  '<IRSensor Id="0" X="0.3" Y="0" Angle="0" Cone="40"/></Robot>')
+    seen = {}
+    while len(seen) < 2:
+        r = v.receive_root("Robot")
+        seen[r.get("Id")] = r
+    one, two = seen["1"], seen["2"]
+    assert (one.get("Name"), one.get("Height"), one.get("Width"), one.get("CenterOfMovement")) == \
+        ("WheelChair1", "0.66", "1.04", "0.81")
+    assert (two.get("Name"), two.get("Height"), two.get("Width"), two.get("CenterOfMovement"),
+            two.get("Type")) == ("Teste", "0.8", "1.2", "0.7", "Simulated")
+    sv.finish(stop=True)
+
+
+def test_a_real_agents_reported_pose_is_what_the_others_sense(root):
+    sv = Server(root, "--lockstep", "--agents", 2, "--autostart", "--cycles", 10, "--no-noise")
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))  # at (2.4, 12.8), facing -y
+    real = iwclient.Agent.robot(sv.addr, '<Robot Name="chair" Id="2" Type="Real" X="20" Y="2"/>')
+    front = []
+    for n in range(9):
+        front.append(iwclient.ir_values(a.measures())[0])
+        a.actions(0, 0)
+        real.measures()
+        # the real chair reports itself 1.5 m in front of robot 1 from cycle 4 on
+        real.actions(x=2.4, y=11.3, dir=0.0) if n >= 3 else real.actions(x=20.0, y=2.0, dir=0.0)
+    sv.finish()
+    assert len(set(front[:4])) == 1 and front[0] < 1.0  # nothing near yet
+    # then the reported body: its near face at 11.8, robot 1's front sensor on its rim at 12.3
+    assert front[4:] == [2.0] * 5
