@@ -20,6 +20,7 @@ class Refused(Exception):
 class Agent:
     def __init__(self, server, registration, timeout=5.0):
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.timeout = timeout
         self.sock.settimeout(timeout)
         self.sock.sendto(registration.encode(), server)
         root, self.peer = self.receive()
@@ -47,6 +48,17 @@ class Agent:
             root, _ = self.receive()
             if root.tag == tag:
                 return root
+
+    def drain(self):
+        """Drops every datagram already waiting (a real-time server keeps sending)."""
+        self.sock.setblocking(False)
+        try:
+            while True:
+                self.sock.recvfrom(65536)
+        except BlockingIOError:
+            pass
+        finally:
+            self.sock.settimeout(self.timeout)
 
     def measures(self):
         return self.receive_root("Measures")

@@ -145,15 +145,20 @@ def test_a_viewer_session(root):
     v.send("<Start/>")
     while v.receive_root("Robot").get("State") != "Running":
         pass
+    a.drain()  # Measures from before the start
     t0 = int(a.measures().get("Time"))
     assert int(a.measures().get("Time")) > t0  # the clock runs
     v.send("<Stop/>")
     while v.receive_root("Robot").get("State") != "Stopped":
         pass
-    a.measures()
+    a.drain()  # Measures from before the stop
     t1 = int(a.measures().get("Time"))
     assert int(a.measures().get("Time")) == t1  # and stops
     v.send('<Robot Id="1" Removed="Yes"/>')
+    v.sock.settimeout(0.5)  # 50 cycles: once robot 1 is gone, no status comes any more
+    with pytest.raises(socket.timeout):
+        while True:
+            v.receive_root("Robot")
     s = sv.finish(stop=True)
     assert s["robots"] == 0
 
