@@ -23,7 +23,6 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/socket.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -37,6 +36,7 @@
 
 #include "iwsim/iwsim.h"
 #include "lcm_out.hpp"
+#include "wall_clock.hpp"
 #include "messages.hpp"
 
 namespace {
@@ -47,12 +47,7 @@ constexpr double kPi = 3.14159265358979323846;
 volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
-// The server's wall clock, for pacing only (the world never reads one).
-int64_t now_us() {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (int64_t)t.tv_sec * 1000000 + t.tv_nsec / 1000;
-}
+using iwb::now_us;
 
 struct Agent {
   int fd = -1;          // its own server socket

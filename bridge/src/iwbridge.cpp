@@ -26,7 +26,6 @@
 // the control software hangs up the motors are zeroed and the run is summarised.
 #include <poll.h>
 #include <signal.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -47,15 +46,11 @@
 #include "pty.hpp"
 #include "replay.hpp"
 #include "registry.h"
+#include "wall_clock.hpp"
 
 namespace {
 
-// The bridge's wall clock (the world never reads one; the bridge paces it in real time).
-int64_t now_us() {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (int64_t)t.tv_sec * 1000000 + t.tv_nsec / 1000;
-}
+using iwb::now_us;
 
 volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
