@@ -265,3 +265,18 @@ def test_a_real_agents_reported_pose_is_what_the_others_sense(root):
     assert len(set(front[:4])) == 1 and front[0] < 1.0  # nothing near yet
     # then the reported body: its near face at 11.8, robot 1's front sensor on its rim at 12.3
     assert front[4:] == [2.0] * 5
+
+
+def test_twenty_agents_at_once_each_get_every_cycle(root):
+    sv = Server(root, "--lockstep", "--agents", 20, "--autostart", "--cycles", 50, "--no-noise")
+    agents = [iwclient.Agent.robot(
+        sv.addr, '<Robot Name="r%d" Id="%d" X="%g" Y="%g" DIR="90"/>'
+        % (i + 1, i + 1, 3.0 + 2.5 * (i % 10), 3.0 + 4.0 * (i // 10))) for i in range(20)]
+    times = {i: [] for i in range(20)}
+    for _ in range(50):
+        for i, a in enumerate(agents):
+            times[i].append(int(a.measures().get("Time")))
+            a.actions(0.05, 0.05)
+    s = sv.finish()
+    assert all(t == list(range(1, 51)) for t in times.values())
+    assert s["robots"] == 20 and s["registrations"] == 20 and s["lockstep_timeouts"] == 0
