@@ -18,10 +18,13 @@ class Refused(Exception):
 
 
 class Agent:
-    def __init__(self, server, registration, timeout=5.0):
+    def __init__(self, server, registration, timeout=5.0, trace=None):
+        """trace(way, text), if given, sees every datagram: way ">" sent, "<" received."""
+        self.trace = trace
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.timeout = timeout
         self.sock.settimeout(timeout)
+        self._trace(">", registration)
         self.sock.sendto(registration.encode(), server)
         root, self.peer = self.receive()
         if root.tag != "Reply" or root.get("Status") != "Ok":
@@ -29,15 +32,20 @@ class Agent:
         self.parameters = root.find("Parameters")
 
     @classmethod
-    def robot(cls, server, registration, timeout=5.0):
-        return cls(server, registration, timeout)
+    def robot(cls, server, registration, timeout=5.0, trace=None):
+        return cls(server, registration, timeout, trace)
 
     @classmethod
-    def viewer(cls, server, timeout=5.0):
-        return cls(server, "<View/>", timeout)
+    def viewer(cls, server, timeout=5.0, trace=None):
+        return cls(server, "<View/>", timeout, trace)
+
+    def _trace(self, way, data):
+        if self.trace:
+            self.trace(way, data if isinstance(data, str) else data.decode(errors="replace"))
 
     def receive(self):
         data, peer = self.sock.recvfrom(65536)
+        self._trace("<", data.rstrip(b"\0"))
         if not data.endswith(b"\0"):
             raise ValueError("server datagram without its trailing NUL: %r" % data[:60])
         return ET.fromstring(data[:-1].decode()), peer
@@ -64,6 +72,7 @@ class Agent:
         return self.receive_root("Measures")
 
     def send(self, xml):
+        self._trace(">", xml)
         self.sock.sendto(xml.encode() if isinstance(xml, str) else xml, self.peer)
 
     def actions(self, left=None, right=None, say=None, x=None, y=None, dir=None):

@@ -280,3 +280,24 @@ def test_twenty_agents_at_once_each_get_every_cycle(root):
     s = sv.finish()
     assert all(t == list(range(1, 51)) for t in times.values())
     assert s["robots"] == 20 and s["registrations"] == 20 and s["lockstep_timeouts"] == 0
+
+
+def test_the_simple_agent_drives_with_its_keys_and_logs_all_traffic(root, tmp_path):
+    sv = Server(root, "--autostart", "--no-noise", "--cycle-ms", 10)
+    log = tmp_path / "traffic.log"
+    script = "wait 3\n" + "f\nwait 2\n" * 10 + "l\nwait 2\n" + '<Actions LeftMotor="0" RightMotor="0"/>\nwait 2\nquit\n'
+    r = subprocess.run([sys.executable, str(root / "tools/simple_agent.py"), "--server",
+                        "127.0.0.1:%d" % sv.port, "--robot", str(root / "tests/data/robots/prototype.xml"),
+                        "--log", str(log)], input=script, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    sv.finish(stop=True)
+    lines = log.read_text().splitlines()
+    sent = [ln.split(" > ", 1)[1] for ln in lines if " > " in ln]
+    got = [ln.split(" < ", 1)[1] for ln in lines if " < " in ln]
+    assert '<Robot Name="WheelChair1"' in sent[0]
+    assert sent[1:] == ['<Actions LeftMotor="0.1" RightMotor="0.1"></Actions>'] * 10 + \
+        ['<Actions LeftMotor="-0.1" RightMotor="0.1"></Actions>',
+         '<Actions LeftMotor="0" RightMotor="0"/>']
+    assert got[0].startswith('<Reply Status="Ok">')
+    ys = [float(g.split("<GPS ")[1].split(' Y="')[1].split('"')[0]) for g in got if "<GPS" in g]
+    assert len(ys) >= 20 and ys[-1] < ys[0] - 0.03  # it went forward (it faces -y; 20 cycles at least: 0.067 m seen)
