@@ -18,6 +18,7 @@
 
 #include "iwhal/hal.h"
 #include "iwhal/sim_control.h"
+#include "error.hpp"
 #include "iwproto/world_report.h"
 #include "rng.hpp"
 
@@ -78,16 +79,7 @@ Instance* find(const iwh_sim* sim, int robot_id) {
   return nullptr;
 }
 
-iws_status fail(iws_error* err, iws_status st, const char* fmt, ...) {
-  if (err) {
-    err->status = st;
-    va_list ap;
-    va_start(ap, fmt);
-    std::vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-  }
-  return st;
-}
+using iws::fail;  // the library's one way of filling an iws_error
 
 bool parse_params(const char* text, std::map<std::string, float>* out) {
   if (!text) return true;
