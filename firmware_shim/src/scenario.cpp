@@ -63,9 +63,7 @@ bool on_off(const XmlDoc& doc, pugi::xml_node n, const char* attr, int* out, iws
 
 iws_status parse(const XmlDoc& doc, iwh_scenario* sc, iws_error* err) {
   pugi::xml_node root = doc.root();
-  if (std::strcmp(root.name(), "Scenario") != 0)
-    return doc.fail_at(err, IWS_ERR_PARSE, root, nullptr,
-                       "root element is <%s>, expected <Scenario>", root.name());
+  if (!doc.expect(root, "Scenario", err)) return IWS_ERR_PARSE;
   sc->name = root.attribute("Name").value();
   pugi::xml_attribute map_attr = root.attribute("Map");
   if (!map_attr)

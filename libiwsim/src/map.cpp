@@ -73,9 +73,7 @@ iws_status parse_row(const XmlDoc& doc, pugi::xml_node row, iws_map* m, iws_erro
 
 iws_status parse_lab(const XmlDoc& doc, iws_map* m, iws_error* err) {
   pugi::xml_node lab = doc.root();
-  if (std::strcmp(lab.name(), "Lab") != 0)
-    return doc.fail_at(err, IWS_ERR_PARSE, lab, nullptr, "root element is <%s>, expected <Lab>",
-                       lab.name());
+  if (!doc.expect(lab, "Lab", err)) return IWS_ERR_PARSE;
   m->name = lab.attribute("Name").value();
   if (!doc.number(lab, "Width", true, &m->width, err)) return IWS_ERR_VALUE;
   if (!doc.number(lab, "Height", true, &m->height, err)) return IWS_ERR_VALUE;
@@ -162,9 +160,7 @@ iws_status lab_entry(const char* path, const char* data, size_t len, const char*
 
 iws_status parse_grid(const XmlDoc& doc, iws_grid* g, iws_error* err) {
   pugi::xml_node root = doc.root();
-  if (std::strcmp(root.name(), "Grid") != 0)
-    return doc.fail_at(err, IWS_ERR_PARSE, root, nullptr, "root element is <%s>, expected <Grid>",
-                       root.name());
+  if (!doc.expect(root, "Grid", err)) return IWS_ERR_PARSE;
   iws_grid tmp;
   tmp.count = 0;
   for (pugi::xml_node p = root.child("Position"); p; p = p.next_sibling("Position")) {
@@ -196,9 +192,7 @@ bool parse_switch(const char* v, int* out) {
 
 iws_status parse_params(const XmlDoc& doc, iws_params* out, iws_error* err) {
   pugi::xml_node root = doc.root();
-  if (std::strcmp(root.name(), "Parameters") != 0)
-    return doc.fail_at(err, IWS_ERR_PARSE, root, nullptr,
-                       "root element is <%s>, expected <Parameters>", root.name());
+  if (!doc.expect(root, "Parameters", err)) return IWS_ERR_PARSE;
   iws_params p = *out;
   struct IntField { const char* name; int* field; };
   struct RealField { const char* name; double* field; };

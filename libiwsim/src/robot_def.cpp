@@ -203,9 +203,7 @@ namespace iws {
 
 iws_status parse_robot_element(const XmlDoc& doc, pugi::xml_node r, iws_robot_def* out,
                                int* has_pose, iws_error* err) {
-  if (std::strcmp(r.name(), "Robot") != 0)
-    return doc.fail_at(err, IWS_ERR_PARSE, r, nullptr, "root element is <%s>, expected <Robot>",
-                       r.name());
+  if (!doc.expect(r, "Robot", err)) return IWS_ERR_PARSE;
   iws_robot_def d = iws_robot_def_default();
   const char* name = r.attribute("Name").value();
   if (std::strlen(name) > IWS_MAX_NAME)

@@ -175,6 +175,12 @@ std::string XmlDoc::where(pugi::xml_node node, const char* attr) const {
   return source_ + buf;
 }
 
+bool XmlDoc::expect(pugi::xml_node node, const char* name, iws_error* err) const {
+  if (std::strcmp(node.name(), name) == 0) return true;
+  fail_at(err, IWS_ERR_PARSE, node, nullptr, "root element is <%s>, expected <%s>", node.name(), name);
+  return false;
+}
+
 iws_status XmlDoc::fail_at(iws_error* err, iws_status st, pugi::xml_node node, const char* attr,
                            const char* fmt, ...) const {
   if (!err) return st;

@@ -33,6 +33,9 @@ class XmlDoc {
 #endif
       ;
 
+  // True when the element is <name>; else err says "root element is <X>, expected <name>".
+  bool expect(pugi::xml_node node, const char* name, iws_error* err) const;
+
   // Number attributes. `required` fails when missing; optional ones keep *out when missing.
   // The value is trimmed; it must be a finite decimal number consumed whole.
   bool number(pugi::xml_node node, const char* name, bool required, double* out,
