@@ -175,7 +175,8 @@ struct Bridge {
     m.u.status.flags = (uint16_t)((faults & IWP_FAULT_WATCHDOG ? 0 : IWP_STATUS_MOTORS_ENABLED) |
                                   (lockstep ? IWP_STATUS_LOCKSTEP : 0));
     m.u.status.faults = faults;
-    send(&m);  // STATUS ends a report set
+    // The pose goes out before STATUS ends the set: a control software that stops after its
+    // last cycle and hangs up must not race the last pose.
     if (augmented) {  // the chair's pose is its odometry
       iws_robot_state o = *s;
       o.x = odo.x, o.y = odo.y, o.dir = odo.dir;
@@ -183,6 +184,7 @@ struct Bridge {
     } else {
       out.pose(sim_us(), *s);
     }
+    send(&m);  // STATUS ends a report set
     out.status(sim_us(), real_only ? "real" : (augmented ? "augmented" : "virtual"),
                m.u.status.flags, faults, (int64_t)cycles);
   }
