@@ -235,10 +235,13 @@ struct Server {
     p.push_back({reception, POLLIN, 0});
     for (const Agent& a : agents) p.push_back({a.fd, POLLIN, 0});
     if (poll(p.data(), p.size(), timeout_ms) <= 0) return;
-    while (drain(reception, nullptr)) {}
+    // At most kMaxReads a socket a call, so a sender faster than the server cannot hold the
+    // cycle (what is left waits in the socket, or the kernel drops it).
+    constexpr int kMaxReads = 256;
+    for (int n = 0; n < kMaxReads && drain(reception, nullptr); ++n) {}
     // Indexes, not references: a registration above may have grown the vector.
     for (size_t i = 0; i + 1 < p.size(); ++i)
-      while (drain(agents[i].fd, &agents[i])) {}
+      for (int n = 0; n < kMaxReads && drain(agents[i].fd, &agents[i]); ++n) {}
   }
 
   int robot_agents() const {
