@@ -4,7 +4,8 @@
 //
 //   iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind 127.0.0.1]
 //          [--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise]
-//          [--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--lcm URL] [--json]
+//          [--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16]
+//          [--vanish-ms N [--keep-vanished]] [--lcm URL] [--json]
 //
 // The core so far (issue 5 is open): registration of robots (the seed's <Robot> with its body and
 // sensors, or Ciber-Rato's Name/Id/IRSensor angles) and viewers (<View/>); the reply from a new
@@ -12,7 +13,9 @@
 // viewer's LabReq, GridReq, Start, Stop and robot removal, and a <Robot> status per robot per cycle.
 // With --lcm, every body's pose every cycle on IWSIM/<id>/POSE (pose_t, simulation time).
 // Only the registered source may drive a robot (others are dropped and counted); an agent may
-// send --max-per-cycle datagrams a cycle (a flood beyond is dropped and counted). The port is
+// send --max-per-cycle datagrams a cycle (a flood beyond is dropped and counted). An agent silent
+// for --vanish-ms is dropped and counted; its robot is removed (or kept, stopped, as an obstacle
+// with --keep-vanished). The port is
 // refused when taken (no SO_REUSEADDR).
 //
 // Time: real time steps every cycle; --lockstep steps as soon as every robot agent has answered
@@ -58,11 +61,12 @@ struct Agent {
   int budget = 0;       // datagrams it may still send this cycle (a flood beyond is dropped)
   int leds = 0;
   int64_t last_heard_us = 0;
+  int64_t asked_us = 0;  // when the first Measures it has not answered went out
 };
 
 struct Counters {
   uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
-           spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0;
+           spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0;
 };
 
 struct Server {
@@ -78,6 +82,8 @@ struct Server {
   bool running = false;
   int time = 0;  // cycles stepped
   int max_per_cycle = 16;  // datagrams one agent may send per cycle
+  int64_t vanish_us = 0;   // an agent silent this long is dropped (0: never)
+  bool keep_vanished = false;  // its robot stays, stopped, as an obstacle
   iwb::LcmOut out;  // every body's pose each cycle, stamped with simulation time
 
   void send_to(int fd, const sockaddr_in& to, const std::string& xml) {
@@ -244,6 +250,27 @@ struct Server {
       for (int n = 0; n < kMaxReads && drain(agents[i].fd, &agents[i]); ++n) {}
   }
 
+  // A robot agent that has not answered its Measures for vanish_us (and said nothing else
+  // meanwhile) is dropped; its robot is removed, or kept stopped. One that has answered and waits
+  // for the others is never dropped; viewers owe no answers and are kept.
+  void drop_vanished(int64_t now) {
+    if (vanish_us <= 0) return;
+    for (size_t i = 0; i < agents.size();) {
+      Agent& a = agents[i];
+      if (!a.robot || a.answered || now - std::max(a.last_heard_us, a.asked_us) <= vanish_us) {
+        ++i;
+        continue;
+      }
+      ++c.vanished;
+      std::fprintf(stderr, "iwsimd: the agent of robot %d vanished: robot %s\n", a.robot,
+                   keep_vanished ? "kept as an obstacle" : "removed");
+      if (keep_vanished) iws_world_set_motors(world, a.robot, 0, 0);
+      else iws_world_remove_robot(world, a.robot);
+      close(a.fd);
+      agents.erase(agents.begin() + (long)i);
+    }
+  }
+
   int robot_agents() const {
     int n = 0;
     for (const Agent& a : agents) n += a.robot && iws_world_robot_state(world, a.robot);
@@ -273,6 +300,7 @@ struct Server {
       for (int i = 0; i < k; ++i) out.pose(utime, *iws_world_robot_state(world, ids[i]));
     }
     for (Agent& a : agents) {
+      if (a.answered) a.asked_us = now_us();  // the first Measures it has not answered yet
       a.answered = false;
       a.budget = max_per_cycle;
       if (a.robot) {
@@ -301,7 +329,8 @@ int usage() {
   std::fprintf(stderr,
                "usage: iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind ADDR] "
                "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
-               "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--lcm URL] [--json]\n");
+               "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--vanish-ms N [--keep-vanished]] "
+               "[--lcm URL] [--json]\n");
   return 2;
 }
 
@@ -313,6 +342,7 @@ int main(int argc, char** argv) {
   int port = 6000, cycle_ms = 0;
   long max_cycles = -1, agent_timeout_ms = 1000;
   int min_agents = 1;
+  bool started = false;  // lockstep: the first exact step has been taken
   bool lockstep = false, json = false;
   iws_world_def wd = iws_world_def_default();
   for (int i = 1; i < argc; ++i) {
@@ -328,6 +358,8 @@ int main(int argc, char** argv) {
     else if (a == "--seed" && more) wd.seed = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--agent-timeout-ms" && more) agent_timeout_ms = std::atol(argv[++i]);
     else if (a == "--max-per-cycle" && more) sv.max_per_cycle = std::atoi(argv[++i]);
+    else if (a == "--vanish-ms" && more) sv.vanish_us = std::atol(argv[++i]) * 1000L;
+    else if (a == "--keep-vanished") sv.keep_vanished = true;
     else if (a == "--agents" && more) min_agents = std::atoi(argv[++i]);
     else if (a == "--lcm" && more) lcm_url = argv[++i];
     else if (a == "--no-noise") wd.noise = 0;
@@ -338,7 +370,7 @@ int main(int argc, char** argv) {
   }
   if (sv.lab_path.empty() || sv.grid_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
       agent_timeout_ms <= 0 || min_agents < 1 ||
-      sv.max_per_cycle < 1)
+      sv.max_per_cycle < 1 || sv.vanish_us < 0)
     return usage();
   iws_error err;
   sv.params = iws_params_default();
@@ -383,7 +415,10 @@ int main(int argc, char** argv) {
     const int64_t now = now_us();
     // Lockstep, running: a step as soon as every robot agent has answered. Otherwise (real time,
     // or stopped) a cycle every period; a lockstep agent silent past the timeout is counted.
-    const bool exact = lockstep && sv.running && sv.robot_agents() >= min_agents;
+    sv.drop_vanished(now);
+    // --agents N is the start condition; once started, the run goes on with whoever is left.
+    const bool exact = lockstep && sv.running && (started || sv.robot_agents() >= min_agents);
+    started = started || exact;
     if (exact && sv.all_answered()) {
       sv.cycle(true);
       next = now + agent_timeout_ms * 1000;
@@ -398,18 +433,22 @@ int main(int argc, char** argv) {
       next = (exact ? now : std::max(next, now - period_us)) + (exact ? agent_timeout_ms * 1000 : period_us);
       continue;
     }
-    sv.receive((int)((next - now + 999) / 1000));
+    int wait_ms = (int)((next - now + 999) / 1000);
+    if (sv.vanish_us > 0) wait_ms = std::min(wait_ms, 20);  // look for vanished agents often
+    sv.receive(wait_ms);
   }
   const Counters& c = sv.c;
   if (json)
     std::printf("{\"cycles\":%d,\"robots\":%d,\"registrations\":%llu,\"refused\":%llu,"
                 "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
-                "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"hash\":\"%016llx\"}\n",
+                "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
+                "\"hash\":\"%016llx\"}\n",
                 sv.time, iws_world_robot_count(sv.world), (unsigned long long)c.registrations,
                 (unsigned long long)c.refused, (unsigned long long)c.malformed,
                 (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
                 (unsigned long long)c.spoofed, (unsigned long long)c.flooded, (unsigned long long)c.actions,
-                (unsigned long long)c.lockstep_timeouts, (unsigned long long)iws_world_hash(sv.world));
+                (unsigned long long)c.lockstep_timeouts, (unsigned long long)c.vanished,
+                (unsigned long long)iws_world_hash(sv.world));
   else
     std::printf("iwsimd: %d cycles, %d robots; %llu registrations, %llu refused, %llu malformed, "
                 "%llu unknown, %llu oversize, %llu spoofed, %llu flooded; hash %016llx\n",

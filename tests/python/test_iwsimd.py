@@ -301,3 +301,34 @@ def test_the_simple_agent_drives_with_its_keys_and_logs_all_traffic(root, tmp_pa
     assert got[0].startswith('<Reply Status="Ok">')
     ys = [float(g.split("<GPS ")[1].split(' Y="')[1].split('"')[0]) for g in got if "<GPS" in g]
     assert len(ys) >= 20 and ys[-1] < ys[0] - 0.03  # it went forward (it faces -y; 20 cycles at least: 0.067 m seen)
+
+
+@pytest.mark.parametrize("keep", [False, True])
+def test_a_vanished_agent_is_dropped_and_its_robot_removed_or_kept(root, keep):
+    sv = Server(root, "--lockstep", "--agents", 2, "--autostart", "--cycles", 40, "--no-noise",
+                "--vanish-ms", 300, "--agent-timeout-ms", 5000, *(["--keep-vanished"] if keep else []))
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    b = iwclient.Agent.robot(sv.addr, CIBER.format(id=2))
+    times = []
+    for n in range(40):
+        times.append(int(a.measures().get("Time")))
+        a.actions(0, 0)
+        if n < 10:  # b answers ten cycles, then goes silent
+            b.measures()
+            b.actions(0.1, 0.1)
+    s = sv.finish()
+    assert times == list(range(1, 41))  # the silent agent held the lockstep only until it vanished
+    assert s["vanished"] == 1 and s["lockstep_timeouts"] == 0
+    assert s["robots"] == (2 if keep else 1)
+
+
+def test_a_silent_agent_vanishes_in_real_time_too(root):
+    sv = Server(root, "--autostart", "--no-noise", "--cycle-ms", 10, "--vanish-ms", 200)
+    v = iwclient.Agent.viewer(sv.addr)
+    iwclient.Agent.robot(sv.addr, CIBER.format(id=1))  # registers, then never says a word
+    v.sock.settimeout(2.0)  # statuses stop once robot 1 is removed
+    with pytest.raises(socket.timeout):
+        while True:
+            v.receive_root("Robot")
+    s = sv.finish(stop=True)
+    assert s["vanished"] == 1 and s["robots"] == 0
