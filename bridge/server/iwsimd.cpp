@@ -427,10 +427,15 @@ int main(int argc, char** argv) {
     if (now >= next) {
       // Lockstep never steps a world without robot agents: how many such steps there would be
       // depends on wall time.
-      const bool step = sv.running && (!lockstep || exact);
-      if (exact && step) ++sv.c.lockstep_timeouts;
+      const bool step = sv.running && (!lockstep || (exact && sv.robot_agents() > 0));
+      if (lockstep && step) ++sv.c.lockstep_timeouts;
       sv.cycle(step);
-      next = (exact ? now : std::max(next, now - period_us)) + (exact ? agent_timeout_ms * 1000 : period_us);
+      if (exact) {
+        next = now + agent_timeout_ms * 1000;
+      } else {
+        next += period_us;
+        if (next < now) next = now + period_us;  // fell behind: do not burst
+      }
       continue;
     }
     int wait_ms = (int)((next - now + 999) / 1000);
