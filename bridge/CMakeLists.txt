@@ -15,7 +15,8 @@ find_program(LCM_GEN lcm-gen HINTS /usr/bin NO_DEFAULT_PATH)
 if(NOT LCM_GEN)
   find_program(LCM_GEN lcm-gen REQUIRED)
 endif()
-set(IWSIM_LCM_TYPES pose_t motor_cmd_t proximity_t status_t frame_t)
+set(IWSIM_LCM_TYPES pose_t motor_cmd_t proximity_t status_t frame_t register_t registered_t
+    drive_t world_report_t)
 set(LCMGEN_DIR ${CMAKE_BINARY_DIR}/lcmgen)
 set(LCM_C_SOURCES)
 set(LCM_FILES)
@@ -37,7 +38,7 @@ target_compile_options(iwsim_lcmtypes PRIVATE -w)  # generated code
 add_custom_target(iwsim_lcmtypes_python ALL DEPENDS ${LCMGEN_DIR}/python/iwsim/__init__.py)
 set(IWSIM_LCM_PYTHONPATH ${LCMGEN_DIR}/python PARENT_SCOPE)
 
-target_sources(iwbridge PRIVATE src/lcm_out.cpp)
+target_sources(iwbridge PRIVATE src/lcm_out.cpp src/world_link.cpp)
 target_link_libraries(iwbridge PRIVATE iwsim_lcmtypes)
 
 # The bridge's benchmark (not a test): latency against a raw pty echo, and a 1 kHz stream.
@@ -46,8 +47,8 @@ set_target_properties(iwbridge_bench PROPERTIES OUTPUT_NAME iwbridge-bench)
 target_link_libraries(iwbridge_bench PRIVATE iwproto)
 
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
-add_executable(iwsimd server/iwsimd.cpp server/messages.cpp src/lcm_out.cpp)
+add_executable(iwsimd server/iwsimd.cpp server/messages.cpp src/lcm_out.cpp src/world_link.cpp)
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd PRIVATE src)
-target_link_libraries(iwsimd PRIVATE iwsim_internal pugixml::static iwproto iwsim_lcmtypes)
+target_link_libraries(iwsimd PRIVATE iwsim_internal pugixml::static iwboard iwsim_lcmtypes)
 install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -37,10 +37,12 @@
 #include <string>
 #include <vector>
 
+#include "iwproto/world_report.h"
 #include "iwsim/iwsim.h"
 #include "lcm_out.hpp"
-#include "wall_clock.hpp"
 #include "messages.hpp"
+#include "wall_clock.hpp"
+#include "world_link.hpp"
 
 namespace {
 
@@ -53,7 +55,8 @@ void on_signal(int) { g_stop = 1; }
 using iwb::now_us;
 
 struct Agent {
-  int fd = -1;          // its own server socket
+  bool lcm = false;     // joined over LCM (iwbridge --server): reports and drives, no datagrams
+  int fd = -1;          // its own server socket (UDP agents)
   sockaddr_in addr{};   // the only source that may drive it
   int robot = 0;        // 0: a viewer
   bool ciber = false;   // registered the Ciber-Rato way: Measures without the Intellwheels fields
@@ -66,7 +69,8 @@ struct Agent {
 
 struct Counters {
   uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
-           spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0;
+           spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0,
+           lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
 };
 
 struct Server {
@@ -85,6 +89,9 @@ struct Server {
   int64_t vanish_us = 0;   // an agent silent this long is dropped (0: never)
   bool keep_vanished = false;  // its robot stays, stopped, as an obstacle
   iwb::LcmOut out;  // every body's pose each cycle, stamped with simulation time
+  iwb::WorldHost host;  // robots that joined over LCM (iwbridge --server)
+  bool lockstep = false;
+  int cycle_ms = 0;
 
   void send_to(int fd, const sockaddr_in& to, const std::string& xml) {
     // Every server datagram ends with a NUL (libRobSock relies on it).
@@ -128,13 +135,15 @@ struct Server {
     agents.push_back(a);
   }
 
-  // A <Robot> registration: the seed's body and sensors, or Ciber-Rato's name, id and IR angles.
-  void register_robot(const char* data, size_t n, const sockaddr_in& from) {
+  // A <Robot> registration (the seed's body and sensors, or Ciber-Rato's name, id and IR angles)
+  // put into the world: its id, or 0 with *why. forced_id (LCM agents) overrides the XML's Id.
+  int add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why) {
     iws_robot_def d;
     int has_pose = 0;
     iws_error err;
     if (iws_robot_def_parse(data, n, "registration", &d, &has_pose, &err) != IWS_OK)
-      return refuse(from, err.message);
+      return *why = err.message, 0;
+    if (forced_id) d.id = forced_id;
     // Ciber-Rato's form names no body: it gets the default body (a 1 x 1 square, not yet
     // Ciber-Rato's disc of diameter 1) and its Measures keep Ciber-Rato's fields only.
     const bool ciber = std::strstr(std::string(data, n).c_str(), "Width=") == nullptr;
@@ -148,19 +157,110 @@ struct Server {
       for (int id = 1; id <= grid.count && d.id == 0; ++id)
         if (!iws_world_robot_state(world, id)) d.id = id;
     if (d.id < 1 || (!has_pose && d.id > grid.count))
-      return refuse(from, "Id " + std::to_string(d.id) + " is outside the grid (" +
-                              std::to_string(grid.count) + " positions)");
+      return *why = "Id " + std::to_string(d.id) + " is outside the grid (" +
+                    std::to_string(grid.count) + " positions)", 0;
     if (iws_world_robot_state(world, d.id))
-      return refuse(from, "Id " + std::to_string(d.id) + " is taken");
+      return *why = "Id " + std::to_string(d.id) + " is taken", 0;
     if (!has_pose) {
       const iws_grid_position& p = grid.positions[d.id - 1];
       d.x = p.x, d.y = p.y, d.dir = p.dir;
     }
     int id = 0;
-    if (iws_world_add_robot(world, &d, &id, &err) != IWS_OK) return refuse(from, err.message);
+    if (iws_world_add_robot(world, &d, &id, &err) != IWS_OK) return *why = err.message, 0;
     std::fprintf(stderr, "iwsimd: robot %d \"%s\" registered%s\n", id, d.name,
-                 ciber ? " (Ciber-Rato form)" : "");
+                 ciber ? " (Ciber-Rato form)" : forced_id ? " (over LCM)" : "");
+    *ciber_form = ciber;
+    return id;
+  }
+
+  void register_robot(const char* data, size_t n, const sockaddr_in& from) {
+    bool ciber = false;
+    std::string why;
+    const int id = add_robot(data, n, 0, &ciber, &why);
+    if (!id) return refuse(from, why);
     accept_agent(from, id, ciber);
+  }
+
+  Agent* lcm_agent(int robot) {
+    for (Agent& a : agents)
+      if (a.lcm && a.robot == robot) return &a;
+    return nullptr;
+  }
+
+  // A robot joining over LCM. A repeat (the answer was lost) gets the same answer again.
+  void on_lcm_register(int robot, const std::string& xml) {
+    iwb::Registered r;
+    r.robot = robot;
+    r.cycle_ms = cycle_ms;
+    const int64_t utime = std::llround(iws_world_time(world) * 1e6);
+    if (!lcm_agent(robot)) {
+      bool ciber = false;
+      if (!add_robot(xml.data(), xml.size(), robot, &ciber, &r.reason)) {
+        ++c.refused;
+        std::fprintf(stderr, "iwsimd: registration over LCM refused: %s\n", r.reason.c_str());
+        return host.registered(r, utime);
+      }
+      Agent a;
+      a.lcm = true;
+      a.robot = robot;
+      a.last_heard_us = now_us();
+      a.answered = true;
+      a.budget = max_per_cycle;
+      agents.push_back(a);
+      ++c.lcm_registrations;
+    }
+    const iws_robot_state* s = iws_world_robot_state(world, robot);
+    r.ok = s != nullptr;
+    if (!s) r.reason = "robot " + std::to_string(robot) + " was removed";
+    else r.x = s->x, r.y = s->y, r.dir = s->dir;
+    host.registered(r, utime);
+  }
+
+  // A drive from a robot that joined over LCM: motors (Simulated) or its pose (Real). In lockstep
+  // a drive for an older cycle is a resend after a lost report: the report goes again, nothing
+  // else changes.
+  void on_lcm_drive(const iwb::Drive& d) {
+    Agent* a = lcm_agent(d.robot);
+    const iws_robot_def* def = iws_world_robot_def(world, d.robot);
+    if (!a || !def) {
+      ++c.stray_drives;
+      return;
+    }
+    a->last_heard_us = now_us();
+    if (d.stop) {
+      iws_world_set_motors(world, d.robot, 0, 0);
+      return;
+    }
+    if (lockstep && d.cycle >= 0 && d.cycle < time) {
+      ++c.lcm_resends;
+      return report_to(*a);
+    }
+    if (a->budget <= 0) {
+      ++c.flooded;
+      return;
+    }
+    --a->budget;
+    ++c.lcm_drives;
+    if (!d.pose && def->type != IWS_ROBOT_REAL)
+      iws_world_set_motors(world, d.robot, d.left * IWS_MOTOR_MAX_POWER, d.right * IWS_MOTOR_MAX_POWER);
+    if (d.pose && def->type == IWS_ROBOT_REAL) iws_world_set_pose(world, d.robot, d.x, d.y, d.dir);
+    if (!lockstep || d.cycle == time) a->answered = true;
+  }
+
+  // What an LCM robot's boards would report this cycle.
+  void report_to(const Agent& a) {
+    const iws_robot_state* s = iws_world_robot_state(world, a.robot);
+    if (!s) return;
+    iwb::WorldReport r;
+    r.utime = std::llround(iws_world_time(world) * 1e6);
+    r.cycle = time;
+    r.robot = a.robot;
+    r.x = s->x, r.y = s->y, r.dir = s->dir;
+    r.encoders[0] = (int32_t)s->encoder_ticks[0], r.encoders[1] = (int32_t)s->encoder_ticks[1];
+    r.collision = s->collision != 0;
+    r.collisions = s->collisions;
+    r.count = iwp_world_channels(world, a.robot, r.ch, IWP_MAX_CHANNELS);
+    host.report(r);
   }
 
   void on_reception(const char* data, size_t n, const sockaddr_in& from) {
@@ -239,15 +339,19 @@ struct Server {
   void receive(int timeout_ms) {
     std::vector<pollfd> p;
     p.push_back({reception, POLLIN, 0});
-    for (const Agent& a : agents) p.push_back({a.fd, POLLIN, 0});
+    p.push_back({host.fd(), POLLIN, 0});
+    for (const Agent& a : agents) p.push_back({a.fd, POLLIN, 0});  // -1 (LCM agents): ignored
     if (poll(p.data(), p.size(), timeout_ms) <= 0) return;
     // At most kMaxReads a socket a call, so a sender faster than the server cannot hold the
     // cycle (what is left waits in the socket, or the kernel drops it).
     constexpr int kMaxReads = 256;
+    const size_t udp_agents = p.size() - 2;
     for (int n = 0; n < kMaxReads && drain(reception, nullptr); ++n) {}
-    // Indexes, not references: a registration above may have grown the vector.
-    for (size_t i = 0; i + 1 < p.size(); ++i)
-      for (int n = 0; n < kMaxReads && drain(agents[i].fd, &agents[i]); ++n) {}
+    // Indexes, not references: a registration may grow the vector.
+    for (size_t i = 0; i < udp_agents; ++i)
+      if (!agents[i].lcm)
+        for (int n = 0; n < kMaxReads && drain(agents[i].fd, &agents[i]); ++n) {}
+    if (p[1].revents & POLLIN) host.handle(kMaxReads);
   }
 
   // A robot agent that has not answered its Measures for vanish_us (and said nothing else
@@ -266,7 +370,7 @@ struct Server {
                    keep_vanished ? "kept as an obstacle" : "removed");
       if (keep_vanished) iws_world_set_motors(world, a.robot, 0, 0);
       else iws_world_remove_robot(world, a.robot);
-      close(a.fd);
+      if (a.fd >= 0) close(a.fd);
       agents.erase(agents.begin() + (long)i);
     }
   }
@@ -303,7 +407,9 @@ struct Server {
       if (a.answered) a.asked_us = now_us();  // the first Measures it has not answered yet
       a.answered = false;
       a.budget = max_per_cycle;
-      if (a.robot) {
+      if (a.lcm) {
+        report_to(a);
+      } else if (a.robot) {
         const iws_robot_state* s = iws_world_robot_state(world, a.robot);
         if (!s) continue;
         iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
@@ -392,6 +498,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "iwsimd: %s\n", lerr.c_str());
     return 1;
   }
+  sv.host.open(&sv.out, [&sv](int robot, const std::string& xml) { sv.on_lcm_register(robot, xml); },
+               [&sv](const iwb::Drive& d) { sv.on_lcm_drive(d); });
+  sv.lockstep = lockstep;
+  sv.cycle_ms = cycle_ms;
   sv.bind_addr.sin_family = AF_INET;
   sv.bind_addr.sin_port = htons((uint16_t)port);
   if (inet_pton(AF_INET, bind.c_str(), &sv.bind_addr.sin_addr) != 1) {
@@ -447,12 +557,15 @@ int main(int argc, char** argv) {
     std::printf("{\"cycles\":%d,\"robots\":%d,\"registrations\":%llu,\"refused\":%llu,"
                 "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
                 "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
-                "\"hash\":\"%016llx\"}\n",
+                "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
+                "\"stray_drives\":%llu,\"hash\":\"%016llx\"}\n",
                 sv.time, iws_world_robot_count(sv.world), (unsigned long long)c.registrations,
                 (unsigned long long)c.refused, (unsigned long long)c.malformed,
                 (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
                 (unsigned long long)c.spoofed, (unsigned long long)c.flooded, (unsigned long long)c.actions,
                 (unsigned long long)c.lockstep_timeouts, (unsigned long long)c.vanished,
+                (unsigned long long)c.lcm_registrations, (unsigned long long)c.lcm_drives,
+                (unsigned long long)c.lcm_resends, (unsigned long long)c.stray_drives,
                 (unsigned long long)iws_world_hash(sv.world));
   else
     std::printf("iwsimd: %d cycles, %d robots; %llu registrations, %llu refused, %llu malformed, "
@@ -462,8 +575,10 @@ int main(int argc, char** argv) {
                 (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
                 (unsigned long long)c.spoofed, (unsigned long long)c.flooded,
                 (unsigned long long)iws_world_hash(sv.world));
+  sv.host.close();
   sv.out.close();
-  for (const Agent& a : sv.agents) close(a.fd);
+  for (const Agent& a : sv.agents)
+    if (a.fd >= 0) close(a.fd);
   close(sv.reception);
   iws_world_destroy(sv.world);
   iws_map_destroy(sv.map);

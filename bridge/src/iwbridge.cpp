@@ -47,6 +47,7 @@
 #include "replay.hpp"
 #include "registry.h"
 #include "wall_clock.hpp"
+#include "world_link.hpp"
 
 namespace {
 
@@ -55,10 +56,26 @@ using iwb::now_us;
 volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
+// The chair's virtual readings of the latest cycle, from the in-process world or the server.
+struct Readings {
+  int64_t t_us = 0;  // simulation time
+  iwp_channel ch[IWP_MAX_CHANNELS] = {};
+  int n = 0;
+  int32_t enc[2] = {0, 0};
+  bool collision = false;
+  float jx = 0, jy = 0;  // the scenario's joystick (in-process only)
+  bool stale = false;    // the world server has not answered: no usable virtual reading
+};
+
 struct Bridge {
+  // The world: in-process (a scenario), or the world server over LCM (--server).
   iwh_scenario* sc = nullptr;
   iwh_sim* sim = nullptr;
   iws_world* world = nullptr;
+  bool server = false;
+  iwb::WorldClient wc;
+  int64_t server_timeout_us = 2000000;  // lockstep: no report for this long makes the world stale
+  Readings rd;
   int robot = 1;
   iwb::Pty pty;
   iwp_decoder dec;
@@ -78,14 +95,12 @@ struct Bridge {
   iwb::Boards boards;
   bool boards_ok = false;
   iwb::Odometry odo;
-  iwp_channel real_ch[IWP_MAX_CHANNELS], virt_ch[IWP_MAX_CHANNELS];
-  int real_n = 0, virt_n = 0;
+  iwp_channel real_ch[IWP_MAX_CHANNELS];
+  int real_n = 0;
   std::vector<uint8_t> in_frame;  // bytes from the pty since the last delimiter (for the capture)
 
   // The capture's clock: simulation time, or in real mode (no world steps) the cycles' count.
-  int64_t sim_us() const {
-    return real_only ? (int64_t)cycles * period_us : (int64_t)iwh_sim_time_us(sim);
-  }
+  int64_t sim_us() const { return real_only ? (int64_t)cycles * period_us : rd.t_us; }
   int64_t period_us = 100000;
 
   // Bytes from the control software: captured frame by frame as they came (garbage included),
@@ -121,11 +136,9 @@ struct Bridge {
   }
 
   void report_set() {
-    const iws_robot_state* s = iws_world_robot_state(world, robot);
     // Real mode passes the boards' clock through; otherwise the world's (in lockstep augmented
     // mode the two step together).
-    const uint32_t t = real_only ? boards.reports().status.u.status.time_us
-                                 : (uint32_t)iwh_sim_time_us(sim);
+    const uint32_t t = real_only ? boards.reports().status.u.status.time_us : (uint32_t)rd.t_us;
     iwp_msg m;
     std::memset(&m, 0, sizeof m);
     m.type = IWP_PROXIMITY;
@@ -138,13 +151,16 @@ struct Bridge {
       // cycle's (lockstep); the real ones are unusable while the boards are silent.
       m.u.proximity.count = (uint8_t)real_n;
       for (int k = 0; k < real_n; ++k) {
+        const bool virt = k < rd.n && !rd.stale;  // stale virtual data: real only
         const iwp_channel none{real_ch[k].kind, IWP_PROX_INVALID, 0};
-        m.u.proximity.ch[k] = iwp_merge(real_ch[k], boards_ok, k < virt_n ? virt_ch[k] : none, k < virt_n);
+        m.u.proximity.ch[k] = iwp_merge(real_ch[k], boards_ok, virt ? rd.ch[k] : none, virt);
       }
       out.proximity_as(sim_us(), "PROXIMITY_REAL", real_ch, real_n);
-      out.proximity_as(sim_us(), "PROXIMITY_VIRTUAL", virt_ch, virt_n);
+      out.proximity_as(sim_us(), "PROXIMITY_VIRTUAL", rd.ch, rd.stale ? 0 : rd.n);
     } else {
-      m.u.proximity.count = (uint8_t)iwp_world_channels(world, robot, m.u.proximity.ch, IWP_MAX_CHANNELS);
+      m.u.proximity.count = (uint8_t)rd.n;
+      for (int k = 0; k < rd.n; ++k)  // a silent server vouches for nothing
+        m.u.proximity.ch[k] = rd.stale ? iwp_channel{rd.ch[k].kind, IWP_PROX_INVALID, 0} : rd.ch[k];
     }
     send(&m);
     out.proximity(sim_us(), m.u.proximity.ch, m.u.proximity.count);
@@ -155,34 +171,31 @@ struct Bridge {
       m.u.encoders.left = boards.reports().encoders.u.encoders.left;
       m.u.encoders.right = boards.reports().encoders.u.encoders.right;
     } else {
-      m.u.encoders.left = (int32_t)s->encoder_ticks[0];
-      m.u.encoders.right = (int32_t)s->encoder_ticks[1];
+      m.u.encoders.left = rd.enc[0];
+      m.u.encoders.right = rd.enc[1];
     }
     send(&m);
-    float jx, jy;
-    iwh_scenario_joystick(sc, robot, iwh_sim_time_us(sim), &jx, &jy);
     std::memset(&m, 0, sizeof m);
     m.type = IWP_INPUTS;
     m.u.inputs.time_us = t;
     // Augmented: the real bumper, or a touch of a virtual body.
-    m.u.inputs.bumper = (uint8_t)(s->collision || (augmented && boards.reports().inputs.u.inputs.bumper));
-    m.u.inputs.joy_x = (int16_t)std::lround(jx * 10000.0f);
-    m.u.inputs.joy_y = (int16_t)std::lround(jy * 10000.0f);
+    m.u.inputs.bumper = (uint8_t)(rd.collision || (augmented && boards.reports().inputs.u.inputs.bumper));
+    m.u.inputs.joy_x = (int16_t)std::lround(rd.jx * 10000.0f);
+    m.u.inputs.joy_y = (int16_t)std::lround(rd.jy * 10000.0f);
     send(&m);
     std::memset(&m, 0, sizeof m);
     m.type = IWP_STATUS;
     m.u.status.time_us = t;
     m.u.status.flags = (uint16_t)((faults & IWP_FAULT_WATCHDOG ? 0 : IWP_STATUS_MOTORS_ENABLED) |
-                                  (lockstep ? IWP_STATUS_LOCKSTEP : 0));
+                                  (lockstep ? IWP_STATUS_LOCKSTEP : 0) |
+                                  (rd.stale && !real_only ? IWP_STATUS_VIRTUAL_STALE : 0));
     m.u.status.faults = faults;
     // The pose goes out before STATUS ends the set: a control software that stops after its
-    // last cycle and hangs up must not race the last pose.
-    if (augmented) {  // the chair's pose is its odometry
-      iws_robot_state o = *s;
-      o.x = odo.x, o.y = odo.y, o.dir = odo.dir;
+    // last cycle and hangs up must not race the last pose. With --server the server publishes it.
+    if (!server) {
+      iws_robot_state o = *iws_world_robot_state(world, robot);
+      if (augmented) o.x = odo.x, o.y = odo.y, o.dir = odo.dir;  // the chair's pose is its odometry
       out.pose(sim_us(), o);
-    } else {
-      out.pose(sim_us(), *s);
     }
     send(&m);  // STATUS ends a report set
     out.status(sim_us(), real_only ? "real" : (augmented ? "augmented" : "virtual"),
@@ -191,8 +204,54 @@ struct Bridge {
 
   // Fractions of full power (n / 10000.0 from the wire) to the world's powers; the simulated HAL
   // backend computes the same expression, so both give one trajectory.
+  // With the server, the command goes with the next drive (stopping goes at once).
   void set_motors(double left, double right) {
-    iws_world_set_motors(world, robot, left * IWS_MOTOR_MAX_POWER, right * IWS_MOTOR_MAX_POWER);
+    if (!server) {
+      iws_world_set_motors(world, robot, left * IWS_MOTOR_MAX_POWER, right * IWS_MOTOR_MAX_POWER);
+    } else if (left == 0 && right == 0 && !augmented && wc.has_report()) {
+      iwb::Drive d;
+      d.utime = wc.report().utime, d.cycle = wc.report().cycle, d.stop = true;
+      wc.drive(d);
+    }
+  }
+
+  // The in-process world's readings for the chair, after a step.
+  void refresh_local() {
+    const iws_robot_state* s = iws_world_robot_state(world, robot);
+    rd.t_us = (int64_t)iwh_sim_time_us(sim);
+    rd.n = iwp_world_channels(world, robot, rd.ch, IWP_MAX_CHANNELS);
+    rd.enc[0] = (int32_t)s->encoder_ticks[0], rd.enc[1] = (int32_t)s->encoder_ticks[1];
+    rd.collision = s->collision != 0;
+    iwh_scenario_joystick(sc, robot, iwh_sim_time_us(sim), &rd.jx, &rd.jy);
+  }
+
+  // The server's latest report as the chair's readings.
+  void take_report() {
+    const iwb::WorldReport& r = wc.report();
+    rd.t_us = r.utime;
+    rd.n = r.count;
+    std::memcpy(rd.ch, r.ch, sizeof rd.ch[0] * (size_t)r.count);
+    rd.enc[0] = r.encoders[0], rd.enc[1] = r.encoders[1];
+    rd.collision = r.collision;
+    if (rd.stale) std::fprintf(stderr, "iwbridge: the world server answers again\n");
+    rd.stale = false;
+  }
+
+  void server_silent() {
+    if (!rd.stale) std::fprintf(stderr, "iwbridge: the world server is silent: virtual data stale\n");
+    rd.stale = true;
+  }
+
+  // Lockstep with the server: this cycle's drive (motors, or augmented the odometry pose), then
+  // the report of the step it caused; without one in time the virtual data go stale.
+  void server_cycle(double left, double right) {
+    iwb::Drive d;
+    d.utime = wc.report().utime, d.cycle = wc.report().cycle;
+    d.pose = augmented;
+    d.left = left, d.right = right;
+    d.x = odo.x, d.y = odo.y, d.dir = odo.dir;
+    if (wc.exchange(d, 200, (int)(server_timeout_us / 1000), &g_stop)) take_report();
+    else server_silent();
   }
 
   void handle(const iwp_msg& m) {
@@ -222,6 +281,10 @@ struct Bridge {
         boards.send_motors(m.u.motors.left, m.u.motors.right, 1);
     } else if (m.type == IWP_MOTORS && augmented) {
       augmented_cycle(m.u.motors.left, m.u.motors.right);
+    } else if (m.type == IWP_MOTORS && server) {
+      server_cycle(m.u.motors.left / 10000.0, m.u.motors.right / 10000.0);
+      ++cycles;
+      if (connected) report_set();
     } else if (m.type == IWP_MOTORS) {
       set_motors(m.u.motors.left / 10000.0, m.u.motors.right / 10000.0);
       step();
@@ -309,12 +372,23 @@ struct Bridge {
 
   // A cycle with real boards: the chair placed in the virtual world by its odometry, the world
   // stepped, its readings for that pose taken (all skipped in real mode), the reports sent.
+  // With the server in real time the pose goes out and the latest report is taken (the virtual
+  // readings are then a cycle behind the pose; stale after 5 cycles without a report).
   void boards_cycle() {
-    if (!real_only) {
+    if (server && lockstep) {
+      server_cycle(0, 0);
+    } else if (server) {
+      iwb::Drive d;
+      d.utime = wc.report().utime, d.cycle = wc.report().cycle, d.pose = true;
+      d.x = odo.x, d.y = odo.y, d.dir = odo.dir;
+      wc.drive(d);
+      if (wc.poll(0) || now_us() - wc.report_wall_us() <= 5 * period_us) take_report();
+      else server_silent();
+    } else if (!real_only) {
       iws_world_set_pose(world, robot, odo.x, odo.y, odo.dir);
       iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
       iwh_sim_run(sim, 1);
-      virt_n = iwp_world_channels(world, robot, virt_ch, IWP_MAX_CHANNELS);
+      refresh_local();
     }
     ++cycles;
     if (connected) report_set();
@@ -368,6 +442,7 @@ struct Bridge {
   void step() {
     iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
     iwh_sim_run(sim, 1);
+    refresh_local();
     ++cycles;
     if (connected) report_set();
   }
@@ -379,6 +454,19 @@ struct Bridge {
     step();
   }
 
+  // Real time with the server, which paces the cycles: each report is a cycle; the drive that
+  // answers it carries the latest command (zero while the watchdog holds).
+  void server_tick(int64_t now) {
+    take_report();
+    const bool quiet = watchdog(now);
+    iwb::Drive d;
+    d.utime = wc.report().utime, d.cycle = wc.report().cycle;
+    d.left = quiet ? 0 : cmd[0], d.right = quiet ? 0 : cmd[1];
+    wc.drive(d);
+    ++cycles;
+    if (connected) report_set();
+  }
+
   static void on_msg(void* user, const iwp_msg* m) { static_cast<Bridge*>(user)->handle(*m); }
 };
 
@@ -387,12 +475,93 @@ int usage() {
                "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] "
                "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
                "       [--capture FILE.lcmlog] [--json]\n"
+               "       iwbridge --mode virtual|augmented --server CHAIR.xml --lcm URL --pty LINK ... "
+               "[--server-timeout-ms 2000]\n"
                "       iwbridge --mode augmented|real --boards TTY ... [--lockstep]\n"
                "       iwbridge replay CAPTURE.lcmlog [--robot ID]\n");
   return 2;
 }
 
 }  // namespace
+
+// The chair's odometry starts at its start pose, with its wheels' geometry.
+void start_odometry(Bridge& b, const iws_robot_def& d, double x, double y, double dir) {
+  b.odo.x = x, b.odo.y = y, b.odo.dir = dir;
+  b.odo.per_tick = 2 * iwb::kPi * d.encoder.wheel_radius / d.encoder.ticks_per_rev;
+  b.odo.track = d.height;
+}
+
+bool check_augmented_type(const Bridge& b, const iws_robot_def& d, const std::string& path) {
+  if (b.real_only || !b.augmented || d.type == IWS_ROBOT_REAL) return true;
+  std::fprintf(stderr, "iwbridge: %s: in augmented mode robot %d must be Type=\"Real\" (its pose "
+                       "comes from the real chair's odometry)\n", path.c_str(), b.robot);
+  return false;
+}
+
+// The in-process world: a scenario (its firmware, doors, runs in the bridge). 0, or an exit code.
+int load_world(Bridge& b, const std::string& path, iwh_run_options opts) {
+  iws_error err;
+  b.sc = iwh_scenario_load(path.c_str(), &err);
+  if (!b.sc) {
+    std::fprintf(stderr, "%s\n", err.message);
+    return 2;
+  }
+  opts.external_robot = b.robot;
+  b.sim = iwh_scenario_start(b.sc, iwfw_table, iwfw_table_size, &opts, &err);
+  if (!b.sim) {
+    std::fprintf(stderr, "%s\n", err.message);
+    return 2;
+  }
+  b.world = iwh_sim_world_mutable(b.sim);
+  if (!iws_world_robot_state(b.world, b.robot)) {
+    std::fprintf(stderr, "iwbridge: %s has no robot %d\n", path.c_str(), b.robot);
+    return 2;
+  }
+  b.period_us = std::llround(iws_world_get_def(b.world)->dt * 1e6);
+  const iws_robot_def* d = iws_world_robot_def(b.world, b.robot);
+  if (!check_augmented_type(b, *d, path)) return 2;
+  start_odometry(b, *d, d->x, d->y, d->dir);  // the world file's robot is the chair
+  b.refresh_local();
+  return 0;
+}
+
+// The world server over LCM: the chair (a <Robot> registration file) joins it as robot --robot,
+// and its first report is waited for. 0, or an exit code.
+int join_server(Bridge& b, const std::string& chair_path) {
+  iws_robot_def d;
+  iws_error err;
+  if (iws_robot_def_load(chair_path.c_str(), &d, nullptr, &err) != IWS_OK) {
+    std::fprintf(stderr, "%s\n", err.message);
+    return 2;
+  }
+  if (!check_augmented_type(b, d, chair_path)) return 2;
+  if (b.real_only) {
+    std::fprintf(stderr, "iwbridge: --mode real has no virtual world: no --server\n");
+    return 2;
+  }
+  FILE* f = std::fopen(chair_path.c_str(), "rb");
+  std::string xml;
+  char buf[4096];
+  for (size_t n; f && (n = std::fread(buf, 1, sizeof buf, f)) > 0;) xml.append(buf, n);
+  if (f) std::fclose(f);
+  std::string msg;
+  iwb::Registered reg;
+  if (!b.wc.open(&b.out, b.robot, &msg) || !b.wc.join(xml, 10000, &reg, &msg)) {
+    std::fprintf(stderr, "iwbridge: %s\n", msg.c_str());
+    return msg.find("refused") != std::string::npos ? 2 : 1;
+  }
+  b.period_us = (int64_t)reg.cycle_ms * 1000;
+  start_odometry(b, d, reg.x, reg.y, reg.dir);  // where the server placed it
+  for (int64_t end = now_us() + 10000000; !b.wc.has_report() && now_us() < end && !g_stop;) b.wc.poll(50);
+  if (!b.wc.has_report()) {
+    std::fprintf(stderr, "iwbridge: the world server registered robot %d but sends no reports\n", b.robot);
+    return 1;
+  }
+  b.take_report();
+  std::fprintf(stderr, "iwbridge: robot %d joined the world server at (%.2f, %.2f), cycle %d ms\n",
+               b.robot, reg.x, reg.y, reg.cycle_ms);
+  return 0;
+}
 
 // The benchmark's baseline: a raw echo on a pty, with the same poll loop and nothing else.
 int echo_main(const std::string& link) {
@@ -434,8 +603,8 @@ int main(int argc, char** argv) {
     return iwb::replay_main(argv[2], argc >= 5 && !std::strcmp(argv[3], "--robot") ? std::atoi(argv[4]) : 1);
   std::string mode, world_path, link;
   bool lockstep = false, json = false, exit_on_hangup = false;
-  std::string lcm_url, capture, boards_path;
-  long watchdog_ms = 250;
+  std::string lcm_url, capture, boards_path, chair_path;
+  long watchdog_ms = 250, server_timeout_ms = 2000;
   iwh_run_options opts{0, 0, -1, 0};
   int robot = 1;
   for (int i = 1; i < argc; ++i) {
@@ -453,6 +622,8 @@ int main(int argc, char** argv) {
     else if (a == "--capture" && i + 1 < argc) capture = value();
     else if (a == "--boards" && i + 1 < argc) boards_path = value();
     else if (a == "--watchdog-ms" && i + 1 < argc) watchdog_ms = std::atol(value());
+    else if (a == "--server" && i + 1 < argc) chair_path = value();
+    else if (a == "--server-timeout-ms" && i + 1 < argc) server_timeout_ms = std::atol(value());
     else if (a == "--json") json = true;
     else return usage();
   }
@@ -461,50 +632,24 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "iwbridge: --mode %s needs --boards TTY\n", mode.c_str());
     return 2;
   }
-  if (world_path.empty() || link.empty()) return usage();
-  if (watchdog_ms <= 0) return usage();
+  if (world_path.empty() == chair_path.empty() || link.empty()) return usage();
+  if (watchdog_ms <= 0 || server_timeout_ms <= 0) return usage();
   Bridge b;
   b.robot = robot;
   b.lockstep = lockstep;
   b.watchdog_us = watchdog_ms * 1000;
-  iws_error err;
-  b.sc = iwh_scenario_load(world_path.c_str(), &err);
-  if (!b.sc) {
-    std::fprintf(stderr, "%s\n", err.message);
-    return 2;
-  }
-  opts.external_robot = robot;
-  b.sim = iwh_scenario_start(b.sc, iwfw_table, iwfw_table_size, &opts, &err);
-  if (!b.sim) {
-    std::fprintf(stderr, "%s\n", err.message);
-    return 2;
-  }
-  b.world = iwh_sim_world_mutable(b.sim);
-  if (!iws_world_robot_state(b.world, robot)) {
-    std::fprintf(stderr, "iwbridge: %s has no robot %d\n", world_path.c_str(), robot);
-    return 2;
-  }
+  b.server = !chair_path.empty();
+  b.server_timeout_us = server_timeout_ms * 1000;
   b.augmented = mode != "virtual";
   b.real_only = mode == "real";
-  b.period_us = std::llround(iws_world_get_def(b.world)->dt * 1e6);
   b.boards_path = boards_path;
-  if (b.augmented) {
-    // The chair's configuration (start pose, wheels) comes from the world file's robot.
-    const iws_robot_def* d = iws_world_robot_def(b.world, robot);
-    if (!b.real_only && d->type != IWS_ROBOT_REAL) {
-      std::fprintf(stderr, "iwbridge: %s: in augmented mode robot %d must be Type=\"Real\" (its "
-                           "pose comes from the real chair's odometry)\n", world_path.c_str(), robot);
-      return 2;
-    }
-    b.odo.x = d->x, b.odo.y = d->y, b.odo.dir = d->dir;
-    b.odo.per_tick = 2 * iwb::kPi * d->encoder.wheel_radius / d->encoder.ticks_per_rev;
-    b.odo.track = d->height;
-  }
   std::string perr;
   if (!b.out.open(lcm_url, capture, robot, &perr)) {
     std::fprintf(stderr, "iwbridge: %s\n", perr.c_str());
     return 1;
   }
+  const int status = b.server ? join_server(b, chair_path) : load_world(b, world_path, opts);
+  if (status) return status;
   if (b.augmented) {
     b.boards_ok = b.boards.open(boards_path, b.capture_hook(), &perr);
     if (!b.boards_ok) {
@@ -541,6 +686,22 @@ int main(int argc, char** argv) {
       b.realtime_checks(now_us(), &last_boards, &next_own_set, &next_reconnect);
       continue;
     }
+    if (b.server && !lockstep) {  // virtual, real time: the server's reports pace the cycles
+      if (b.hung_up) b.hang_up();
+      struct pollfd p[2] = {{b.pty.master, POLLIN, 0}, {b.wc.fd(), POLLIN, 0}};
+      poll(p, 2, 20);
+      if (p[0].revents & (POLLIN | POLLHUP)) b.read_pty();
+      const int64_t now = now_us();
+      if ((p[1].revents & POLLIN) && b.wc.poll(0)) {
+        b.server_tick(now);
+      } else if (now - b.wc.report_wall_us() > 5 * period_us && now >= next_own_set) {
+        b.server_silent();  // keep the control software informed, at the cycle's pace
+        b.watchdog(now);
+        if (b.connected) b.report_set();
+        next_own_set = now + period_us;
+      }
+      continue;
+    }
     if (b.hung_up) b.hang_up();  // real time: wait for the control software to come back
     int timeout_ms = 100;
     if (!lockstep) {
@@ -562,23 +723,29 @@ int main(int argc, char** argv) {
   b.set_motors(0, 0);  // safety: hang-up and signals stop the chair
   if (b.augmented) b.boards.close();  // its last word: motors off
   iwb::pty_close(&b.pty);
+  b.wc.close();
   b.out.close();  // the capture ends with a whole record
-  const iws_robot_state* s = iws_world_robot_state(b.world, robot);
-  const uint64_t hash = iws_world_hash(b.world);
+  // The chair's final state: the in-process world's (with its hash), or the server's last report
+  // (the server prints the world's hash).
+  const iws_robot_state* s = b.server ? nullptr : iws_world_robot_state(b.world, robot);
+  const unsigned collisions = s ? s->collisions : b.wc.report().collisions;
+  const double x = s ? s->x : b.wc.report().x, y = s ? s->y : b.wc.report().y;
+  char hash[24] = "null";
+  if (!b.server) std::snprintf(hash, sizeof hash, "\"%016llx\"", (unsigned long long)iws_world_hash(b.world));
   const iwp_counters& c = b.dec.counters;
   if (json)
     std::printf("{\"cycles\":%llu,\"frames\":%llu,\"garbage_bytes\":%llu,\"crc_errors\":%llu,"
-                "\"collisions\":%u,\"x\":%.17g,\"y\":%.17g,\"hash\":\"%016llx\"}\n",
+                "\"collisions\":%u,\"x\":%.17g,\"y\":%.17g,\"hash\":%s}\n",
                 (unsigned long long)b.cycles, (unsigned long long)c.frames,
                 (unsigned long long)c.garbage_bytes, (unsigned long long)c.crc_errors,
-                s->collisions, s->x, s->y, (unsigned long long)hash);
+                collisions, x, y, hash);
   else
     std::printf("iwbridge: %llu cycles, %llu frames in (%llu garbage bytes, %llu CRC errors); "
-                "robot %d collisions %u final (%.2f, %.2f); hash %016llx\n",
+                "robot %d collisions %u final (%.2f, %.2f); hash %s\n",
                 (unsigned long long)b.cycles, (unsigned long long)c.frames,
                 (unsigned long long)c.garbage_bytes, (unsigned long long)c.crc_errors, robot,
-                s->collisions, s->x, s->y, (unsigned long long)hash);
-  iwh_sim_destroy(b.sim);
-  iwh_scenario_destroy(b.sc);
+                collisions, x, y, hash);
+  if (b.sim) iwh_sim_destroy(b.sim);
+  if (b.sc) iwh_scenario_destroy(b.sc);
   return 0;
 }

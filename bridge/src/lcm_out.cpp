@@ -13,6 +13,7 @@ namespace iwb {
 
 bool LcmOut::open(const std::string& url, const std::string& capture, int robot, std::string* err) {
   robot_ = robot;
+  url_ = url;
   if (!url.empty() && !(lcm_ = lcm_create(url.c_str()))) {
     *err = "cannot open LCM " + url;
     return false;
@@ -31,31 +32,30 @@ void LcmOut::close() {
   lcm_ = nullptr;
 }
 
-std::string LcmOut::channel(const char* what, int robot) const {
+std::string LcmOut::channel(const char* what, int robot) {
   return "IWSIM/" + std::to_string(robot) + "/" + what;
 }
 
 void LcmOut::emit(const std::string& ch, int64_t utime, const std::vector<uint8_t>& data) {
   if (lcm_) lcm_publish(lcm_, ch.c_str(), data.data(), (unsigned)data.size());
-  if (log_) {
-    lcm_eventlog_event_t ev;
-    std::memset(&ev, 0, sizeof ev);
-    ev.eventnum = event_++;
-    ev.timestamp = utime;
-    ev.channellen = (int32_t)ch.size();
-    ev.channel = const_cast<char*>(ch.c_str());
-    ev.datalen = (int32_t)data.size();
-    ev.data = const_cast<uint8_t*>(data.data());
-    lcm_eventlog_write_event(log_, &ev);
-  }
+  write_event(ch, utime, data.data(), data.size());
 }
 
-// Encodes a generated type into bytes (the same for publishing and for the capture).
-template <class T>
-std::vector<uint8_t> encode(const T& m, int (*size)(const T*), int (*enc)(void*, int, int, const T*)) {
-  std::vector<uint8_t> bytes((size_t)size(&m));
-  enc(bytes.data(), 0, (int)bytes.size(), &m);
-  return bytes;
+void LcmOut::record(const std::string& ch, int64_t utime, const void* data, size_t n) {
+  write_event(ch, utime, data, n);
+}
+
+void LcmOut::write_event(const std::string& ch, int64_t utime, const void* data, size_t n) {
+  if (!log_) return;
+  lcm_eventlog_event_t ev;
+  std::memset(&ev, 0, sizeof ev);
+  ev.eventnum = event_++;
+  ev.timestamp = utime;
+  ev.channellen = (int32_t)ch.size();
+  ev.channel = const_cast<char*>(ch.c_str());
+  ev.datalen = (int32_t)n;
+  ev.data = const_cast<void*>(data);
+  lcm_eventlog_write_event(log_, &ev);
 }
 
 void LcmOut::pose(int64_t utime, const iws_robot_state& s) {

@@ -36,13 +36,29 @@ class LcmOut {
   // A frame (with its delimiter) that came in (direction 0) or went out (1) of `port`.
   void frame(int64_t utime, const char* port, int direction, const uint8_t* data, size_t n);
 
- private:
+  // Publishes encoded bytes on a channel (and captures them).
   void emit(const std::string& channel, int64_t utime, const std::vector<uint8_t>& data);
-  std::string channel(const char* what, int robot) const;
+  // Captures a message that came in over LCM (it is not published again).
+  void record(const std::string& channel, int64_t utime, const void* data, size_t n);
+  lcm_t* lcm() const { return lcm_; }  // null without a URL; owned here
+  const std::string& url() const { return url_; }
+  static std::string channel(const char* what, int robot);
+
+ private:
+  void write_event(const std::string& channel, int64_t utime, const void* data, size_t n);
   lcm_t* lcm_ = nullptr;
+  std::string url_;
   lcm_eventlog_t* log_ = nullptr;
   int robot_ = 0;
   int64_t event_ = 0;
 };
+
+// Encodes a generated type into bytes (the same for publishing and for the capture).
+template <class T>
+std::vector<uint8_t> encode(const T& m, int (*size)(const T*), int (*enc)(void*, int, int, const T*)) {
+  std::vector<uint8_t> bytes((size_t)size(&m));
+  enc(bytes.data(), 0, (int)bytes.size(), &m);
+  return bytes;
+}
 
 }  // namespace iwb
