@@ -31,7 +31,7 @@ Result run(const std::string& path, uint64_t seed, int noise) {
   iwh_scenario* sc = iwh_scenario_load(path.c_str(), &err);
   INFO(err.message);
   REQUIRE(sc);
-  iwh_run_options opts{1, seed, noise, 0};
+  iwh_run_options opts{1, seed, noise, 0, 0};
   iwh_sim* sim = iwh_scenario_start(sc, iwfw_table, iwfw_table_size, &opts, &err);
   REQUIRE(sim);
   iwh_sim_set_log(sim, quiet, nullptr);
@@ -156,7 +156,7 @@ struct DoorRun {
     iws_error err;
     sc = iwh_scenario_load((std::string(IWSIM_MAPS) + "/scenarios/door.xml").c_str(), &err);
     REQUIRE(sc);
-    iwh_run_options opts{1, seed, -1, 0};
+    iwh_run_options opts{1, seed, -1, 0, 0};
     sim = iwh_scenario_start(sc, iwfw_table, iwfw_table_size, &opts, &err);
     REQUIRE(sim);
     iwh_sim_set_log(sim, [](void* user, int, uint64_t t, const char* line) {

@@ -37,10 +37,12 @@
 #include <string>
 #include <vector>
 
+#include "iwhal/scenario.h"
 #include "iwproto/world_report.h"
 #include "iwsim/iwsim.h"
 #include "lcm_out.hpp"
 #include "messages.hpp"
+#include "registry.h"
 #include "wall_clock.hpp"
 #include "world_link.hpp"
 
@@ -56,6 +58,7 @@ using iwb::now_us;
 
 struct Agent {
   bool lcm = false;     // joined over LCM (iwbridge --server): reports and drives, no datagrams
+  int64_t session = 0;  // LCM agents: the only session that may drive it
   int fd = -1;          // its own server socket (UDP agents)
   sockaddr_in addr{};   // the only source that may drive it
   int robot = 0;        // 0: a viewer
@@ -74,7 +77,10 @@ struct Counters {
 };
 
 struct Server {
-  iws_map* map = nullptr;
+  const iws_map* map = nullptr;
+  iws_map* own_map = nullptr;     // --lab
+  iwh_scenario* sc = nullptr;     // --scenario: its map, obstacles and firmware robots (doors)
+  iwh_sim* sim = nullptr;
   iws_grid grid{};
   iws_params params{};
   iws_world* world = nullptr;
@@ -187,13 +193,21 @@ struct Server {
     return nullptr;
   }
 
-  // A robot joining over LCM. A repeat (the answer was lost) gets the same answer again.
-  void on_lcm_register(int robot, const std::string& xml) {
+  // A robot joining over LCM. A repeat (the answer was lost) gets the same answer again; another
+  // session asking for the same robot is refused.
+  void on_lcm_register(int robot, int64_t session, const std::string& xml) {
     iwb::Registered r;
     r.robot = robot;
+    r.session = session;
     r.cycle_ms = cycle_ms;
     const int64_t utime = std::llround(iws_world_time(world) * 1e6);
-    if (!lcm_agent(robot)) {
+    const Agent* known = lcm_agent(robot);
+    if (known && known->session != session) {
+      ++c.refused;
+      r.reason = "Id " + std::to_string(robot) + " is taken";
+      return host.registered(r, utime);
+    }
+    if (!known) {
       bool ciber = false;
       if (!add_robot(xml.data(), xml.size(), robot, &ciber, &r.reason)) {
         ++c.refused;
@@ -203,6 +217,7 @@ struct Server {
       Agent a;
       a.lcm = true;
       a.robot = robot;
+      a.session = session;
       a.last_heard_us = now_us();
       a.answered = true;
       a.budget = max_per_cycle;
@@ -224,6 +239,10 @@ struct Server {
     const iws_robot_def* def = iws_world_robot_def(world, d.robot);
     if (!a || !def) {
       ++c.stray_drives;
+      return;
+    }
+    if (d.session != a->session) {  // the LCM form of a spoofed datagram
+      ++c.spoofed;
       return;
     }
     a->last_heard_us = now_us();
@@ -393,7 +412,11 @@ struct Server {
 
   // One cycle: the world steps (if asked), then every agent hears of it.
   void cycle(bool step) {
-    if (step) {
+    if (step && sim) {  // the scenario's firmware (doors) runs in the server
+      iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+      iwh_sim_run(sim, 1);
+      ++time;
+    } else if (step) {
       iws_world_step(world);
       ++time;
     }
@@ -444,24 +467,25 @@ int usage() {
 
 int main(int argc, char** argv) {
   Server sv;
-  std::string param_path, bind = "127.0.0.1", lcm_url;
+  std::string param_path, bind = "127.0.0.1", lcm_url, scenario_path;
   int port = 6000, cycle_ms = 0;
   long max_cycles = -1, agent_timeout_ms = 1000;
   int min_agents = 1;
   bool started = false;  // lockstep: the first exact step has been taken
-  bool lockstep = false, json = false;
+  bool lockstep = false, json = false, seed_given = false;
   iws_world_def wd = iws_world_def_default();
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool more = i + 1 < argc;
     if (a == "--lab" && more) sv.lab_path = argv[++i];
+    else if (a == "--scenario" && more) scenario_path = argv[++i];
     else if (a == "--grid" && more) sv.grid_path = argv[++i];
     else if (a == "--param" && more) param_path = argv[++i];
     else if (a == "--port" && more) port = std::atoi(argv[++i]);
     else if (a == "--bind" && more) bind = argv[++i];
     else if (a == "--cycle-ms" && more) cycle_ms = std::atoi(argv[++i]);
     else if (a == "--cycles" && more) max_cycles = std::atol(argv[++i]);
-    else if (a == "--seed" && more) wd.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--seed" && more) wd.seed = std::strtoull(argv[++i], nullptr, 10), seed_given = true;
     else if (a == "--agent-timeout-ms" && more) agent_timeout_ms = std::atol(argv[++i]);
     else if (a == "--max-per-cycle" && more) sv.max_per_cycle = std::atoi(argv[++i]);
     else if (a == "--vanish-ms" && more) sv.vanish_us = std::atol(argv[++i]) * 1000L;
@@ -474,31 +498,56 @@ int main(int argc, char** argv) {
     else if (a == "--json") json = true;
     else return usage();
   }
-  if (sv.lab_path.empty() || sv.grid_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
+  if (sv.lab_path.empty() == scenario_path.empty() || sv.grid_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
       agent_timeout_ms <= 0 || min_agents < 1 ||
       sv.max_per_cycle < 1 || sv.vanish_us < 0)
     return usage();
   iws_error err;
   sv.params = iws_params_default();
   if ((!param_path.empty() && iws_params_load(param_path.c_str(), &sv.params, &err) != IWS_OK) ||
-      iws_map_load_lab(sv.lab_path.c_str(), &sv.map, &err) != IWS_OK ||
+      (!sv.lab_path.empty() && iws_map_load_lab(sv.lab_path.c_str(), &sv.own_map, &err) != IWS_OK) ||
       iws_grid_load(sv.grid_path.c_str(), &sv.grid, &err) != IWS_OK) {
     std::fprintf(stderr, "%s\n", err.message);
     return 2;
   }
-  if (cycle_ms == 0) cycle_ms = sv.params.cycle_time_ms;
-  wd.dt = cycle_ms / 1000.0;
-  wd.max_robots = IWS_MAX_GRID_POSITIONS;
-  if (iws_world_create(&wd, sv.map, &sv.world, &err) != IWS_OK) {
-    std::fprintf(stderr, "iwsimd: %s\n", err.message);
-    return 2;
+  if (!scenario_path.empty()) {
+    // A scenario's world: its map and obstacles, its robots, their firmware run here (doors);
+    // agents' robots join them. Its dt is the cycle.
+    if (!(sv.sc = iwh_scenario_load(scenario_path.c_str(), &err))) {
+      std::fprintf(stderr, "%s\n", err.message);
+      return 2;
+    }
+    iwh_run_options opts{seed_given, wd.seed, wd.noise ? -1 : 0, 0,
+                         IWS_MAX_GRID_POSITIONS};
+    if (!(sv.sim = iwh_scenario_start(sv.sc, iwfw_table, iwfw_table_size, &opts, &err))) {
+      std::fprintf(stderr, "%s\n", err.message);
+      return 2;
+    }
+    sv.world = iwh_sim_world_mutable(sv.sim);
+    sv.map = iwh_scenario_map(sv.sc);
+    sv.lab_path = scenario_path;
+    const int dt_ms = (int)std::lround(iws_world_get_def(sv.world)->dt * 1000);
+    if (cycle_ms && cycle_ms != dt_ms) {
+      std::fprintf(stderr, "iwsimd: --cycle-ms %d: %s steps %d ms\n", cycle_ms, scenario_path.c_str(), dt_ms);
+      return 2;
+    }
+    cycle_ms = dt_ms;
+  } else {
+    if (cycle_ms == 0) cycle_ms = sv.params.cycle_time_ms;
+    wd.dt = cycle_ms / 1000.0;
+    wd.max_robots = IWS_MAX_GRID_POSITIONS;
+    sv.map = sv.own_map;
+    if (iws_world_create(&wd, sv.map, &sv.world, &err) != IWS_OK) {
+      std::fprintf(stderr, "iwsimd: %s\n", err.message);
+      return 2;
+    }
   }
   std::string lerr;
   if (!sv.out.open(lcm_url, "", 0, &lerr)) {
     std::fprintf(stderr, "iwsimd: %s\n", lerr.c_str());
     return 1;
   }
-  sv.host.open(&sv.out, [&sv](int robot, const std::string& xml) { sv.on_lcm_register(robot, xml); },
+  sv.host.open(&sv.out, [&sv](int robot, int64_t session, const std::string& xml) { sv.on_lcm_register(robot, session, xml); },
                [&sv](const iwb::Drive& d) { sv.on_lcm_drive(d); });
   sv.lockstep = lockstep;
   sv.cycle_ms = cycle_ms;
@@ -580,7 +629,12 @@ int main(int argc, char** argv) {
   for (const Agent& a : sv.agents)
     if (a.fd >= 0) close(a.fd);
   close(sv.reception);
-  iws_world_destroy(sv.world);
-  iws_map_destroy(sv.map);
+  if (sv.sim) {
+    iwh_sim_destroy(sv.sim);  // and its world
+    iwh_scenario_destroy(sv.sc);
+  } else {
+    iws_world_destroy(sv.world);
+  }
+  iws_map_destroy(sv.own_map);
   return 0;
 }

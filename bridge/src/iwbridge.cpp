@@ -605,7 +605,7 @@ int main(int argc, char** argv) {
   bool lockstep = false, json = false, exit_on_hangup = false;
   std::string lcm_url, capture, boards_path, chair_path;
   long watchdog_ms = 250, server_timeout_ms = 2000;
-  iwh_run_options opts{0, 0, -1, 0};
+  iwh_run_options opts{0, 0, -1, 0, 0};
   int robot = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

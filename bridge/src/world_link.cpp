@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "world_link.hpp"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <cstring>
 
@@ -34,6 +36,8 @@ bool handle_once(lcm_t* lcm, int timeout_ms) { return lcm_handle_timeout(lcm, ti
 bool WorldClient::open(LcmOut* out, int robot, std::string* err) {
   out_ = out;
   robot_ = robot;
+  // An identity, not a simulation input: the wall clock and the pid make a repeat unlikely.
+  session_ = (int64_t)(((uint64_t)getpid() << 40) ^ (uint64_t)now_us());
   if (!out->lcm() || out->url().rfind("file://", 0) == 0) {
     *err = "--server needs --lcm URL, the world server's bus (udpm:// or memq://, not a file)";
     return false;
@@ -75,13 +79,17 @@ void WorldClient::on_registered(const lcm_recv_buf_t* rbuf, const char* channel,
   iwsim_registered_t m;
   if (iwsim_registered_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) return;
   c->out_->record(channel, m.utime, rbuf->data, rbuf->data_size);
-  c->registered_ = Registered{m.robot, m.ok != 0, m.reason ? m.reason : "", m.x, m.y, m.dir, m.cycle_ms};
+  if (m.session != c->session_) {  // another bridge's answer
+    iwsim_registered_t_decode_cleanup(&m);
+    return;
+  }
+  c->registered_ = Registered{m.robot, m.session, m.ok != 0, m.reason ? m.reason : "", m.x, m.y, m.dir, m.cycle_ms};
   c->answered_ = true;
   iwsim_registered_t_decode_cleanup(&m);
 }
 
 bool WorldClient::join(const std::string& xml, int timeout_ms, Registered* r, std::string* err) {
-  iwsim_register_t m{0, robot_, const_cast<char*>(xml.c_str())};
+  iwsim_register_t m{0, robot_, session_, const_cast<char*>(xml.c_str())};
   const std::vector<uint8_t> bytes = encode(m, iwsim_register_t_encoded_size, iwsim_register_t_encode);
   answered_ = false;
   const int64_t end = now_us() + (int64_t)timeout_ms * 1000;
@@ -101,7 +109,7 @@ bool WorldClient::join(const std::string& xml, int timeout_ms, Registered* r, st
 
 void WorldClient::drive(const Drive& d) {
   const int8_t kind = d.stop ? 2 : d.pose ? 1 : 0;
-  iwsim_drive_t m{d.utime, robot_, d.cycle, kind, d.left, d.right, d.x, d.y, d.dir};
+  iwsim_drive_t m{d.utime, robot_, session_, d.cycle, kind, d.left, d.right, d.x, d.y, d.dir};
   out_->emit(LcmOut::channel("DRIVE", robot_), d.utime, encode(m, iwsim_drive_t_encoded_size, iwsim_drive_t_encode));
 }
 
@@ -154,13 +162,13 @@ void WorldHost::on_message(const lcm_recv_buf_t* rbuf, const char* channel, void
   if (ends_with(channel, "/REGISTER")) {
     iwsim_register_t m;
     if (iwsim_register_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) return;
-    if (m.robot == robot && m.xml) h->on_register_(robot, m.xml);
+    if (m.robot == robot && m.xml) h->on_register_(robot, m.session, m.xml);
     iwsim_register_t_decode_cleanup(&m);
   } else {
     iwsim_drive_t m;
     if (iwsim_drive_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) return;
     if (m.robot == robot)
-      h->on_drive_(Drive{m.utime, m.cycle, m.robot, m.kind == 1, m.kind == 2, m.left, m.right, m.x, m.y, m.dir});
+      h->on_drive_(Drive{m.utime, m.cycle, m.robot, m.session, m.kind == 1, m.kind == 2, m.left, m.right, m.x, m.y, m.dir});
     iwsim_drive_t_decode_cleanup(&m);
   }
 }
@@ -176,7 +184,7 @@ void WorldHost::report(const WorldReport& r) {
 }
 
 void WorldHost::registered(const Registered& r, int64_t utime) {
-  iwsim_registered_t m{utime, r.robot, (int8_t)r.ok, const_cast<char*>(r.reason.c_str()), r.x, r.y, r.dir, r.cycle_ms};
+  iwsim_registered_t m{utime, r.robot, r.session, (int8_t)r.ok, const_cast<char*>(r.reason.c_str()), r.x, r.y, r.dir, r.cycle_ms};
   out_->emit(LcmOut::channel("REGISTERED", r.robot), utime,
              encode(m, iwsim_registered_t_encoded_size, iwsim_registered_t_encode));
 }

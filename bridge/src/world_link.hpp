@@ -39,6 +39,7 @@ struct Drive {
   int64_t utime = 0;   // of the report it answers
   int64_t cycle = -1;  // the report it answers; -1 before the first
   int robot = 0;
+  int64_t session = 0;
   bool pose = false;   // false: motors (fractions of full power); true: the pose (m, m, rad)
   bool stop = false;   // motors off at once; not an answer (a firmware's last word)
   double left = 0, right = 0, x = 0, y = 0, dir = 0;
@@ -46,6 +47,7 @@ struct Drive {
 
 struct Registered {
   int robot = 0;
+  int64_t session = 0;
   bool ok = false;
   std::string reason;  // why it was refused
   double x = 0, y = 0, dir = 0;  // where the server placed it
@@ -77,6 +79,7 @@ class WorldClient {
   static void on_registered(const lcm_recv_buf_t* rbuf, const char* channel, void* user);
   LcmOut* out_ = nullptr;
   int robot_ = 0;
+  int64_t session_ = 0;  // this process's identity towards the server
   lcm_subscription_t* subs_[2] = {nullptr, nullptr};
   WorldReport report_;
   int64_t report_wall_us_ = 0;
@@ -88,7 +91,7 @@ class WorldClient {
 // The server's side: registrations and drives come in, reports and answers go out.
 class WorldHost {
  public:
-  using OnRegister = std::function<void(int robot, const std::string& xml)>;
+  using OnRegister = std::function<void(int robot, int64_t session, const std::string& xml)>;
   using OnDrive = std::function<void(const Drive&)>;
   bool open(LcmOut* out, OnRegister on_register, OnDrive on_drive);
   void close();

@@ -227,6 +227,8 @@ iwh_checkpoint iwh_scenario_checkpoint(const iwh_scenario* sc, int i) {
   return sc->checkpoints[(size_t)i];
 }
 
+const iws_map* iwh_scenario_map(const iwh_scenario* sc) { return sc ? sc->map : nullptr; }
+
 const char* iwh_scenario_robot_firmware(const iwh_scenario* sc, int robot_id) {
   if (!sc) return "";
   for (const Robot& r : sc->robots)
@@ -242,6 +244,7 @@ iwh_sim* iwh_scenario_start(const iwh_scenario* sc, const iwh_firmware_entry* ta
   def.seed = opts && opts->override_seed ? opts->seed : sc->seed;
   def.noise = opts && opts->noise >= 0 ? opts->noise : sc->noise;
   def.max_robots = (int)sc->robots.size() + 1;
+  if (opts && opts->max_robots > def.max_robots) def.max_robots = opts->max_robots;
   iws_world* world = nullptr;
   if (iws_world_create(&def, sc->map, &world, err) != IWS_OK) return nullptr;
   for (const Robot& r : sc->robots)

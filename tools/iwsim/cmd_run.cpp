@@ -110,7 +110,7 @@ int cmd_run(int argc, char** argv) {
   const char* path = nullptr;
   const char *log_path = nullptr, *annex_path = nullptr;
   bool json = false, quiet = false;
-  iwh_run_options opts{0, 0, -1, 0};
+  iwh_run_options opts{0, 0, -1, 0, 0};
   long exact_cycles = -1;
   for (int i = 0; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json")) json = true;

@@ -28,6 +28,8 @@ iwh_scenario* iwh_scenario_load(const char* path, iws_error* err);
 void iwh_scenario_destroy(iwh_scenario* sc);
 
 const char* iwh_scenario_name(const iwh_scenario* sc);
+/** The scenario's map, its obstacles included; owned by the scenario. */
+const iws_map* iwh_scenario_map(const iwh_scenario* sc);
 double iwh_scenario_time_limit(const iwh_scenario* sc); /* s */
 uint64_t iwh_scenario_seed(const iwh_scenario* sc);
 int iwh_scenario_checkpoint_count(const iwh_scenario* sc);
@@ -49,6 +51,8 @@ typedef struct iwh_run_options {
   uint64_t seed;
   int noise;         /* -1: as the scenario says; 0: every noise off; 1: on */
   int external_robot; /* a robot whose firmware runs elsewhere (over the bridge): not attached */
+  int max_robots;     /* 0: room for the scenario's robots; more: for robots added later (a world
+                         server's agents) */
 } iwh_run_options;
 
 /** A simulation of the scenario with its firmware attached (looked up by name in `table`). The

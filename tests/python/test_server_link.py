@@ -1,0 +1,180 @@
+# SPDX-License-Identifier: MIT
+"""iwbridge with the world server (iwsimd) over LCM as its virtual world (`--server CHAIR.xml`).
+
+LCM multicast runs only inside a private network namespace each test creates (DESIGN.md's network
+rule): the server, the bridges, the chair emulator and the firmware all run inside it."""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tools"))
+import iwproto  # noqa: E402
+
+URL = "udpm://239.255.76.67:7667?ttl=0"
+GRID = "tests/data/server/liacc_grid.xml"
+SLALOM = "maps/scenarios/liacc_slalom.xml"
+AUG_REAL = "maps/scenarios/augmented_real.xml"
+AUG_VIRTUAL = "maps/scenarios/augmented_virtual.xml"
+
+
+def lcm_types():
+    sys.path.insert(0, os.environ["IWSIM_LCM_PYTHON"])
+    import lcm
+    import iwsim as types
+    return lcm, types
+
+
+def tools():
+    return os.environ["IWSIM"], os.environ["IWBRIDGE"], os.environ["IWFW_SERIAL"], os.environ["IWSIMD"]
+
+
+def wait_for(path):
+    return f"for i in $(seq 200); do [ -e {path} ] && break; sleep 0.05; done; [ -e {path} ]"
+
+
+def in_namespace(script, timeout=120):
+    """Runs a shell script inside a new network namespace with loopback multicast."""
+    body = "set -e\nip link set lo up\nip route add 224.0.0.0/4 dev lo\n" + script
+    p = subprocess.run(["unshare", "-n", "sh", "-c", body], capture_output=True, text=True,
+                       timeout=timeout)
+    assert p.returncode == 0, p.stdout + p.stderr
+    return p
+
+
+def params(iwsim, root, scenario):
+    return subprocess.run([iwsim, "params", str(root / scenario), "1"], capture_output=True,
+                          text=True, check=True).stdout.strip()
+
+
+def virtual_run(root, tmp, cycles):
+    """The avoid firmware over the pty, iwbridge in virtual lockstep mode, its chair in iwsimd's
+    world (the IW_LIACC corridor, no noise)."""
+    iwsim, bridge, serial, iwsimd = tools()
+    link = tmp / "boards"
+    in_namespace(f"""
+{iwsimd} --lab {root / 'maps/IW_LIACC.xml'} --grid {root / GRID} --lcm '{URL}' --lockstep --autostart \
+    --no-noise --cycle-ms 100 --json > {tmp / 'server.json'} 2> {tmp / 'server.err'} &
+S=$!
+{bridge} --mode virtual --server {root / 'tests/data/robots/prototype.xml'} --lcm '{URL}' --pty {link} \
+    --lockstep --json > {tmp / 'bridge.json'} 2> {tmp / 'bridge.err'} &
+B=$!
+{wait_for(link)}
+{serial} --tty {link} --firmware avoid --params '{params(iwsim, root, SLALOM)}' --cycles {cycles} 2> /dev/null
+wait $B
+kill $S; wait $S || true
+""")
+    return json.loads((tmp / "server.json").read_text()), json.loads((tmp / "bridge.json").read_text())
+
+
+def test_virtual_lockstep_through_the_world_server_matches_the_in_process_run(root, tmp_path):
+    iwsim = tools()[0]
+    runs = []
+    for k in range(2):
+        (tmp_path / str(k)).mkdir()
+        runs.append(virtual_run(root, tmp_path / str(k), 300))
+    server, bridge = runs[0]
+    assert bridge["cycles"] == 300 and bridge["crc_errors"] == 0 and bridge["collisions"] == 0
+    # One step at registration (as for a UDP agent), then one per control cycle; nothing lost.
+    assert server["cycles"] == 301 and server["lcm_drives"] == 300 and server["lockstep_timeouts"] == 0
+    assert server["lcm_registrations"] == 1 and server["spoofed"] == 0
+    # The same world in-process (tests/data/server/liacc_corridor.xml): the same trajectory, bit
+    # for bit, although every reading and command crossed LCM.
+    inproc = json.loads(subprocess.run(
+        [iwsim, "run", str(root / "tests/data/server/liacc_corridor.xml"), "--cycles", "300", "--json"],
+        capture_output=True, text=True, check=True).stdout)["robots"][0]
+    assert bridge["x"] == inproc["final"]["x"] and bridge["y"] == inproc["final"]["y"]
+    assert bridge["x"] > 17  # it did drive down the corridor
+    # Lockstep over a network bus repeats: the same final hash in the server.
+    assert runs[1][0]["hash"] == server["hash"] and runs[1][1] == bridge
+
+
+def test_augmented_through_the_world_server_matches_the_in_process_virtual_world(root, tmp_path):
+    """The chair emulator plays the real boards (obstacle A, sonar noise, slip); obstacle B exists
+    only in iwsimd's world (tests/data/server/box_b.xml), where the chair is a Real robot placed by
+    its odometry. The run must be the one with the bridge's in-process virtual world, bit for bit."""
+    lcm, types = lcm_types()
+    iwsim, bridge, serial, iwsimd = tools()
+    rb, ctl, cap = tmp_path / "rb", tmp_path / "ctl", tmp_path / "aug.lcmlog"
+    fw = f"{serial} --tty {ctl} --firmware avoid --params '{params(iwsim, root, AUG_VIRTUAL)}' --cycles 900 2> /dev/null"
+    emulator = f"{bridge} --mode virtual --world {root / AUG_REAL} --pty {rb} --lockstep --json"
+    in_namespace(f"""
+{emulator} > {tmp_path / 'emu_server.json'} 2> /dev/null &
+E=$!
+{iwsimd} --scenario {root / 'tests/data/server/box_b.xml'} --grid {root / GRID} --lcm '{URL}' \
+    --lockstep --autostart --json > {tmp_path / 'server.json'} 2> {tmp_path / 'server.err'} &
+S=$!
+{wait_for(rb)}
+{bridge} --mode augmented --server {root / 'tests/data/robots/real_chair.xml'} --boards {rb} \
+    --lcm '{URL}' --pty {ctl} --lockstep --capture {cap} --json > {tmp_path / 'aug_server.json'} 2> {tmp_path / 'aug.err'} &
+A=$!
+{wait_for(ctl)}
+{fw}
+wait $A; wait $E
+kill $S; wait $S || true
+rm -f {rb} {ctl}
+{emulator} > {tmp_path / 'emu_local.json'} 2> /dev/null &
+E=$!
+{wait_for(rb)}
+{bridge} --mode augmented --world {root / AUG_VIRTUAL} --boards {rb} --pty {ctl} --lockstep --json \
+    > {tmp_path / 'aug_local.json'} 2> /dev/null &
+A=$!
+{wait_for(ctl)}
+{fw}
+wait $A; wait $E
+""", timeout=240)
+    read = lambda name: json.loads((tmp_path / name).read_text())
+    emu_server, emu_local = read("emu_server.json"), read("emu_local.json")
+    aug_server, aug_local = read("aug_server.json"), read("aug_local.json")
+    server = read("server.json")
+    # The real chair's ground truth (the emulator's world) is the same run, hash for hash.
+    assert emu_server["cycles"] == 900 and emu_server["collisions"] == 0
+    assert emu_server["hash"] == emu_local["hash"]
+    assert aug_server["x"] == aug_local["x"] and aug_server["y"] == aug_local["y"]
+    assert aug_server["hash"] is None  # the world is the server's
+    assert server["lcm_drives"] == 900 and server["lockstep_timeouts"] == 0
+    assert abs(emu_server["x"] - 20.0) < 0.6  # past obstacle B, which only the server has
+    # The capture holds what came from the server (WORLD reports) and the merge of every cycle.
+    rows, merged, reports = {}, 0, 0
+    for e in lcm.EventLog(str(cap), "r"):
+        name = e.channel.rsplit("/", 1)[1]
+        if name == "WORLD":
+            reports += 1
+        if name in ("PROXIMITY_REAL", "PROXIMITY_VIRTUAL", "PROXIMITY"):
+            p = types.proximity_t.decode(e.data)
+            rows[name] = [(p.kind[k], p.status[k], p.value[k]) for k in range(p.count)]
+            if name == "PROXIMITY":
+                real, virt = rows["PROXIMITY_REAL"], rows["PROXIMITY_VIRTUAL"]
+                assert len(virt) == len(real) == 8
+                for k, got in enumerate(rows["PROXIMITY"]):
+                    assert got == iwproto.merge(real[k], True, virt[k], True), (merged, k)
+                merged += 1
+    assert merged == 901 and reports >= 901
+    rep = subprocess.run([bridge, "replay", str(cap)], capture_output=True, text=True, timeout=60)
+    assert rep.returncode == 0 and "identical" in rep.stdout, rep.stdout + rep.stderr
+
+
+def test_a_second_bridge_for_a_taken_robot_is_refused(root, tmp_path):
+    iwsim, bridge, serial, iwsimd = tools()
+    chair = root / "tests/data/robots/prototype.xml"
+    p = in_namespace(f"""
+{iwsimd} --lab {root / 'maps/IW_LIACC.xml'} --grid {root / GRID} --lcm '{URL}' --json \
+    > {tmp_path / 'server.json'} 2> /dev/null &
+S=$!
+{bridge} --mode virtual --server {chair} --lcm '{URL}' --pty {tmp_path / 'one'} 2> {tmp_path / 'one.err'} &
+B=$!
+{wait_for(tmp_path / 'one')}
+set +e
+{bridge} --mode virtual --server {chair} --lcm '{URL}' --pty {tmp_path / 'two'} 2> {tmp_path / 'two.err'}
+echo "second: $?"
+{bridge} --mode virtual --server {chair} --lcm 'file://{tmp_path / 'x.log'}?mode=w' --pty {tmp_path / 'three'} 2> {tmp_path / 'three.err'}
+echo "file: $?"
+kill $B $S; wait $B; wait $S
+""")
+    assert "second: 2" in p.stdout
+    assert "refused robot 1: Id 1 is taken" in (tmp_path / "two.err").read_text()
+    assert "file: 1" in p.stdout and "not a file" in (tmp_path / "three.err").read_text()
+    server = json.loads((tmp_path / "server.json").read_text())
+    assert server["lcm_registrations"] == 1 and server["refused"] == 1
+    assert not (tmp_path / "two").exists()  # refused before it made a pty
