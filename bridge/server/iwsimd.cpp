@@ -2,7 +2,7 @@
 // iwsimd: the world server. Agents register over UDP with the Ciber-Rato / Intellwheels XML
 // protocol (../../shared/CIBERRATO-PROTOCOL.md) and drive robots in one iwsim world.
 //
-//   iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind 127.0.0.1]
+//   iwsimd (--lab LAB | --scenario FILE) --grid GRID [--param PARAMS] [--port 6000] [--bind 127.0.0.1]
 //          [--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise]
 //          [--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16]
 //          [--vanish-ms N [--keep-vanished]] [--lcm URL] [--json]
@@ -456,7 +456,7 @@ struct Server {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: iwsimd --lab LAB --grid GRID [--param PARAMS] [--port 6000] [--bind ADDR] "
+               "usage: iwsimd (--lab LAB | --scenario FILE) --grid GRID [--param PARAMS] [--port 6000] [--bind ADDR] "
                "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
                "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--vanish-ms N [--keep-vanished]] "
                "[--lcm URL] [--json]\n");

@@ -178,3 +178,68 @@ kill $B $S; wait $B; wait $S
     server = json.loads((tmp_path / "server.json").read_text())
     assert server["lcm_registrations"] == 1 and server["refused"] == 1
     assert not (tmp_path / "two").exists()  # refused before it made a pty
+
+
+STALE_SCRIPT = """
+import json, os, signal, subprocess, sys
+sys.path.insert(0, {tests!r})
+from test_bridge import Client, launch
+import iwproto
+import pathlib
+link = pathlib.Path({link!r})
+srv = subprocess.Popen({server!r}, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+br = launch({bridge!r}, link)
+c = Client(link)
+c.send(iwproto.HELLO, major=1, minor=0, board=0)
+seen = {{"fresh": 0, "stale": 0, "stale_valid_readings": 0, "back": 0}}
+def cycle():
+    c.send(iwproto.MOTORS, left=2000, right=2000, enable=1)
+    rs = c.read_until_status(timeout=3.0)
+    prox = [m for m in rs if m.type == iwproto.PROXIMITY][-1].channels
+    return rs[-1].fields["flags"] & 2, prox
+for _ in range(10):
+    stale, prox = cycle()
+    seen["fresh"] += not stale and any(ch[1] != 2 for ch in prox)
+srv.send_signal(signal.SIGSTOP)  # the world server stops answering
+for _ in range(40):
+    stale, prox = cycle()
+    if stale:
+        seen["stale"] += 1
+        seen["stale_valid_readings"] += sum(ch[1] != 2 for ch in prox)
+        if seen["stale"] == 3:
+            break
+srv.send_signal(signal.SIGCONT)
+for _ in range(60):
+    stale, prox = cycle()
+    if not stale:
+        seen["back"] = 1
+        break
+c.close()
+br.send_signal(signal.SIGTERM)
+seen["bridge_err"] = br.communicate(timeout=30)[1]
+srv.send_signal(signal.SIGTERM)
+srv.communicate(timeout=30)
+print(json.dumps(seen))
+"""
+
+
+def test_real_time_a_silent_world_server_makes_the_virtual_data_stale_then_fresh(root, tmp_path):
+    """Real time: the server's reports pace the cycles. The server stopped (SIGSTOP): within five
+    cycles the bridge keeps sending report sets at the cycle's pace, flagged "virtual data stale",
+    with every proximity reading invalid (nothing vouches for a clear way); it recovers when the
+    server runs again."""
+    iwsim, bridge, serial, iwsimd = tools()
+    link = tmp_path / "boards"
+    script = tmp_path / "stale.py"
+    script.write_text(STALE_SCRIPT.format(
+        tests=str(root / "tests/python"), link=str(link),
+        server=[iwsimd, "--lab", str(root / "maps/IW_LIACC.xml"), "--grid", str(root / GRID),
+                "--lcm", URL, "--autostart", "--cycle-ms", "50", "--json"],
+        bridge=[bridge, "--mode", "virtual", "--server", str(root / "tests/data/robots/prototype.xml"),
+                "--lcm", URL, "--pty", str(link), "--json"]))
+    env = f"IWSIM_LCM_PYTHON={os.environ['IWSIM_LCM_PYTHON']} IWSIM={iwsim} IWBRIDGE={bridge} IWFW_SERIAL={serial}"
+    p = in_namespace(f"{env} {sys.executable} {script}")
+    seen = json.loads(p.stdout.strip().splitlines()[-1])
+    assert seen["fresh"] == 10 and seen["stale"] == 3 and seen["stale_valid_readings"] == 0
+    assert seen["back"] == 1
+    assert "world server is silent" in seen["bridge_err"] and "answers again" in seen["bridge_err"]
