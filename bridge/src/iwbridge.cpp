@@ -98,6 +98,13 @@ struct Bridge {
   iwp_channel real_ch[IWP_MAX_CHANNELS];
   int real_n = 0;
   std::vector<uint8_t> in_frame;  // bytes from the pty since the last delimiter (for the capture)
+  // REPORT_CONFIG from the control software: what a report set holds (STATUS always ends one) and,
+  // in real time, how often one goes out (-1: every cycle; 0: only after a cycle with a command).
+  // Lockstep answers every command with a set whatever the period.
+  uint8_t report_mask = IWP_REPORT_PROXIMITY | IWP_REPORT_ENCODERS | IWP_REPORT_INPUTS | IWP_REPORT_STATUS;
+  int64_t report_period_us = -1;
+  int64_t last_set_us = 0;  // simulation time of the last set
+  bool commanded = false;   // a MOTORS frame since the last set
 
   // The capture's clock: simulation time, or in real mode (no world steps) the cycles' count.
   int64_t sim_us() const { return real_only ? (int64_t)cycles * period_us : rd.t_us; }
@@ -135,7 +142,19 @@ struct Bridge {
     return true;
   }
 
+  bool report_due() const {
+    if (lockstep || report_period_us < 0) return true;
+    if (report_period_us == 0) return commanded;
+    return sim_us() - last_set_us >= report_period_us;
+  }
+
+  void maybe_report() {
+    if (connected && report_due()) report_set();
+  }
+
   void report_set() {
+    last_set_us = sim_us();
+    commanded = false;
     // Real mode passes the boards' clock through; otherwise the world's (in lockstep augmented
     // mode the two step together).
     const uint32_t t = real_only ? boards.reports().status.u.status.time_us : (uint32_t)rd.t_us;
@@ -162,7 +181,7 @@ struct Bridge {
       for (int k = 0; k < rd.n; ++k)  // a silent server vouches for nothing
         m.u.proximity.ch[k] = rd.stale ? iwp_channel{rd.ch[k].kind, IWP_PROX_INVALID, 0} : rd.ch[k];
     }
-    send(&m);
+    if (report_mask & IWP_REPORT_PROXIMITY) send(&m);
     out.proximity(sim_us(), m.u.proximity.ch, m.u.proximity.count);
     std::memset(&m, 0, sizeof m);
     m.type = IWP_ENCODERS;
@@ -174,7 +193,7 @@ struct Bridge {
       m.u.encoders.left = rd.enc[0];
       m.u.encoders.right = rd.enc[1];
     }
-    send(&m);
+    if (report_mask & IWP_REPORT_ENCODERS) send(&m);
     std::memset(&m, 0, sizeof m);
     m.type = IWP_INPUTS;
     m.u.inputs.time_us = t;
@@ -182,7 +201,7 @@ struct Bridge {
     m.u.inputs.bumper = (uint8_t)(rd.collision || (augmented && boards.reports().inputs.u.inputs.bumper));
     m.u.inputs.joy_x = (int16_t)std::lround(rd.jx * 10000.0f);
     m.u.inputs.joy_y = (int16_t)std::lround(rd.jy * 10000.0f);
-    send(&m);
+    if (report_mask & IWP_REPORT_INPUTS) send(&m);
     std::memset(&m, 0, sizeof m);
     m.type = IWP_STATUS;
     m.u.status.time_us = t;
@@ -267,7 +286,11 @@ struct Bridge {
       last_command_us = now_us();  // the watchdog counts from the greeting
       if (augmented) take_real();
       report_set();  // the readings before the first cycle
+    } else if (m.type == IWP_REPORT_CONFIG) {
+      report_mask = m.u.report_config.mask;
+      report_period_us = (int64_t)m.u.report_config.period_ms * 1000;
     } else if (m.type == IWP_MOTORS) {
+      commanded = true;
       out.motors(sim_us(), m.u.motors.left / 10000.0, m.u.motors.right / 10000.0, m.u.motors.enable);
     }
     if (m.type == IWP_MOTORS && !m.u.motors.enable) {
@@ -284,7 +307,7 @@ struct Bridge {
     } else if (m.type == IWP_MOTORS && server) {
       server_cycle(m.u.motors.left / 10000.0, m.u.motors.right / 10000.0);
       ++cycles;
-      if (connected) report_set();
+      maybe_report();
     } else if (m.type == IWP_MOTORS) {
       set_motors(m.u.motors.left / 10000.0, m.u.motors.right / 10000.0);
       step();
@@ -391,7 +414,7 @@ struct Bridge {
       refresh_local();
     }
     ++cycles;
-    if (connected) report_set();
+    maybe_report();
   }
 
   // Real time, augmented or real: the boards' report sets pace the cycles. Each one is merged
@@ -428,7 +451,7 @@ struct Bridge {
       }
       if (now >= *next_own_set) {  // keep the control software informed, at the cycle's pace
         invalidate_real();
-        if (connected) report_set();
+        maybe_report();
         *next_own_set = now + period_us;
       }
     }
@@ -444,7 +467,7 @@ struct Bridge {
     iwh_sim_run(sim, 1);
     refresh_local();
     ++cycles;
-    if (connected) report_set();
+    maybe_report();
   }
 
   // Real time: a tick every dt. The watchdog acts here: a silent control software stops the chair.
@@ -464,7 +487,7 @@ struct Bridge {
     d.left = quiet ? 0 : cmd[0], d.right = quiet ? 0 : cmd[1];
     wc.drive(d);
     ++cycles;
-    if (connected) report_set();
+    maybe_report();
   }
 
   static void on_msg(void* user, const iwp_msg* m) { static_cast<Bridge*>(user)->handle(*m); }
@@ -697,7 +720,7 @@ int main(int argc, char** argv) {
       } else if (now - b.wc.report_wall_us() > 5 * period_us && now >= next_own_set) {
         b.server_silent();  // keep the control software informed, at the cycle's pace
         b.watchdog(now);
-        if (b.connected) b.report_set();
+        b.maybe_report();
         next_own_set = now + period_us;
       }
       continue;

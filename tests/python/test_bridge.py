@@ -522,3 +522,52 @@ def test_augmented_real_time_watchdog_boards_silent_and_back(root, tmp_path):
     assert "watchdog" in err and "stopped answering" in err and "are back" in err
     emu.kill()
     emu.wait()
+
+
+def test_report_config_sets_what_a_report_set_holds_and_how_often(root, tmp_path):
+    """REPORT_CONFIG: the mask picks the messages of a set (STATUS always ends it); in real time the
+    period spaces the sets in boards' time, and period 0 sends one only after a commanded cycle."""
+    import select
+    _, bridge, _ = tools()
+    link = tmp_path / "boards"
+    b = start_bridge(bridge, root, link, lockstep=False)
+    c = Client(link)
+    c.send(iwproto.HELLO, major=1, minor=0, board=0)
+    c.read_until_status()
+    c.send(iwproto.REPORT_CONFIG, period=300, mask=iwproto_mask("encoders"))
+    times = []
+    for _ in range(60):
+        c.send(iwproto.MOTORS, left=2000, right=2000, enable=1)
+        rs = c.read_until_status()
+        if [m.type for m in rs] == [iwproto.ENCODERS, iwproto.STATUS]:
+            times.append(rs[-1].fields["time"])
+            if len(times) == 4:
+                break
+    assert [t1 - t0 for t0, t1 in zip(times, times[1:])] == [300000] * 3
+
+    def quiet(seconds):  # nothing arrives for this long
+        got = b""
+        while select.select([c.fd], [], [], seconds)[0]:
+            got += os.read(c.fd, 4096)
+            if got:
+                return False
+        return True
+
+    c.send(iwproto.REPORT_CONFIG, period=0, mask=15)
+    for _ in range(20):  # what was already on its way
+        if quiet(0.5):
+            break
+    assert quiet(0.5)  # period 0: no command, no set
+    c.send(iwproto.MOTORS, left=2000, right=2000, enable=1)
+    assert [m.type for m in c.read_until_status()] == [iwproto.PROXIMITY, iwproto.ENCODERS,
+                                                       iwproto.INPUTS, iwproto.STATUS]
+    assert quiet(0.4)
+    c.close()
+    b.send_signal(15)
+    _, err = b.communicate(timeout=30)
+    assert b.returncode == 0, err
+
+
+def iwproto_mask(*names):
+    bits = {"proximity": 1, "encoders": 2, "inputs": 4, "status": 8}
+    return sum(bits[n] for n in names)
