@@ -3,12 +3,13 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+
+#include "serial_port.hpp"
 
 namespace iwb {
 
@@ -21,13 +22,11 @@ bool Boards::open(const std::string& path,
     *err = path + ": cannot open the boards: " + std::strerror(errno);
     return false;
   }
-  struct termios t;
-  if (tcgetattr(fd_, &t) == 0) {
-    cfmakeraw(&t);
-    t.c_cflag |= CLOCAL | CREAD;
-    cfsetispeed(&t, B115200);
-    cfsetospeed(&t, B115200);
-    tcsetattr(fd_, TCSANOW, &t);
+  if (!configure_serial(fd_, baud, err)) {
+    *err = path + ": " + *err;
+    ::close(fd_);
+    fd_ = -1;
+    return false;
   }
   iwp_decoder_init(&dec_);
   iwp_msg hello;

@@ -18,10 +18,11 @@ struct ReportSet {
 
 class Boards {
  public:
-  // Opens the tty (raw, 115200 8N1) and greets the boards; reads their first report set. On_frame
-  // sees every frame in (0) and out (1), for the capture.
+  // Opens the tty (raw 8N1 at `baud`, serial_port.hpp) and greets the boards; reads their first
+  // report set. On_frame sees every frame in (0) and out (1), for the capture.
   bool open(const std::string& path, std::function<void(int, const uint8_t*, size_t)> on_frame,
             std::string* err, int timeout_ms = 5000);
+  long baud = 115200;
   void close();
   // Sends a motor command and waits (up to timeout_ms) for the next report set.
   bool exchange(int16_t left, int16_t right, int enable, int timeout_ms);

@@ -45,6 +45,7 @@
 #include "lcm_out.hpp"
 #include "pty.hpp"
 #include "replay.hpp"
+#include "serial_port.hpp"
 #include "registry.h"
 #include "wall_clock.hpp"
 #include "world_link.hpp"
@@ -500,7 +501,7 @@ int usage() {
                "       [--capture FILE.lcmlog] [--json]\n"
                "       iwbridge --mode virtual|augmented --server CHAIR.xml --lcm URL --pty LINK ... "
                "[--server-timeout-ms 2000]\n"
-               "       iwbridge --mode augmented|real --boards TTY ... [--lockstep]\n"
+               "       iwbridge --mode augmented|real --boards TTY [--baud 115200] ... [--lockstep]\n"
                "       iwbridge replay CAPTURE.lcmlog [--robot ID]\n");
   return 2;
 }
@@ -627,7 +628,7 @@ int main(int argc, char** argv) {
   std::string mode, world_path, link;
   bool lockstep = false, json = false, exit_on_hangup = false;
   std::string lcm_url, capture, boards_path, chair_path;
-  long watchdog_ms = 250, server_timeout_ms = 2000;
+  long watchdog_ms = 250, server_timeout_ms = 2000, baud = 115200;
   iwh_run_options opts{0, 0, -1, 0, 0};
   int robot = 1;
   for (int i = 1; i < argc; ++i) {
@@ -647,6 +648,7 @@ int main(int argc, char** argv) {
     else if (a == "--watchdog-ms" && i + 1 < argc) watchdog_ms = std::atol(value());
     else if (a == "--server" && i + 1 < argc) chair_path = value();
     else if (a == "--server-timeout-ms" && i + 1 < argc) server_timeout_ms = std::atol(value());
+    else if (a == "--baud" && i + 1 < argc) baud = std::atol(value());
     else if (a == "--json") json = true;
     else return usage();
   }
@@ -657,6 +659,11 @@ int main(int argc, char** argv) {
   }
   if (world_path.empty() == chair_path.empty() || link.empty()) return usage();
   if (watchdog_ms <= 0 || server_timeout_ms <= 0) return usage();
+  if (!iwb::is_standard_baud(baud)) {
+    std::fprintf(stderr, "iwbridge: --baud %ld is not a standard rate (9600, 19200, 38400, 57600, "
+                         "115200, ...)\n", baud);
+    return 2;
+  }
   Bridge b;
   b.robot = robot;
   b.lockstep = lockstep;
@@ -666,6 +673,7 @@ int main(int argc, char** argv) {
   b.augmented = mode != "virtual";
   b.real_only = mode == "real";
   b.boards_path = boards_path;
+  b.boards.baud = baud;
   std::string perr;
   if (!b.out.open(lcm_url, capture, robot, &perr)) {
     std::fprintf(stderr, "iwbridge: %s\n", perr.c_str());

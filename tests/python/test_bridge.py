@@ -58,6 +58,9 @@ def test_bridge_refuses_what_it_cannot_do_yet():
     for mode in ("real", "augmented"):
         p = subprocess.run([bridge, "--mode", mode], capture_output=True, text=True, timeout=30)
         assert p.returncode == 2 and "needs --boards TTY" in p.stderr
+    p = subprocess.run([bridge, "--mode", "augmented", "--boards", "/dev/null", "--world", "w.xml",
+                        "--pty", "x", "--baud", "12345"], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2 and "--baud 12345 is not a standard rate" in p.stderr
 
 
 class Client:
