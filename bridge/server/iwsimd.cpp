@@ -25,6 +25,7 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -55,6 +56,13 @@ volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
 using iwb::now_us;
+
+// The p-th percentile (0..100) of v (sorted here); 0 when empty.
+int64_t percentile(std::vector<int64_t>& v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[(size_t)std::llround(p / 100.0 * (double)(v.size() - 1))];
+}
 
 struct Agent {
   bool lcm = false;     // joined over LCM (iwbridge --server): reports and drives, no datagrams
@@ -96,6 +104,12 @@ struct Server {
   bool keep_vanished = false;  // its robot stays, stopped, as an obstacle
   iwb::LcmOut out;  // every body's pose each cycle, stamped with simulation time
   iwb::WorldHost host;  // robots that joined over LCM (iwbridge --server)
+  FILE* log = nullptr;  // --log: the status lines and the summary at exit
+  int status_every = 0;  // --status-every N: a status line every N cycles
+  // Load figures (wall clock; they never feed the world): robots served per cycle summed, and
+  // how far each real-time cycle's start was from its due time.
+  uint64_t robot_cycles = 0;
+  std::vector<int64_t> period_error_us;
   bool lockstep = false;
   int cycle_ms = 0;
 
@@ -394,6 +408,33 @@ struct Server {
     }
   }
 
+  // The counters, the world's state and the load figures, as one JSON object (the status line of
+  // --status-every, the log, and the summary at exit).
+  std::string status_json() {
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    const int64_t cpu_us = (int64_t)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1000000 +
+                           ru.ru_utime.tv_usec + ru.ru_stime.tv_usec;
+    std::vector<int64_t> jitter = period_error_us;
+    const long long p50 = (long long)percentile(jitter, 50), p99 = (long long)percentile(jitter, 99);
+    char buf[1024];
+    auto u = [](uint64_t v) { return (unsigned long long)v; };
+    std::snprintf(
+        buf, sizeof buf,
+        "{\"cycles\":%d,\"robots\":%d,\"agents\":%zu,\"registrations\":%llu,\"refused\":%llu,"
+        "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
+        "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
+        "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
+        "\"stray_drives\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
+        "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld,\"hash\":\"%016llx\"}",
+        time, iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
+        u(c.malformed), u(c.unknown_root), u(c.oversize), u(c.spoofed), u(c.flooded), u(c.actions),
+        u(c.lockstep_timeouts), u(c.vanished), u(c.lcm_registrations), u(c.lcm_drives),
+        u(c.lcm_resends), u(c.stray_drives), (long long)cpu_us, u(robot_cycles), p50, p99,
+        u(iws_world_hash(world)));
+    return buf;
+  }
+
   int robot_agents() const {
     int n = 0;
     for (const Agent& a : agents) n += a.robot && iws_world_robot_state(world, a.robot);
@@ -412,6 +453,12 @@ struct Server {
 
   // One cycle: the world steps (if asked), then every agent hears of it.
   void cycle(bool step) {
+    robot_cycles += (uint64_t)iws_world_robot_count(world);
+    if (status_every > 0 && time > 0 && time % status_every == 0 && step) {
+      const std::string s = status_json();
+      std::fprintf(stderr, "iwsimd: status %s\n", s.c_str());
+      if (log) std::fprintf(log, "status %s\n", s.c_str()), std::fflush(log);
+    }
     if (step && sim) {  // the scenario's firmware (doors) runs in the server
       iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
       iwh_sim_run(sim, 1);
@@ -467,12 +514,13 @@ int usage() {
 
 int main(int argc, char** argv) {
   Server sv;
-  std::string param_path, bind = "127.0.0.1", lcm_url, scenario_path;
+  std::string param_path, bind = "127.0.0.1", lcm_url, scenario_path, log_path;
+  double speed = 1;  // real time: cycles at K times the cycle rate; lockstep: 0 = as fast as answered
   int port = 6000, cycle_ms = 0;
   long max_cycles = -1, agent_timeout_ms = 1000;
   int min_agents = 1;
   bool started = false;  // lockstep: the first exact step has been taken
-  bool lockstep = false, json = false, seed_given = false;
+  bool lockstep = false, json = false, seed_given = false, speed_given = false;
   iws_world_def wd = iws_world_def_default();
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -492,6 +540,10 @@ int main(int argc, char** argv) {
     else if (a == "--keep-vanished") sv.keep_vanished = true;
     else if (a == "--agents" && more) min_agents = std::atoi(argv[++i]);
     else if (a == "--lcm" && more) lcm_url = argv[++i];
+    else if (a == "--speed" && more) speed = std::atof(argv[++i]), speed_given = true;
+    else if (a == "--realtime") speed = 1, speed_given = true;
+    else if (a == "--status-every" && more) sv.status_every = std::atoi(argv[++i]);
+    else if (a == "--log" && more) log_path = argv[++i];
     else if (a == "--no-noise") wd.noise = 0;
     else if (a == "--lockstep") lockstep = true;
     else if (a == "--autostart") sv.running = true;
@@ -499,7 +551,8 @@ int main(int argc, char** argv) {
     else return usage();
   }
   if (sv.lab_path.empty() == scenario_path.empty() || sv.grid_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
-      agent_timeout_ms <= 0 || min_agents < 1 ||
+      agent_timeout_ms <= 0 || min_agents < 1 || !(speed >= 0) || sv.status_every < 0 ||
+      (!lockstep && speed == 0) ||
       sv.max_per_cycle < 1 || sv.vanish_us < 0)
     return usage();
   iws_error err;
@@ -564,12 +617,20 @@ int main(int argc, char** argv) {
                  std::strerror(errno));
     return 1;
   }
+  if (!log_path.empty() && !(sv.log = std::fopen(log_path.c_str(), "w"))) {
+    std::fprintf(stderr, "iwsimd: %s: cannot write the log: %s\n", log_path.c_str(), std::strerror(errno));
+    return 1;
+  }
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   std::fprintf(stderr, "iwsimd: listening on %s:%d, cycle %d ms, %s\n", bind.c_str(), port, cycle_ms,
                lockstep ? "lockstep" : "real time");
-  const int64_t period_us = (int64_t)cycle_ms * 1000;
-  int64_t next = now_us() + period_us;
+  // --speed K: real time runs a cycle every cycle_ms / K; lockstep steps no sooner than that after
+  // the last step (--speed 0, lockstep's default: as soon as every agent has answered).
+  if (lockstep && !speed_given) speed = 0;
+  const int64_t period_us = (int64_t)std::llround(cycle_ms * 1000 / (speed > 0 ? speed : 1));
+  const int64_t pace_us = speed > 0 ? period_us : 0;
+  int64_t next = now_us() + period_us, not_before = 0;
   while (!g_stop && (max_cycles < 0 || sv.time < max_cycles)) {
     const int64_t now = now_us();
     // Lockstep, running: a step as soon as every robot agent has answered. Otherwise (real time,
@@ -578,9 +639,10 @@ int main(int argc, char** argv) {
     // --agents N is the start condition; once started, the run goes on with whoever is left.
     const bool exact = lockstep && sv.running && (started || sv.robot_agents() >= min_agents);
     started = started || exact;
-    if (exact && sv.all_answered()) {
+    if (exact && sv.all_answered() && now >= not_before) {
       sv.cycle(true);
       next = now + agent_timeout_ms * 1000;
+      not_before = now + pace_us;
       continue;
     }
     if (now >= next) {
@@ -588,6 +650,7 @@ int main(int argc, char** argv) {
       // depends on wall time.
       const bool step = sv.running && (!lockstep || (exact && sv.robot_agents() > 0));
       if (lockstep && step) ++sv.c.lockstep_timeouts;
+      if (!lockstep && sv.period_error_us.size() < 1000000) sv.period_error_us.push_back(now - next);
       sv.cycle(step);
       if (exact) {
         next = now + agent_timeout_ms * 1000;
@@ -597,33 +660,19 @@ int main(int argc, char** argv) {
       }
       continue;
     }
-    int wait_ms = (int)((next - now + 999) / 1000);
+    int64_t due = next;
+    if (exact && sv.all_answered()) due = std::min(due, not_before);  // paced lockstep
+    int wait_ms = (int)((due - now + 999) / 1000);
     if (sv.vanish_us > 0) wait_ms = std::min(wait_ms, 20);  // look for vanished agents often
     sv.receive(wait_ms);
   }
-  const Counters& c = sv.c;
-  if (json)
-    std::printf("{\"cycles\":%d,\"robots\":%d,\"registrations\":%llu,\"refused\":%llu,"
-                "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
-                "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
-                "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
-                "\"stray_drives\":%llu,\"hash\":\"%016llx\"}\n",
-                sv.time, iws_world_robot_count(sv.world), (unsigned long long)c.registrations,
-                (unsigned long long)c.refused, (unsigned long long)c.malformed,
-                (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
-                (unsigned long long)c.spoofed, (unsigned long long)c.flooded, (unsigned long long)c.actions,
-                (unsigned long long)c.lockstep_timeouts, (unsigned long long)c.vanished,
-                (unsigned long long)c.lcm_registrations, (unsigned long long)c.lcm_drives,
-                (unsigned long long)c.lcm_resends, (unsigned long long)c.stray_drives,
-                (unsigned long long)iws_world_hash(sv.world));
-  else
-    std::printf("iwsimd: %d cycles, %d robots; %llu registrations, %llu refused, %llu malformed, "
-                "%llu unknown, %llu oversize, %llu spoofed, %llu flooded; hash %016llx\n",
-                sv.time, iws_world_robot_count(sv.world), (unsigned long long)c.registrations,
-                (unsigned long long)c.refused, (unsigned long long)c.malformed,
-                (unsigned long long)c.unknown_root, (unsigned long long)c.oversize,
-                (unsigned long long)c.spoofed, (unsigned long long)c.flooded,
-                (unsigned long long)iws_world_hash(sv.world));
+  const std::string summary = sv.status_json();
+  if (json) std::printf("%s\n", summary.c_str());
+  else std::printf("iwsimd: %s\n", summary.c_str());
+  if (sv.log) {
+    std::fprintf(sv.log, "end %s\n", summary.c_str());
+    std::fclose(sv.log);
+  }
   sv.host.close();
   sv.out.close();
   for (const Agent& a : sv.agents)

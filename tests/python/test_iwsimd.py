@@ -163,10 +163,10 @@ def test_a_viewer_session(root):
     assert s["robots"] == 0
 
 
-def drive_lockstep(root, seed, delay=0.0):
+def drive_lockstep(root, seed, delay=0.0, *extra):
     """One agent wandering with noise on; the final state hash."""
     import time
-    sv = Server(root, "--lockstep", "--autostart", "--cycles", 200, "--seed", seed)
+    sv = Server(root, "--lockstep", "--autostart", "--cycles", 200, "--seed", seed, *extra)
     a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
     for n in range(199):
         ir = iwclient.ir_values(a.measures())
@@ -181,6 +181,24 @@ def test_lockstep_runs_do_not_depend_on_wall_time(root):
     first = drive_lockstep(root, 7)
     assert drive_lockstep(root, 7, delay=0.003) == first
     assert drive_lockstep(root, 8) != first  # the seed matters: the hash sees the noise
+
+
+def test_a_paced_lockstep_run_is_the_fast_one_and_status_lines_are_logged(root, tmp_path):
+    """--speed 1 paces a lockstep run to real time (10 ms cycles: 2 s for 200) without changing
+    it; --status-every and --log write the counters every N cycles and at the end."""
+    import time
+    fast = drive_lockstep(root, 7, 0.0, "--cycle-ms", 10)
+    log = tmp_path / "server.log"
+    t0 = time.monotonic()
+    paced = drive_lockstep(root, 7, 0.0, "--cycle-ms", 10, "--speed", 1, "--status-every", 50,
+                           "--log", log)
+    assert time.monotonic() - t0 >= 1.9  # it was paced (a lower bound: load only slows it)
+    assert paced == fast
+    lines = log.read_text().splitlines()
+    status = [json.loads(line.split(" ", 1)[1]) for line in lines if line.startswith("status ")]
+    assert [s["cycles"] for s in status] == [50, 100, 150]
+    assert all(s["robots"] == 1 and s["actions"] >= s["cycles"] - 1 for s in status)
+    assert lines[-1].startswith("end ") and json.loads(lines[-1][4:])["hash"] == paced
 
 
 def test_every_body_is_published_on_lcm_every_cycle(root, tmp_path):
