@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""The world server's benchmark (not a test): CPU per robot per cycle and how late cycles start.
+
+    tools/iwsimd_bench.py [--iwsimd build/bin/iwsimd] [--agents 1,5,20,100] [--cycles-ms 50,10]
+                          [--seconds 3] [--json]
+
+For each agent count N and cycle, iwsimd runs in real time on 127.0.0.1 (loopback only) in the
+Ciber-Rato 2008 final lab, with N Ciber-Rato-form robot agents (four IR sensors each) served by this
+one process: every Measures is answered by an Actions. The server's own figures (its status line
+after a warm-up, and its summary at exit) give CPU time per robot-cycle over the measured part, and
+the p50 / p99 of how late each cycle started against its due time. The real Ciber-Rato server spends
+about 40-130 us per robot per cycle on this kind of machine (../shared/CIBERRATO-PROTOCOL.md); the
+target is at least ten times less: 4 us.
+"""
+import argparse
+import json
+import pathlib
+import select
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+LAB = ROOT / "tests/data/ciberrato-labs/CiberRato2008/Ciber2008_FinalLab.xml"
+ROBOT = ('<Robot Name="b{id}" Id="{id}"><IRSensor Id="0" Angle="0"/><IRSensor Id="1" Angle="60"/>'
+         '<IRSensor Id="2" Angle="-60"/><IRSensor Id="3" Angle="180"/></Robot>')
+
+
+def grid_file(n, directory):
+    """N start positions on a lattice across the lab (some touch walls, as in a crowded run)."""
+    rows = ["<Grid>"]
+    for i in range(n):
+        rows.append('<Position X="%.2f" Y="%.2f" Dir="0"/>' % (2 + 1.2 * (i % 20), 1 + 1.2 * (i // 20)))
+    rows.append("</Grid>")
+    path = pathlib.Path(directory) / ("grid%d.xml" % n)
+    path.write_text("\n".join(rows) + "\n")
+    return path
+
+
+def free_port():
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def one_run(iwsimd, n, cycle_ms, seconds, directory):
+    cycles = max(20, int(seconds * 1000 / cycle_ms))
+    warm = max(5, cycles // 10)
+    port = free_port()
+    p = subprocess.Popen([iwsimd, "--lab", str(LAB), "--grid", str(grid_file(n, directory)),
+                          "--port", str(port), "--cycle-ms", str(cycle_ms), "--autostart",
+                          "--cycles", str(cycles), "--status-every", str(warm), "--json",
+                          "--no-noise"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert "listening" in p.stderr.readline()
+    socks, peers = [], {}
+    for i in range(n):
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.sendto(ROBOT.format(id=i + 1).encode(), ("127.0.0.1", port))
+        s.settimeout(5)
+        data, peer = s.recvfrom(4096)
+        assert b'Status="Ok"' in data, data
+        s.setblocking(False)
+        socks.append(s)
+        peers[s.fileno()] = (s, peer)
+    answers = 0
+    while p.poll() is None:
+        ready = select.select(socks, [], [], 0.2)[0]
+        for s in ready:
+            try:
+                while True:
+                    data = s.recv(4096)
+                    if data.startswith(b"<Measures"):
+                        s.sendto(b'<Actions LeftMotor="0.05" RightMotor="0.04"/>', peers[s.fileno()][1])
+                        answers += 1
+            except BlockingIOError:
+                pass
+    out, err = p.communicate()
+    end = json.loads(out)
+    start = [json.loads(line.split("status ", 1)[1]) for line in err.splitlines() if "status {" in line][0]
+    robot_cycles = end["robot_cycles"] - start["robot_cycles"]
+    for s in socks:
+        s.close()
+    return {"agents": n, "cycle_ms": cycle_ms, "cycles": end["cycles"],
+            "cpu_us_per_robot_cycle": (end["cpu_us"] - start["cpu_us"]) / max(1, robot_cycles),
+            "late_p50_us": end["period_error_p50_us"], "late_p99_us": end["period_error_p99_us"],
+            "answers": answers}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--iwsimd", default=str(ROOT / "build/bin/iwsimd"))
+    ap.add_argument("--agents", default="1,5,20,100")
+    ap.add_argument("--cycles-ms", default="50,10")
+    ap.add_argument("--seconds", type=float, default=3.0)
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args()
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for cycle_ms in [int(x) for x in a.cycles_ms.split(",")]:
+            for n in [int(x) for x in a.agents.split(",")]:
+                r = one_run(a.iwsimd, n, cycle_ms, a.seconds, d)
+                rows.append(r)
+                if a.json:
+                    print(json.dumps(r))
+                else:
+                    print("%4d agents  %3d ms cycle  %5d cycles  %7.2f us CPU per robot per cycle"
+                          "  (target <= 4)  late p50 %6d us  p99 %6d us"
+                          % (n, cycle_ms, r["cycles"], r["cpu_us_per_robot_cycle"], r["late_p50_us"],
+                             r["late_p99_us"]))
+                sys.stdout.flush()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
