@@ -13,6 +13,15 @@ import socket
 import xml.etree.ElementTree as ET
 
 
+def free_port():
+    """A UDP port on 127.0.0.1 that nothing holds right now (for a server started next)."""
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
 class Refused(Exception):
     pass
 

@@ -21,7 +21,9 @@ import socket
 import subprocess
 import sys
 import tempfile
-import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from iwclient import free_port  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 LAB = ROOT / "tests/data/ciberrato-labs/CiberRato2008/Ciber2008_FinalLab.xml"
@@ -38,14 +40,6 @@ def grid_file(n, directory):
     path = pathlib.Path(directory) / ("grid%d.xml" % n)
     path.write_text("\n".join(rows) + "\n")
     return path
-
-
-def free_port():
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def one_run(iwsimd, n, cycle_ms, seconds, directory):

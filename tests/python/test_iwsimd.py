@@ -20,12 +20,7 @@ CIBER = ('<Robot Name="c{id}" Id="{id}"><IRSensor Id="0" Angle="0"/><IRSensor Id
          '<IRSensor Id="2" Angle="-60"/><IRSensor Id="3" Angle="180"/></Robot>')
 
 
-def free_port():
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
+free_port = iwclient.free_port
 
 
 class Server:
