@@ -11,7 +11,9 @@
 // sensors, or Ciber-Rato's Name/Id/IRSensor angles) and viewers (<View/>); the reply from a new
 // per-agent socket; Actions (motors, a Real robot's pose, Say, LEDs); Measures every cycle; the
 // viewer's LabReq, GridReq, Start, Stop and robot removal, and a <Robot> status per robot per cycle.
-// With --lcm, every body's pose every cycle on IWSIM/<id>/POSE (pose_t, simulation time).
+// With --lcm, every body's pose every cycle on IWSIM/<id>/POSE (pose_t, simulation time), and robots
+// may join over LCM too (iwbridge --server: ../src/world_link.hpp). --scenario serves a firmware-shim
+// scenario's world (its map, obstacles and firmware robots) instead of a lab.
 // Only the registered source may drive a robot (others are dropped and counted); an agent may
 // send --max-per-cycle datagrams a cycle (a flood beyond is dropped and counted). An agent silent
 // for --vanish-ms is dropped and counted; its robot is removed (or kept, stopped, as an obstacle

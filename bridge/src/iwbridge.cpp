@@ -13,6 +13,9 @@
 //            [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL] [--capture FILE]
 //            [--json]
 //
+// --server CHAIR.xml (virtual or augmented): the world is the world server's (iwsimd --lcm), joined
+// over LCM (world_link.hpp) instead of a scenario in this process; its reports pace real time.
+//
 // Virtual mode, real time (the default): the world steps every dt of wall time and a report set
 // (PROXIMITY, ENCODERS, INPUTS, STATUS) goes out after each step; motor commands take effect at
 // the next step (the latest one wins). Safety: no motor command for --watchdog-ms zeroes the
