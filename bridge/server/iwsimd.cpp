@@ -5,7 +5,8 @@
 //   iwsimd (--lab LAB | --scenario FILE) --grid GRID [--param PARAMS] [--port 6000] [--bind 127.0.0.1]
 //          [--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise]
 //          [--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16]
-//          [--vanish-ms N [--keep-vanished]] [--lcm URL] [--json]
+//          [--vanish-ms N [--keep-vanished]] [--lcm URL] [--json] [--realtime | --speed K]
+//          [--status-every N] [--log FILE]
 //
 // The core so far (issue 5 is open): registration of robots (the seed's <Robot> with its body and
 // sensors, or Ciber-Rato's Name/Id/IRSensor angles) and viewers (<View/>); the reply from a new
@@ -508,7 +509,7 @@ int usage() {
                "usage: iwsimd (--lab LAB | --scenario FILE) --grid GRID [--param PARAMS] [--port 6000] [--bind ADDR] "
                "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
                "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--vanish-ms N [--keep-vanished]] "
-               "[--lcm URL] [--json]\n");
+               "[--lcm URL] [--json] [--realtime | --speed K] [--status-every N] [--log FILE]\n");
   return 2;
 }
 
