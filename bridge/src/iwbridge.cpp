@@ -232,8 +232,8 @@ struct Bridge {
     if (!server) {
       iws_world_set_motors(world, robot, left * IWS_MOTOR_MAX_POWER, right * IWS_MOTOR_MAX_POWER);
     } else if (left == 0 && right == 0 && !augmented && wc.has_report()) {
-      iwb::Drive d;
-      d.utime = wc.report().utime, d.cycle = wc.report().cycle, d.stop = true;
+      iwb::Drive d = wc.answer();
+      d.stop = true;
       wc.drive(d);
     }
   }
@@ -268,8 +268,7 @@ struct Bridge {
   // Lockstep with the server: this cycle's drive (motors, or augmented the odometry pose), then
   // the report of the step it caused; without one in time the virtual data go stale.
   void server_cycle(double left, double right) {
-    iwb::Drive d;
-    d.utime = wc.report().utime, d.cycle = wc.report().cycle;
+    iwb::Drive d = wc.answer();
     d.pose = augmented;
     d.left = left, d.right = right;
     d.x = odo.x, d.y = odo.y, d.dir = odo.dir;
@@ -405,8 +404,8 @@ struct Bridge {
     if (server && lockstep) {
       server_cycle(0, 0);
     } else if (server) {
-      iwb::Drive d;
-      d.utime = wc.report().utime, d.cycle = wc.report().cycle, d.pose = true;
+      iwb::Drive d = wc.answer();
+      d.pose = true;
       d.x = odo.x, d.y = odo.y, d.dir = odo.dir;
       wc.drive(d);
       if (wc.poll(0) || now_us() - wc.report_wall_us() <= 5 * period_us) take_report();
@@ -486,8 +485,7 @@ struct Bridge {
   void server_tick(int64_t now) {
     take_report();
     const bool quiet = watchdog(now);
-    iwb::Drive d;
-    d.utime = wc.report().utime, d.cycle = wc.report().cycle;
+    iwb::Drive d = wc.answer();
     d.left = quiet ? 0 : cmd[0], d.right = quiet ? 0 : cmd[1];
     wc.drive(d);
     ++cycles;

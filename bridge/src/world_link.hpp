@@ -64,6 +64,12 @@ class WorldClient {
   // timeout_ms pass. False with *err: refused (the server's reason) or no answer.
   bool join(const std::string& xml, int timeout_ms, Registered* r, std::string* err);
   void drive(const Drive& d);
+  // A drive answering the latest report (its time and cycle set; the rest for the caller).
+  Drive answer() const {
+    Drive d;
+    d.utime = report_.utime, d.cycle = report_.cycle, d.robot = robot_;
+    return d;
+  }
   // Handles what has come in, waiting up to timeout_ms; true when a newer report came.
   bool poll(int timeout_ms);
   // Lockstep: sends d and waits for a report of a later cycle than d.cycle, resending d every
