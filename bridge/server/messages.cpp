@@ -128,7 +128,12 @@ std::string measures(const MeasureInput& m) {
   out += "\" Compass=\"" + g(std::round(s.compass * kDeg)) + "\" Ground=\"" + std::to_string(s.ground) + "\">\n";
   for (int k = 0; k < s.proximity_count; ++k) {
     const iws_proximity_reading& r = s.proximity[k];
-    out += "\t\t<IRSensor Id=\"" + std::to_string(r.id) + "\" Value=\"" + g(r.value) + "\"/>\n";
+    // Status only when the reading is not a plain one (Ciber-Rato clients ignore the attribute).
+    static const char* const kStatus[] = {"", "NoEcho", "TooClose", "Dropout"};
+    const std::string status = r.status > IWS_PROX_OK && r.status <= IWS_PROX_DROPOUT
+                                   ? std::string(" Status=\"") + kStatus[r.status] + "\""
+                                   : std::string();
+    out += "\t\t<IRSensor Id=\"" + std::to_string(r.id) + "\" Value=\"" + g(r.value) + "\"" + status + "/>\n";
   }
   for (int b = 0; b < s.beacon_count; ++b)
     out += "\t\t<BeaconSensor Id=\"" + std::to_string(b) + "\" Value=\"" +

@@ -23,6 +23,13 @@ CIBER = ('<Robot Name="c{id}" Id="{id}"><IRSensor Id="0" Angle="0"/><IRSensor Id
 free_port = iwclient.free_port
 
 
+def lcm_types():
+    sys.path.insert(0, os.environ["IWSIM_LCM_PYTHON"])
+    import lcm
+    import iwsim as types
+    return lcm, types
+
+
 class Server:
     def __init__(self, root, *extra):
         self.port = free_port()
@@ -345,3 +352,53 @@ def test_a_silent_agent_vanishes_in_real_time_too(root):
             v.receive_root("Robot")
     s = sv.finish(stop=True)
     assert s["vanished"] == 1 and s["robots"] == 0
+
+
+CHAIR = ('<Robot Name="WheelChair1" Id="2" Type="Simulated" Height="0.66" Width="1.04" COM="0.81" '
+         'MaxSpeed="0.5" AccelerationCurve="0.2"><IRSensor Id="0" X="0.72" Y="0" Angle="0" Cone="60" '
+         'Model="srf08"/></Robot>')
+
+
+def test_a_door_agent_opens_for_a_chair_agent_and_closes_after_it(root, tmp_path):
+    """The seed's 7.4 over the network: tools/door_agent.py (a normal door, Fig 5.5) and a chair
+    agent driving straight at the doorway, in lockstep, with the poses logged on LCM."""
+    lcm_mod, types = lcm_types()
+    log = tmp_path / "poses.lcmlog"
+    port = free_port()
+    sv = subprocess.Popen(
+        [os.environ["IWSIMD"], "--lab", str(root / "maps/door_hall.xml"),
+         "--grid", str(root / "tests/data/server/door_grid.xml"), "--port", str(port), "--lockstep",
+         "--agents", "2", "--autostart", "--cycles", "420", "--cycle-ms", "100", "--seed", "1",
+         "--lcm", "file://%s?mode=w" % log, "--json"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert "listening" in sv.stderr.readline()
+    door = subprocess.Popen(
+        [sys.executable, str(root / "tools/door_agent.py"), "--server", "127.0.0.1:%d" % port,
+         "--id", "1", "--x", "5.08", "--y", "4.0", "--dir", "0", "--detect", "1.6", "--hold", "8"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    chair = iwclient.Agent.robot(("127.0.0.1", port), CHAIR)
+    try:
+        for n in range(420):
+            chair.measures()
+            chair.actions(0.09, 0.09) if n < 180 else chair.actions(0, 0)
+    except socket.timeout:
+        pass
+    summary = json.loads(sv.communicate(timeout=30)[0])
+    door_out, door_err = door.communicate(timeout=30)
+    assert door.returncode == 0, door_err
+    states = [line.split("door: ")[1] for line in door_out.splitlines()]
+    assert states == ["opening", "open", "closing", "closed"], door_out
+    assert summary["cycles"] == 420 and summary["lockstep_timeouts"] == 0
+    poses = {1: [], 2: []}
+    for e in lcm_mod.EventLog(str(log), "r"):
+        p = types.pose_t.decode(e.data)
+        poses[p.robot].append(p)
+    door_poses, chair_poses = poses[1], poses[2]
+    assert chair_poses[-1].y > 6.0 and chair_poses[-1].collisions == 0  # through the doorway
+    assert door_poses[-1].collisions == 0
+    opened = max(d.dir for d in door_poses)
+    assert abs(opened - 3.14159 / 2) < 0.1  # a quarter turn open
+    assert abs(door_poses[-1].dir) < 0.05   # and closed again after the chair had gone
+    # The door was open while the chair crossed the doorway's line (y = 4).
+    crossing = next(k for k, c in enumerate(chair_poses) if c.y > 4.0)
+    assert door_poses[crossing].dir > 1.4
