@@ -39,6 +39,7 @@ class Agent:
         if root.tag != "Reply" or root.get("Status") != "Ok":
             raise Refused(root.get("Reason", ET.tostring(root, encoding="unicode")))
         self.parameters = root.find("Parameters")
+        self.id = int(root.get("Id")) if root.get("Id") else None  # iwsimd says which robot
 
     @classmethod
     def robot(cls, server, registration, timeout=5.0, trace=None):

@@ -154,7 +154,7 @@ struct Server {
     a.answered = true;  // ready for its first Measures
     a.budget = max_per_cycle;
     ++c.registrations;
-    send_to(a.fd, from, iwsd::reply_ok(params, lab_path, grid_path));
+    send_to(a.fd, from, iwsd::reply_ok(params, lab_path, grid_path, robot));
     agents.push_back(a);
   }
 

@@ -86,11 +86,13 @@ int parse_removal(const char* data, size_t n) {
   return r.attribute("Id").as_int(0);
 }
 
-std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid) {
+std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid, int robot) {
   char buf[1024];
   auto onoff = [](int v) { return v ? "On" : "Off"; };
+  char id[24] = "";
+  if (robot > 0) std::snprintf(id, sizeof id, " Id=\"%d\"", robot);
   std::snprintf(buf, sizeof buf,
-                "<Reply Status=\"Ok\">\n\t<Parameters SimTime=\"%d\" CycleTime=\"%d\" "
+                "<Reply Status=\"Ok\"%s>\n\t<Parameters SimTime=\"%d\" CycleTime=\"%d\" "
                 "CompassNoise=\"%g\" BeaconNoise=\"%g\" ObstacleNoise=\"%g\" MotorsNoise=\"%g\" "
                 "KeyTime=\"%d\" GPS=\"%s\" GPSLinNoise=\"%g\" GPSDirNoise=\"%g\" BeaconSensor=\"%s\" "
                 "CompassSensor=\"%s\" ScoreSensor=\"%s\" ShowActions=\"False\" NBeacons=\"%d\" "
@@ -98,7 +100,7 @@ std::string reply_ok(const iws_params& p, const std::string& lab, const std::str
                 "GroundRequestable=\"%s\" CompassRequestable=\"%s\" CollisionRequestable=\"%s\" "
                 "ObstacleLatency=\"%d\" BeaconLatency=\"%d\" GroundLatency=\"%d\" "
                 "CompassLatency=\"%d\" CollisionLatency=\"%d\" BeaconAperture=\"%f\"",
-                p.sim_time, p.cycle_time_ms, p.compass_noise, p.beacon_noise, p.obstacle_noise,
+                id, p.sim_time, p.cycle_time_ms, p.compass_noise, p.beacon_noise, p.obstacle_noise,
                 p.motors_noise, p.key_time, onoff(p.gps), p.gps_lin_noise, p.gps_dir_noise,
                 onoff(p.beacon_sensor), onoff(p.compass_sensor), onoff(p.score_sensor), 0,
                 p.n_requests_per_cycle, onoff(p.obstacle_requestable), onoff(p.beacon_requestable),

@@ -32,7 +32,9 @@ bool parse_actions(const char* data, size_t n, Actions* out);
 // A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
 int parse_removal(const char* data, size_t n);
 
-std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid);
+// robot: the Id the registration got (an attribute of <Reply>: Ciber-Rato clients ignore it),
+// 0 for a viewer.
+std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid, int robot);
 std::string reply_refused(const std::string& why);
 
 struct MeasureInput {

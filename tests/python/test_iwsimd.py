@@ -402,3 +402,39 @@ def test_a_door_agent_opens_for_a_chair_agent_and_closes_after_it(root, tmp_path
     # The door was open while the chair crossed the doorway's line (y = 4).
     crossing = next(k for k, c in enumerate(chair_poses) if c.y > 4.0)
     assert door_poses[crossing].dir > 1.4
+
+
+def test_the_wheelchair_agent_drives_several_chairs_with_a_live_readout(root, tmp_path):
+    """tools/wheelchair_agent.py: two chairs from one program (the second placed by @X,Y,DIR), each
+    driven by its own keys, each Measures answered, a readout line per chair every 5 cycles."""
+    sv = Server(root, "--lockstep", "--agents", 2, "--autostart", "--no-noise")
+    chair = root / "tests/data/robots/prototype.xml"
+    p = subprocess.run(
+        [sys.executable, str(root / "tools/wheelchair_agent.py"), "--server", "127.0.0.1:%d" % sv.port,
+         "--chair", str(chair), "--chair", "%s@1.0,10.0,0" % chair, "--readout-every", "5"],
+        input="1 f\n2 l\nwait 30\nall s\nwait 30\nquit\n", capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    summary = sv.finish(stop=True)
+    rows = {1: [], 2: []}
+    for line in p.stdout.splitlines():
+        w = line.split()  # chair N id I t T pos X Y DIR ir ... enc L R collision C
+        assert w[0] == "chair" and w[2] == "id" and w[4] == "t" and w[6] == "pos" and w[10] == "ir"
+        assert w[-2] == "collision" and w[-5] == "enc"
+        rows[int(w[1])].append({"id": int(w[3]), "t": int(w[5]), "x": float(w[7]), "y": float(w[8]),
+                                "dir": float(w[9]), "enc": (int(w[-4]), int(w[-3])),
+                                "ir": w[11:-5], "collision": w[-1]})
+    one, two = rows[1], rows[2]
+    assert len(one) == len(two) == 12
+    assert one[0]["id"] == 1 and two[0]["id"] == 2  # the server's Ids, from its Reply
+    assert len(one[0]["ir"]) == 8 and all(r["collision"] == "No" for r in one + two)
+    # Chair 1 (grid position 1, facing -90 degrees) drove forward: down the lab, x unchanged, both
+    # wheels' encoders counting up.
+    assert one[0]["y"] - one[-1]["y"] > 0.3 and abs(one[-1]["x"] - one[0]["x"]) < 0.01
+    assert one[-1]["enc"][0] > one[0]["enc"][0] and one[-1]["enc"][1] > one[0]["enc"][1]
+    # Chair 2 (placed at 1.0, 10.0 facing 0) turned left on the spot.
+    assert abs(two[-1]["x"] - 1.0) < 0.3 and abs(two[-1]["y"] - 10.0) < 0.3
+    assert two[-1]["dir"] - two[0]["dir"] > 20
+    # Stopped (30 cycles ago): the last two readouts are five cycles apart and nothing moved.
+    assert one[-1]["t"] - one[-2]["t"] == 5
+    assert (one[-1]["x"], one[-1]["y"]) == (one[-2]["x"], one[-2]["y"])
+    assert summary["robots"] == 2 and summary["registrations"] == 2
