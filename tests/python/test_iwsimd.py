@@ -318,7 +318,7 @@ def test_the_simple_agent_drives_with_its_keys_and_logs_all_traffic(root, tmp_pa
     assert sent[1:] == ['<Actions LeftMotor="0.1" RightMotor="0.1"></Actions>'] * 10 + \
         ['<Actions LeftMotor="-0.1" RightMotor="0.1"></Actions>',
          '<Actions LeftMotor="0" RightMotor="0"/>']
-    assert got[0].startswith('<Reply Status="Ok">')
+    assert got[0].startswith('<Reply Status="Ok" Id="1">')
     ys = [float(g.split("<GPS ")[1].split(' Y="')[1].split('"')[0]) for g in got if "<GPS" in g]
     assert len(ys) >= 20 and ys[-1] < ys[0] - 0.03  # it went forward (it faces -y; 20 cycles at least: 0.067 m seen)
 
