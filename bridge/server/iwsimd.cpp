@@ -84,7 +84,7 @@ struct Agent {
 struct Counters {
   uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
            spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0,
-           lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
+           bodies_added = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
 };
 
 struct Server {
@@ -176,8 +176,9 @@ struct Server {
           d.sensors[k].x = 0.5 * std::cos(d.sensors[k].angle);
           d.sensors[k].y = 0.5 * std::sin(d.sensors[k].angle);
         }
+    // No Id: the first free one (a grid position's, unless the robot brings its own pose).
     if (d.id == 0)
-      for (int id = 1; id <= grid.count && d.id == 0; ++id)
+      for (int id = 1; id <= (has_pose ? IWS_MAX_GRID_POSITIONS : grid.count) && d.id == 0; ++id)
         if (!iws_world_robot_state(world, id)) d.id = id;
     if (d.id < 1 || (!has_pose && d.id > grid.count))
       return *why = "Id " + std::to_string(d.id) + " is outside the grid (" +
@@ -327,6 +328,29 @@ struct Server {
     if (act.leds >= 0) a.leds = (a.leds & ~act.led_mask) | act.leds;
   }
 
+  // A viewer inserts a body (a table, a box, a door leaf): a robot that no agent drives, placed
+  // where it says. It answers <BodyAdded Id="N"/> or <BodyRefused Reason="..."/>; the body goes as
+  // any robot does (<Robot Id="N" Removed="Yes"/>).
+  void add_body(const Agent& viewer, const char* data, size_t n) {
+    std::string xml, why;
+    bool ciber = false;
+    if (!iwsd::parse_add_body(data, n, &xml)) {
+      ++c.malformed;
+      return;
+    }
+    int id = 0;
+    if (xml.find(" X=") == std::string::npos || xml.find(" Y=") == std::string::npos)
+      why = "a body needs its pose (X, Y)";
+    else
+      id = add_robot(xml.data(), xml.size(), 0, &ciber, &why);
+    if (!id) {
+      ++c.refused;
+      return send_to(viewer.fd, viewer.addr, iwsd::body_refused(why));
+    }
+    ++c.bodies_added;
+    send_to(viewer.fd, viewer.addr, "<BodyAdded Id=\"" + std::to_string(id) + "\"/>\n");
+  }
+
   void on_viewer(Agent& a, const char* data, size_t n) {
     std::string root;
     if (!iwsd::parse_root(data, n, &root)) {
@@ -337,6 +361,7 @@ struct Server {
     else if (root == "GridReq") send_to(a.fd, a.addr, iwsd::grid_xml(grid));
     else if (root == "Start") running = true;
     else if (root == "Stop") running = false;
+    else if (root == "AddBody") add_body(a, data, n);
     else if (const int id = iwsd::parse_removal(data, n)) iws_world_remove_robot(world, id);
     else ++c.unknown_root;
   }
@@ -428,12 +453,12 @@ struct Server {
         "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
         "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
         "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
-        "\"stray_drives\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
+        "\"stray_drives\":%llu,\"bodies_added\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
         "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld,\"hash\":\"%016llx\"}",
         time, iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
         u(c.malformed), u(c.unknown_root), u(c.oversize), u(c.spoofed), u(c.flooded), u(c.actions),
         u(c.lockstep_timeouts), u(c.vanished), u(c.lcm_registrations), u(c.lcm_drives),
-        u(c.lcm_resends), u(c.stray_drives), (long long)cpu_us, u(robot_cycles), p50, p99,
+        u(c.lcm_resends), u(c.stray_drives), u(c.bodies_added), (long long)cpu_us, u(robot_cycles), p50, p99,
         u(iws_world_hash(world)));
     return buf;
   }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <vector>
 
 namespace iwsd {
@@ -77,6 +78,17 @@ bool parse_actions(const char* data, size_t n, Actions* out) {
   return true;
 }
 
+bool parse_add_body(const char* data, size_t n, std::string* robot_xml) {
+  iws::XmlDoc doc;
+  if (!load(&doc, data, n)) return false;
+  pugi::xml_node r = doc.root();
+  if (std::strcmp(r.name(), "AddBody") != 0 || !r.child("Robot")) return false;
+  std::ostringstream s;
+  r.child("Robot").print(s, "", pugi::format_raw);
+  *robot_xml = s.str();
+  return true;
+}
+
 int parse_removal(const char* data, size_t n) {
   iws::XmlDoc doc;
   if (!load(&doc, data, n)) return 0;
@@ -117,10 +129,19 @@ std::string reply_ok(const iws_params& p, const std::string& lab, const std::str
   return s;
 }
 
-std::string reply_refused(const std::string& why) {
+// A reason as an attribute value: no quotes or markup.
+static std::string attribute_text(const std::string& s) {
   std::string w;
-  for (char c : why) w += c == '"' ? '\'' : (c == '<' || c == '>' || c == '&' ? ' ' : c);
-  return "<Reply Status=\"Refused\" Reason=\"" + w + "\"></Reply>\n";
+  for (char c : s) w += c == '"' ? '\'' : (c == '<' || c == '>' || c == '&' ? ' ' : c);
+  return w;
+}
+
+std::string reply_refused(const std::string& why) {
+  return "<Reply Status=\"Refused\" Reason=\"" + attribute_text(why) + "\"></Reply>\n";
+}
+
+std::string body_refused(const std::string& why) {
+  return "<BodyRefused Reason=\"" + attribute_text(why) + "\"/>\n";
 }
 
 std::string measures(const MeasureInput& m) {

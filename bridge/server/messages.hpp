@@ -30,12 +30,15 @@ size_t datagram_length(const char* data, size_t n);
 bool parse_root(const char* data, size_t n, std::string* root);
 bool parse_actions(const char* data, size_t n, Actions* out);
 // A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
+// A viewer's <AddBody><Robot .../></AddBody>: the <Robot> (a registration with its pose) as text.
+bool parse_add_body(const char* data, size_t n, std::string* robot_xml);
 int parse_removal(const char* data, size_t n);
 
 // robot: the Id the registration got (an attribute of <Reply>: Ciber-Rato clients ignore it),
 // 0 for a viewer.
 std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid, int robot);
 std::string reply_refused(const std::string& why);
+std::string body_refused(const std::string& why);  // to a viewer whose <AddBody> failed
 
 struct MeasureInput {
   int time;                       // cycle number

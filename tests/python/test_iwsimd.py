@@ -438,3 +438,36 @@ def test_the_wheelchair_agent_drives_several_chairs_with_a_live_readout(root, tm
     assert one[-1]["t"] - one[-2]["t"] == 5
     assert (one[-1]["x"], one[-1]["y"]) == (one[-2]["x"], one[-2]["y"])
     assert summary["robots"] == 2 and summary["registrations"] == 2
+
+
+def test_a_viewer_adds_a_body_that_sensors_see_and_removes_it(root):
+    """The seed's future work: a viewer inserts a box in front of a robot at run time; the robot's
+    front sensor sees it; the viewer removes it; a body without a pose is refused with the reason."""
+    sv = Server(root, "--lockstep", "--autostart", "--no-noise")
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))  # grid position 1: (2.4, 12.8) facing -90
+    v = iwclient.Agent.viewer(sv.addr)
+
+    def front(cycles=3):
+        for _ in range(cycles):
+            m = a.measures()
+            a.actions(0, 0)
+        return iwclient.ir_values(m)[0]
+
+    clear = front()
+    v.send('<AddBody><Robot Name="box" Width="0.6" Height="0.6" X="2.4" Y="11.0" DIR="0"/></AddBody>')
+    added = v.receive_root("BodyAdded")
+    body = int(added.get("Id"))
+    assert body == 2  # the first free Id
+    seen = front()
+    # Ciber-Rato's 1/d: the box's near face is 1.8 - 0.3 m from the centre, the sensor on the rim.
+    assert seen == 1.0 and clear < 0.5
+    status = v.receive_root("Robot")
+    while status.get("Id") != str(body):
+        status = v.receive_root("Robot")
+    assert status.get("Name") == "box"
+    v.send('<Robot Id="%d" Removed="Yes"/>' % body)
+    assert front() == clear
+    v.send('<AddBody><Robot Name="table" Width="1" Height="1"/></AddBody>')
+    assert "needs its pose" in v.receive_root("BodyRefused").get("Reason")
+    s = sv.finish(stop=True)
+    assert s["bodies_added"] == 1 and s["robots"] == 1 and s["refused"] == 1
