@@ -59,6 +59,7 @@ volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
 using iwb::now_us;
+using iwb::sleep_until_us;
 
 // The p-th percentile (0..100) of v (sorted here); 0 when empty.
 int64_t percentile(std::vector<int64_t>& v, double p) {
@@ -113,6 +114,7 @@ struct Server {
   // how far each real-time cycle's start was from its due time.
   uint64_t robot_cycles = 0;
   std::vector<int64_t> period_error_us;
+  std::vector<pollfd> pollfds;
   bool lockstep = false;
   int cycle_ms = 0;
 
@@ -397,8 +399,11 @@ struct Server {
   }
 
   // Waits up to timeout_ms for datagrams and reads all that are there.
+  // Only the sockets poll marks are read: reading every agent's socket on every wake-up made a
+  // cycle cost grow with the square of the agents.
   void receive(int timeout_ms) {
-    std::vector<pollfd> p;
+    std::vector<pollfd>& p = pollfds;  // kept: no allocation per call once grown
+    p.clear();
     p.push_back({reception, POLLIN, 0});
     p.push_back({host.fd(), POLLIN, 0});
     for (const Agent& a : agents) p.push_back({a.fd, POLLIN, 0});  // -1 (LCM agents): ignored
@@ -407,10 +412,11 @@ struct Server {
     // cycle (what is left waits in the socket, or the kernel drops it).
     constexpr int kMaxReads = 256;
     const size_t udp_agents = p.size() - 2;
-    for (int n = 0; n < kMaxReads && drain(reception, nullptr); ++n) {}
-    // Indexes, not references: a registration may grow the vector.
+    if (p[0].revents & POLLIN)
+      for (int n = 0; n < kMaxReads && drain(reception, nullptr); ++n) {}
+    // Indexes, not references: a registration may grow the vector (new agents come after).
     for (size_t i = 0; i < udp_agents; ++i)
-      if (!agents[i].lcm)
+      if (!agents[i].lcm && (p[i + 2].revents & POLLIN))
         for (int n = 0; n < kMaxReads && drain(agents[i].fd, &agents[i]); ++n) {}
     if (p[1].revents & POLLIN) host.handle(kMaxReads);
   }
@@ -686,6 +692,14 @@ int main(int argc, char** argv) {
         next += period_us;
         if (next < now) next = now + period_us;  // fell behind: do not burst
       }
+      continue;
+    }
+    if (!lockstep) {
+      // Real time: what agents send is taken at the next step anyway, so sleep to the cycle's
+      // due time (to the microsecond) and read everything that came meanwhile at once: one
+      // wake-up a cycle, not one a datagram.
+      sleep_until_us(next);
+      sv.receive(0);
       continue;
     }
     int64_t due = next;

@@ -15,4 +15,12 @@ inline int64_t now_us() {
   return (int64_t)t.tv_sec * 1000000 + t.tv_nsec / 1000;
 }
 
+// Sleeps until now_us() reaches t (returns early on a signal, so a caller can look at its flags).
+inline void sleep_until_us(int64_t t) {
+  struct timespec ts;
+  ts.tv_sec = (time_t)(t / 1000000);
+  ts.tv_nsec = (long)(t % 1000000) * 1000;
+  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+}
+
 }  // namespace iwb

@@ -256,7 +256,13 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
       m.sensors[k].dropout = sd.model.dropout;
       const double q = sd.model.quantum, inv = q > 0 ? std::round(1.0 / q) : 0.0;
       m.sensors[k].quantum_inverse = q > 0 && q < 1 && std::fabs(1.0 / q - inv) < 1e-9 ? inv : 0.0;
+      m.sensors[k].mount_distance = std::hypot(sd.x, sd.y);
     }
+    // Long-range sensors (Ciber-Rato's IR sees 20 m) mostly find something near: a first scan
+    // gathers only what lies within 2 m beyond the farthest mount (see RobotModel::near_radius).
+    double mount = 0;
+    for (int k = 0; k < d.sensor_count; ++k) mount = std::fmax(mount, m.sensors[k].mount_distance);
+    m.near_radius = mount + 2.0 < 0.75 * m.sense_radius ? mount + 2.0 : m.sense_radius;
 
     iws::RobotState s;
     std::memset(&s, 0, sizeof s);

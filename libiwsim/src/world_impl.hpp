@@ -19,6 +19,7 @@ namespace iws {
 // array only, not the 14 KB definition.
 struct SensorGeom {
   Vec mount;     // m, robot frame
+  double mount_distance;  // m, |mount|: how far the apex is from the centre of movement
   Vec r, l;      // unit vectors of the cone's clockwise and counter-clockwise edges, robot frame
   double range;  // m, max_range
   const iws_proximity_model* model;  // into iws_world::defs (the curve table lives there)
@@ -43,6 +44,10 @@ struct RobotModel {
   iws_encoder_def encoder;
   iws_nav_def nav;
   double sense_radius;   // m: farthest a sensor of this robot can see from its centre
+  // m: the first, smaller gathering radius of the step's sensor scan (== sense_radius: one pass).
+  // A sensor whose nearest segment in it lies within near_radius - |mount| has its exact answer;
+  // only the others are scanned again over sense_radius.
+  double near_radius;
   double union_extent;   // m: largest side of the one box indexed around both bodies of a step
   size_t cells_bound;    // most grid cells one indexed box can overlap
   SensorGeom sensors[IWS_MAX_SENSORS];

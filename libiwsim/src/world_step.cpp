@@ -223,34 +223,71 @@ double output(const SensorGeom& g, double d) {
   return iws_proximity_model_output(g.model, d);
 }
 
-void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const Vec& pos,
-                    const Vec& u, const Vec& v) {
-  iws_robot_state& s = rs.pub;
+// The squared distance from a sensor's apex to the nearest gathered segment inside its sector and
+// range (+inf: none). Candidates first, without branches (whether a box meets the cone is a coin
+// toss to the branch predictor): a segment counts when its box meets the sector's box and is
+// within range. Then squared distances, the root taken by the caller (sqrt is monotonic and
+// correctly rounded, so that equals the minimum of the roots bit for bit).
+double sensor_distance2(iws_world& w, const SensorGeom& g, const Wedge& wedge) {
+  const Aabb reach = sector_box(wedge, g.range);
+  const double range2 = g.range * g.range;
+  int32_t* cand = w.candidates.data();
+  size_t nc = 0;
+  const size_t nn = w.near_count;
+  for (size_t j = 0; j < nn; ++j) {
+    const NearSegment& seg = w.near[j];
+    cand[nc] = (int32_t)j;
+    nc += seg.box.overlaps(reach) & (box_distance2(wedge.p, seg.box) <= range2);
+  }
+  double best2 = INFINITY;
+  for (size_t c = 0; c < nc; ++c) {
+    const NearSegment& seg = w.near[(size_t)cand[c]];
+    best2 = min2(best2, wedge_segment_distance2(wedge, seg.a, seg.b));
+  }
+  return best2;
+}
+
+// Every sensor's nearest distance, exact. With near_radius < sense_radius, a first pass over what
+// lies within near_radius of the centre settles each sensor whose answer d has d <= near_radius -
+// |mount|: anything not gathered lies wholly outside the square of half-side near_radius, hence
+// farther than near_radius from the centre and than d from the apex, so it cannot be nearer. The
+// others are scanned again over everything within sense_radius. A minimum over a superset holding
+// every candidate that could win is the same minimum, bit for bit.
+void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& pos, const Vec& u,
+                      const Vec& v, double* dist2) {
   auto to_world = [&](const Vec& local) { return u * local.x() + v * local.y(); };
+  Wedge wedges[IWS_MAX_SENSORS];
+  for (int k = 0; k < m.sensor_count; ++k) {
+    const SensorGeom& g = m.sensors[k];
+    wedges[k] = Wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
+  }
+  bool settled[IWS_MAX_SENSORS];
+  bool all = true;
+  const bool two_pass = m.near_radius < m.sense_radius;
+  if (two_pass) {
+    gather_near(w, i, pos, m.near_radius);
+    for (int k = 0; k < m.sensor_count; ++k) {
+      dist2[k] = sensor_distance2(w, m.sensors[k], wedges[k]);
+      // A nanometre of margin for the rounding of the rotated mount and of the boxes.
+      const double sure = m.near_radius - m.sensors[k].mount_distance - 1e-9;
+      settled[k] = sure > 0 && dist2[k] <= sure * sure;
+      all = all && settled[k];
+    }
+    if (all) return;
+  }
+  gather_near(w, i, pos, m.sense_radius);
+  for (int k = 0; k < m.sensor_count; ++k)
+    if (!two_pass || !settled[k]) dist2[k] = sensor_distance2(w, m.sensors[k], wedges[k]);
+}
+
+// The readings (model output, noise, quantisation, status) for the distances, in sensor order:
+// the noise stream is drawn in the same order whatever the scan did.
+void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const double* dist2) {
+  iws_robot_state& s = rs.pub;
   const bool noise = w.def.noise != 0;
   for (int k = 0; k < m.sensor_count; ++k) {
     const SensorGeom& g = m.sensors[k];
-    const Wedge wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
-    const Aabb reach = sector_box(wedge, g.range);
-    // Candidates first, without branches (whether a box meets the cone is a coin toss to the
-    // branch predictor): a segment counts when its box meets the sector's box and is within
-    // range. Then squared distances with one square root at the end (sqrt is monotonic and
-    // correctly rounded, so this equals the minimum of the roots bit for bit).
-    const double range2 = g.range * g.range;
-    int32_t* cand = w.candidates.data();
-    size_t nc = 0;
-    const size_t nn = w.near_count;
-    for (size_t j = 0; j < nn; ++j) {
-      const NearSegment& seg = w.near[j];
-      cand[nc] = (int32_t)j;
-      nc += seg.box.overlaps(reach) & (box_distance2(wedge.p, seg.box) <= range2);
-    }
-    double best2 = INFINITY;
-    for (size_t c = 0; c < nc; ++c) {
-      const NearSegment& seg = w.near[(size_t)cand[c]];
-      best2 = min2(best2, wedge_segment_distance2(wedge, seg.a, seg.b));
-    }
-    const double dist = std::sqrt(best2);
+    const double dist = std::sqrt(dist2[k]);
     iws_proximity_reading& out = s.proximity[k];
     out.id = g.id;
     if (!(dist <= g.range)) {
@@ -394,8 +431,9 @@ extern "C" void iws_world_step(iws_world* w) {
     const Vec& u = w->scratch[i].next.u;  // (cos dir, sin dir) of the final pose
     const Vec& v = w->scratch[i].next.v;
     if (m.sensor_count > 0) {
-      gather_near(*w, i, pos, m.sense_radius);
-      read_proximity(*w, m, rs, pos, u, v);
+      double dist2[IWS_MAX_SENSORS];
+      sensor_distances(*w, i, m, pos, u, v, dist2);
+      read_proximity(*w, m, rs, dist2);
     }
     read_navigation(*w, m, rs);
   }
