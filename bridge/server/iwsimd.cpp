@@ -80,12 +80,17 @@ struct Agent {
   int leds = 0;
   int64_t last_heard_us = 0;
   int64_t asked_us = 0;  // when the first Measures it has not answered went out
+  // Ciber-Rato's latencies: the robot's states of the last cycles (a ring, newest at
+  // recorded - 1), and the sensor requests the next Measures answers.
+  std::vector<iws_robot_state> history;
+  uint64_t recorded = 0;
+  std::vector<std::string> requests;
 };
 
 struct Counters {
   uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
            spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0,
-           bodies_added = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
+           bodies_added = 0, requests_refused = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
 };
 
 struct Server {
@@ -286,6 +291,25 @@ struct Server {
     if (!lockstep || d.cycle == time) a->answered = true;
   }
 
+  // Ciber-Rato's latencies: the state is recorded every cycle (stepped or not, as Ciber-Rato's
+  // FIFOs advance while stopped) and each class reads the one `latency` cycles old.
+  void delay(Agent& a, const iws_robot_state& s, iwsd::MeasureInput* m) {
+    const int lat[5] = {params.obstacle_latency, params.beacon_latency, params.ground_latency,
+                        params.compass_latency, params.collision_latency};
+    const int deepest = *std::max_element(lat, lat + 5);
+    if (deepest <= 0) return;
+    if (a.history.size() != (size_t)deepest + 1) a.history.assign((size_t)deepest + 1, iws_robot_state{});
+    a.history[a.recorded % a.history.size()] = s;
+    ++a.recorded;
+    auto ago = [&](int l) -> const iws_robot_state* {
+      if (a.recorded <= (uint64_t)l) return nullptr;
+      return &a.history[(a.recorded - 1 - (uint64_t)l) % a.history.size()];
+    };
+    m->delayed = true;
+    m->obstacle = ago(lat[0]), m->beacon = ago(lat[1]), m->ground = ago(lat[2]);
+    m->compass = ago(lat[3]), m->collision = ago(lat[4]);
+  }
+
   // What an LCM robot's boards would report this cycle.
   void report_to(const Agent& a) {
     const iws_robot_state* s = iws_world_robot_state(world, a.robot);
@@ -327,6 +351,10 @@ struct Server {
     if (act.has_pose && d->type == IWS_ROBOT_REAL)
       iws_world_set_pose(world, a.robot, act.x, act.y, act.dir * kPi / 180.0);
     if (act.has_say) iws_world_say(world, a.robot, act.say.data(), act.say.size());
+    for (const std::string& name : act.requests) {  // at most NRequestsPerCycle a cycle
+      if ((int)a.requests.size() < params.n_requests_per_cycle) a.requests.push_back(name);
+      else ++c.requests_refused;
+    }
     if (act.leds >= 0) a.leds = (a.leds & ~act.led_mask) | act.leds;
   }
 
@@ -459,12 +487,12 @@ struct Server {
         "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
         "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
         "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
-        "\"stray_drives\":%llu,\"bodies_added\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
+        "\"stray_drives\":%llu,\"bodies_added\":%llu,\"requests_refused\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
         "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld,\"hash\":\"%016llx\"}",
         time, iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
         u(c.malformed), u(c.unknown_root), u(c.oversize), u(c.spoofed), u(c.flooded), u(c.actions),
         u(c.lockstep_timeouts), u(c.vanished), u(c.lcm_registrations), u(c.lcm_drives),
-        u(c.lcm_resends), u(c.stray_drives), u(c.bodies_added), (long long)cpu_us, u(robot_cycles), p50, p99,
+        u(c.lcm_resends), u(c.stray_drives), u(c.bodies_added), u(c.requests_refused), (long long)cpu_us, u(robot_cycles), p50, p99,
         u(iws_world_hash(world)));
     return buf;
   }
@@ -517,11 +545,15 @@ struct Server {
         const iws_robot_state* s = iws_world_robot_state(world, a.robot);
         if (!s) continue;
         iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
+        m.params = &params;
+        m.requested = &a.requests;
+        delay(a, *s, &m);
         iws_message msgs[8];
         const int k = iws_world_messages(world, a.robot, msgs, 8);
         for (int i = 0; i < k && i < 8; ++i)
           m.heard.emplace_back(msgs[i].from, std::string(msgs[i].text, msgs[i].length));
         send_to(a.fd, a.addr, iwsd::measures(m));
+        a.requests.clear();  // requests last one cycle
       } else {
         int ids[IWS_MAX_GRID_POSITIONS];
         const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);

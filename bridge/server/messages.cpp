@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 #include <vector>
@@ -146,11 +147,35 @@ std::string body_refused(const std::string& why) {
 
 std::string measures(const MeasureInput& m) {
   const iws_robot_state& s = *m.s;
-  std::string out = "<Measures Time=\"" + std::to_string(m.time) + "\">\n\t<Sensors Collision=\"";
-  out += s.collision ? "Yes" : "No";
-  out += "\" Compass=\"" + g(std::round(s.compass * kDeg)) + "\" Ground=\"" + std::to_string(s.ground) + "\">\n";
+  // Which reading each class shows (its latency), and whether a part goes out (its requests).
+  auto source = [&](const iws_robot_state* delayed) { return m.delayed ? delayed : &s; };
+  auto sent = [&](int requestable, const std::string& name) {
+    if (!m.params || !requestable) return true;
+    return m.requested && std::find(m.requested->begin(), m.requested->end(), name) != m.requested->end();
+  };
+  const iws_params* p = m.params;
+  std::string out = "<Measures Time=\"" + std::to_string(m.time) + "\">\n\t<Sensors";
+  if (sent(p ? p->collision_requestable : 0, "Collision")) {
+    const iws_robot_state* c = source(m.collision);
+    out += std::string(" Collision=\"") + (c && c->collision ? "Yes" : "No") + "\"";
+  }
+  if (sent(p ? p->compass_requestable : 0, "Compass")) {
+    const iws_robot_state* c = source(m.compass);
+    out += " Compass=\"" + g(c ? std::round(c->compass * kDeg) : 0.0) + "\"";
+  }
+  if (sent(p ? p->ground_requestable : 0, "Ground")) {
+    const iws_robot_state* c = source(m.ground);
+    out += " Ground=\"" + std::to_string(c ? c->ground : -1) + "\"";
+  }
+  out += ">\n";
+  const iws_robot_state* ir = source(m.obstacle);
   for (int k = 0; k < s.proximity_count; ++k) {
-    const iws_proximity_reading& r = s.proximity[k];
+    if (!sent(p ? p->obstacle_requestable : 0, "IRSensor" + std::to_string(s.proximity[k].id))) continue;
+    if (!ir) {  // no reading old enough yet
+      out += "\t\t<IRSensor Id=\"" + std::to_string(s.proximity[k].id) + "\" Value=\"0\"/>\n";
+      continue;
+    }
+    const iws_proximity_reading& r = ir->proximity[k];
     // Status only when the reading is not a plain one (Ciber-Rato clients ignore the attribute).
     static const char* const kStatus[] = {"", "NoEcho", "TooClose", "Dropout"};
     const std::string status = r.status > IWS_PROX_OK && r.status <= IWS_PROX_DROPOUT
@@ -158,9 +183,11 @@ std::string measures(const MeasureInput& m) {
                                    : std::string();
     out += "\t\t<IRSensor Id=\"" + std::to_string(r.id) + "\" Value=\"" + g(r.value) + "\"" + status + "/>\n";
   }
+  const iws_robot_state* bs = source(m.beacon);
   for (int b = 0; b < s.beacon_count; ++b)
-    out += "\t\t<BeaconSensor Id=\"" + std::to_string(b) + "\" Value=\"" +
-           (s.beacon_visible[b] ? g(std::round(s.beacon_angle[b] * kDeg)) : std::string("NotVisible")) + "\"/>\n";
+    if (sent(p ? p->beacon_requestable : 0, "Beacon" + std::to_string(b)))
+      out += "\t\t<BeaconSensor Id=\"" + std::to_string(b) + "\" Value=\"" +
+             (bs && bs->beacon_visible[b] ? g(std::round(bs->beacon_angle[b] * kDeg)) : std::string("NotVisible")) + "\"/>\n";
   if (!m.ciber) {  // Intellwheels extensions: encoders, GPS with heading
     out += "\t\t<Encoders Left=\"" + std::to_string(s.encoder_ticks[0]) + "\" Right=\"" +
            std::to_string(s.encoder_ticks[1]) + "\"/>\n";

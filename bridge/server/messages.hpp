@@ -29,9 +29,9 @@ size_t datagram_length(const char* data, size_t n);
 // "Stop", "LabReq", "GridReq", ... (returned in *root); false for malformed XML.
 bool parse_root(const char* data, size_t n, std::string* root);
 bool parse_actions(const char* data, size_t n, Actions* out);
-// A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
 // A viewer's <AddBody><Robot .../></AddBody>: the <Robot> (a registration with its pose) as text.
 bool parse_add_body(const char* data, size_t n, std::string* robot_xml);
+// A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
 int parse_removal(const char* data, size_t n);
 
 // robot: the Id the registration got (an attribute of <Reply>: Ciber-Rato clients ignore it),
@@ -48,6 +48,16 @@ struct MeasureInput {
   bool running;                   // the Start/Stop buttons
   int leds;
   std::vector<std::pair<int, std::string>> heard;  // (from, text)
+  // Ciber-Rato's latencies: each sensor class's reading from `latency` cycles ago (null: there is
+  // none yet, and the class's default goes out: IR 0, Compass 0, Ground -1, Collision No, beacons
+  // NotVisible). Null pointers here mean "use s".
+  const iws_robot_state *obstacle = nullptr, *beacon = nullptr, *ground = nullptr,
+                        *compass = nullptr, *collision = nullptr;
+  bool delayed = false;  // false: every class reads s, no latency
+  // Requestable classes (the parameters' *Requestable) go out only when requested in the Actions
+  // this Measures answers: names as SensorRequests spell them (IRSensor0, Compass, Beacon1, ...).
+  const iws_params* params = nullptr;
+  const std::vector<std::string>* requested = nullptr;
 };
 std::string measures(const MeasureInput& m);
 

@@ -471,3 +471,43 @@ def test_a_viewer_adds_a_body_that_sensors_see_and_removes_it(root):
     assert "needs its pose" in v.receive_root("BodyRefused").get("Reason")
     s = sv.finish(stop=True)
     assert s["bodies_added"] == 1 and s["robots"] == 1 and s["refused"] == 1
+
+
+def requested_run(root, *extra):
+    """One Ciber-Rato agent turning on the spot for 40 cycles, asking every cycle for IRSensor0 and
+    the Compass, and in the first cycle a third sensor too; every Measures it got."""
+    sv = Server(root, "--lockstep", "--autostart", "--no-noise", *extra)
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    got = []
+    for n in range(40):
+        got.append(a.measures())
+        extra_ask = ' IRSensor1="Yes"' if n == 0 else ""
+        a.send('<Actions LeftMotor="0.15" RightMotor="-0.15"><SensorRequests IRSensor0="Yes" '
+               'Compass="Yes"%s/></Actions>' % extra_ask)
+    got.append(a.measures())
+    return got, sv.finish(stop=True)
+
+
+def test_requestable_sensors_latencies_and_requests_per_cycle(root):
+    """Ciber-Rato's requests and latencies (the parameters' *Requestable, *Latency,
+    NRequestsPerCycle): a requestable sensor goes out only in the Measures after the Actions that
+    asked for it, at most N requests a cycle count, and a sensor with latency L shows the reading
+    of L cycles before (its default until then)."""
+    plain, _ = requested_run(root)
+    asked, s = requested_run(root, "--param", root / "tests/data/server/requests_param.xml")
+    first = asked[0].find("Sensors")
+    assert first.find("IRSensor") is None and first.get("Compass") is None  # nothing asked yet
+    assert first.get("Collision") == "No" and first.get("Ground") is not None  # not requestable
+    second = asked[1].find("Sensors")
+    assert [e.get("Id") for e in second.iter("IRSensor")] == ["0"]  # IRSensor1 was the third ask
+    assert s["requests_refused"] == 1
+    ir = lambda m: m.find("Sensors/IRSensor").get("Value")
+    compass = lambda m: m.find("Sensors").get("Compass")
+    truth_ir = [ir(m) for m in plain]
+    truth_compass = [compass(m) for m in plain]
+    # It turned: the readings change from cycle to cycle, so a wrong delay shows.
+    assert len(set(truth_compass)) > 5 and len(set(truth_ir)) > 3
+    for t in range(1, 41):  # asked[t] answers the request made on asked[t - 1]
+        # The state is recorded once a cycle from the first Measures on: index t holds cycle t's.
+        assert ir(asked[t]) == (truth_ir[t - 3] if t >= 3 else "0"), t
+        assert compass(asked[t]) == (truth_compass[t - 2] if t >= 2 else "0"), t
