@@ -174,15 +174,22 @@ struct Server {
     if (iws_robot_def_parse(data, n, "registration", &d, &has_pose, &err) != IWS_OK)
       return *why = err.message, 0;
     if (forced_id) d.id = forced_id;
-    // Ciber-Rato's form names no body: it gets the default body (a 1 x 1 square, not yet
-    // Ciber-Rato's disc of diameter 1) and its Measures keep Ciber-Rato's fields only.
+    // Ciber-Rato's form names no body: it gets Ciber-Rato's robot, a disc of diameter 1, whose IR
+    // sensors sit on its rim at their angle, see by Ciber-Rato's three rays and carry the
+    // parameters' ObstacleNoise; its Measures keep Ciber-Rato's fields only.
     const bool ciber = std::strstr(std::string(data, n).c_str(), "Width=") == nullptr;
-    if (ciber)  // Ciber-Rato's IR sensors sit on the rim of its body (radius 0.5) at their angle
-      for (int k = 0; k < d.sensor_count; ++k)
-        if (d.sensors[k].x == 0 && d.sensors[k].y == 0) {
-          d.sensors[k].x = 0.5 * std::cos(d.sensors[k].angle);
-          d.sensors[k].y = 0.5 * std::sin(d.sensors[k].angle);
-        }
+    if (ciber) {
+      d.shape = IWS_BODY_DISC;
+      d.width = d.height = 1.0;
+      d.com = 0.5;
+      for (int k = 0; k < d.sensor_count; ++k) {
+        iws_proximity_def& s = d.sensors[k];
+        s.x = 0.5 * std::cos(s.angle);
+        s.y = 0.5 * std::sin(s.angle);
+        s.geometry = IWS_GEOMETRY_CIBERRATO;
+        s.model.noise_sd = params.obstacle_noise;
+      }
+    }
     // No Id: the first free one (a grid position's, unless the robot brings its own pose).
     if (d.id == 0)
       for (int id = 1; id <= (has_pose ? IWS_MAX_GRID_POSITIONS : grid.count) && d.id == 0; ++id)

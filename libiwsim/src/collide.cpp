@@ -15,14 +15,16 @@ bool touches_walls(const StaticIndex& st, const Obb& b, Stamps* edges, Stamps* p
         const Edge& edge = st.edges[(size_t)*e];
         if (edge.wall < 0) continue;  // the limits are tested by corners
         if (edges && !edges->first_visit(*e)) continue;
-        if (segment_touches_obb(edge.a, edge.b, b)) return true;
+        if (segment_touches_body(edge.a, edge.b, b)) return true;
       }
-      // Full containment: no edge touches, but a corner lies inside the polygon.
+      // Full containment: no edge touches, but a point of the body (a corner, or a disc's
+      // centre) lies inside the polygon.
+      const Vec& inner = b.radius > 0 ? b.centre : b.corner[0];
       for (const int32_t* p = st.polygon_cells.begin(c); p != st.polygon_cells.end(c); ++p) {
         if (polygons && !polygons->first_visit(*p)) continue;
         const Polygon& poly = st.polygons[(size_t)*p];
-        if (poly.box.contains(b.corner[0]) &&
-            point_in_polygon(b.corner[0], &st.points[(size_t)poly.first], poly.count))
+        if (poly.box.contains(inner) &&
+            point_in_polygon(inner, &st.points[(size_t)poly.first], poly.count))
           return true;
       }
     }

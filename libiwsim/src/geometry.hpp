@@ -29,13 +29,34 @@ struct Aabb {
   }
 };
 
-// A robot body: the rectangle of seed Table 4.1 at a pose.
+// A robot body: the rectangle of seed Table 4.1 at a pose, or (radius > 0) a disc, held with the
+// square around it (its corners and box serve the broad phase; the exact tests use the radius).
 struct Obb {
   Vec centre;        // centre of the rectangle (not the centre of movement)
   Vec u, v;          // unit axes: u along the heading, v to the left
   double hx, hy;     // half extents along u and v
   Vec corner[4];     // Table 4.1 order: front-left, front-right, rear-left, rear-right
   Aabb box;
+  double radius = 0;  // > 0: a disc of this radius about `centre`
+
+  // A disc of diameter `diameter` centred on the centre of movement (x, y). Its axes follow the
+  // heading (the step reads u as (cos dir, sin dir)); its square is the axis-aligned one, so the
+  // box is tight.
+  static Obb disc(double x, double y, double dir, double diameter) {
+    Obb o;
+    const double r = diameter * 0.5;
+    o.u = Vec(std::cos(dir), std::sin(dir));
+    o.v = Vec(-o.u.y(), o.u.x());
+    o.centre = Vec(x, y);
+    o.hx = o.hy = r;
+    o.radius = r;
+    o.corner[0] = Vec(x + r, y + r);
+    o.corner[1] = Vec(x + r, y - r);
+    o.corner[2] = Vec(x - r, y + r);
+    o.corner[3] = Vec(x - r, y - r);
+    o.box = Aabb{x - r, y - r, x + r, y + r};
+    return o;
+  }
 
   // width W along the heading, height H across, centre of movement `com*W` behind the front.
   static Obb at(double x, double y, double dir, double width, double height, double com) {
@@ -71,7 +92,7 @@ struct Obb {
 };
 
 // Separating-axis test between two rectangles (closed: touching overlaps).
-inline bool obb_overlap(const Obb& a, const Obb& b) {
+inline bool rectangles_overlap(const Obb& a, const Obb& b) {
   if (!a.box.overlaps(b.box)) return false;
   const Vec d = b.centre - a.centre;
   const Vec* axes[4] = {&a.u, &a.v, &b.u, &b.v};
@@ -81,6 +102,29 @@ inline bool obb_overlap(const Obb& a, const Obb& b) {
     if (std::fabs(dot(d, *ax)) > ra + rb) return false;
   }
   return true;
+}
+
+// Does the disc (centre c, radius r) touch the rectangle? (closed) The rectangle's nearest point
+// to c is c clamped into it, in its own axes.
+inline bool disc_touches_rectangle(const Vec& c, double r, const Obb& o) {
+  const Vec d = c - o.centre;
+  const double du = dot(d, o.u), dv = dot(d, o.v);
+  const double eu = std::fabs(du) > o.hx ? std::fabs(du) - o.hx : 0.0;
+  const double ev = std::fabs(dv) > o.hy ? std::fabs(dv) - o.hy : 0.0;
+  return eu * eu + ev * ev <= r * r;
+}
+
+// Do two bodies overlap? (closed: touching overlaps) Rectangles and discs in any pairing.
+inline bool obb_overlap(const Obb& a, const Obb& b) {
+  if (!a.box.overlaps(b.box)) return false;
+  if (a.radius > 0 && b.radius > 0) {
+    const Vec d = b.centre - a.centre;
+    const double s = a.radius + b.radius;
+    return dot(d, d) <= s * s;
+  }
+  if (a.radius > 0) return disc_touches_rectangle(a.centre, a.radius, b);
+  if (b.radius > 0) return disc_touches_rectangle(b.centre, b.radius, a);
+  return rectangles_overlap(a, b);
 }
 
 // Does segment [p, q] touch the rectangle? (closed; covers crossing and endpoint containment)
@@ -157,6 +201,71 @@ inline double wedge_segment_distance2(const Wedge& w, const Vec& a, const Vec& b
   if (t0 > t1) return INFINITY;
   const Vec e = b - a;
   return point_segment_distance2(w.p, a + e * t0, a + e * t1);
+}
+
+// Does segment [p, q] touch the body, a rectangle or a disc? (closed)
+inline bool segment_touches_body(const Vec& p, const Vec& q, const Obb& o) {
+  if (o.radius > 0) return point_segment_distance2(o.centre, p, q) <= o.radius * o.radius;
+  return segment_touches_obb(p, q, o);
+}
+
+// Exact minimum squared distance from the apex to the part of the disc (c, r) inside the wedge;
+// +inf when they do not meet. If the disc's nearest point (towards its centre) is inside the
+// wedge, that is it; otherwise the nearest point of the (convex) meet lies on an edge of the
+// wedge, where it is the first crossing of that edge with the circle.
+inline double wedge_disc_distance2(const Wedge& w, const Vec& c, double r) {
+  const Vec dc = c - w.p;
+  const double D2 = dot(dc, dc), r2 = r * r;
+  if (D2 <= r2) return 0;  // the apex is inside the disc
+  if (cross(w.r, dc) >= 0 && cross(dc, w.l) >= 0) {
+    const double d = std::sqrt(D2) - r;
+    return d * d;
+  }
+  double best = INFINITY;
+  for (const Vec* e : {&w.r, &w.l}) {
+    const double along = dot(dc, *e), off2 = D2 - along * along;
+    if (along > 0 && off2 <= r2) {
+      const double t = along - std::sqrt(r2 - off2);
+      best = t * t < best ? t * t : best;
+    }
+  }
+  return best;
+}
+
+// Distance along the unit ray (p, d) to segment [a, b]; +inf when it misses.
+inline double ray_segment_distance(const Vec& p, const Vec& d, const Vec& a, const Vec& b) {
+  const Vec e = b - a, ap = a - p;
+  const double den = cross(d, e);
+  if (den == 0) {  // parallel: only a collinear segment ahead is hit, at its nearer end
+    if (cross(ap, d) != 0) return INFINITY;
+    const double ta = dot(ap, d), tb = dot(b - p, d);
+    if (ta < 0 && tb < 0) return INFINITY;
+    if ((ta < 0) != (tb < 0)) return 0;
+    return ta < tb ? ta : tb;
+  }
+  const double t = cross(ap, e) / den, s = cross(ap, d) / den;
+  if (t < 0 || s < 0 || s > 1) return INFINITY;
+  return t;
+}
+
+// Ciber-Rato's IR geometry for a segment (CIBERRATO-PROTOCOL.md, the IRSensor row): the nearest of
+// the three rays' hits (the cone's axis and its two edges) and of the segment's ends that lie
+// inside the cone; squared, +inf when none. A segment crossing the cone only between the rays,
+// with both ends outside, is not seen: that is Ciber-Rato's behaviour, kept on purpose.
+inline double ciberrato_segment_distance2(const Wedge& w, const Vec& axis, const Vec& a, const Vec& b) {
+  double best = INFINITY;
+  for (const Vec* d : {&w.r, &axis, &w.l}) {
+    const double t = ray_segment_distance(w.p, *d, a, b);
+    best = t * t < best ? t * t : best;
+  }
+  for (const Vec* q : {&a, &b}) {
+    const Vec dq = *q - w.p;
+    if (cross(w.r, dq) >= 0 && cross(dq, w.l) >= 0) {
+      const double d2 = dot(dq, dq);
+      best = d2 < best ? d2 : best;
+    }
+  }
+  return best;
 }
 
 // Do the closed segments [a, b] and [c, d] touch?

@@ -98,6 +98,8 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
     return fail(err, IWS_ERR_VALUE, "Height %g must be > 0 m", d->height);
   if (!(d->com > 0 && d->com < 1))
     return fail(err, IWS_ERR_VALUE, "COM %g is outside ]0, 1[", d->com);
+  if (d->shape != IWS_BODY_RECTANGLE && d->shape != IWS_BODY_DISC)
+    return fail(err, IWS_ERR_VALUE, "body shape %d is neither a rectangle nor a disc", (int)d->shape);
   if (!std::isfinite(d->x) || !std::isfinite(d->y) || !std::isfinite(d->dir))
     return fail(err, IWS_ERR_VALUE, "start pose (%g, %g, %g) is not finite", d->x, d->y, d->dir);
   if (!(d->max_speed > 0) || !std::isfinite(d->max_speed))
@@ -119,6 +121,9 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
     if (!(s.cone > 0 && s.cone < kPi))
       return fail(err, IWS_ERR_VALUE, "sensor %d: Cone %g deg is outside ]0, 180[", s.id,
                   iws::rad2deg(s.cone));
+    if (s.geometry != IWS_GEOMETRY_CONE && s.geometry != IWS_GEOMETRY_CIBERRATO)
+      return fail(err, IWS_ERR_VALUE, "sensor %d: geometry %d is neither the cone nor Ciber-Rato's",
+                  s.id, (int)s.geometry);
     iws_error e;
     if (iws_proximity_model_check(&s.model, &e) != IWS_OK)
       return fail(err, IWS_ERR_VALUE, "sensor %d: %s", s.id, e.message);
@@ -187,6 +192,13 @@ iws_status parse_sensor(const XmlDoc& doc, pugi::xml_node s, int index, iws_prox
       !read_alias(doc, s, "MaxRange\0", &out->model.max_range, false, err) ||
       !read_alias(doc, s, "Dropout\0", &out->model.dropout, false, err))
     return IWS_ERR_VALUE;
+  if (pugi::xml_attribute g = s.attribute("Geometry")) {
+    if (!std::strcmp(g.value(), "cone")) out->geometry = IWS_GEOMETRY_CONE;
+    else if (!std::strcmp(g.value(), "ciberrato")) out->geometry = IWS_GEOMETRY_CIBERRATO;
+    else
+      return doc.fail_at(err, IWS_ERR_VALUE, s, "Geometry",
+                         "<IRSensor> Geometry=\"%s\" is neither cone nor ciberrato", g.value());
+  }
   const double cone_deg = iws::rad2deg(out->cone);
   if (!(cone_deg > 0 && cone_deg < 180))
     return doc.fail_at(err, IWS_ERR_VALUE, s, "Cone", "<IRSensor> Cone=%g is outside ]0, 180[",
@@ -220,6 +232,13 @@ iws_status parse_robot_element(const XmlDoc& doc, pugi::xml_node r, iws_robot_de
     else
       return doc.fail_at(err, IWS_ERR_VALUE, r, "Type",
                          "Type=\"%s\" is none of Simulated, Real, Door", v);
+  }
+  if (pugi::xml_attribute sh = r.attribute("Shape")) {
+    if (!std::strcmp(sh.value(), "Rectangle")) d.shape = IWS_BODY_RECTANGLE;
+    else if (!std::strcmp(sh.value(), "Disc")) d.shape = IWS_BODY_DISC;
+    else
+      return doc.fail_at(err, IWS_ERR_VALUE, r, "Shape", "Shape=\"%s\" is neither Rectangle nor Disc",
+                         sh.value());
   }
   if (!read_alias(doc, r, "Width\0", &d.width, false, err) ||
       !read_alias(doc, r, "Height\0Heigth\0", &d.height, false, err) ||

@@ -196,6 +196,7 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     // Near segments: every static edge plus four per robot, the most one robot can gather.
     w->near.resize(w->statics.edges.size() + 4 * (size_t)def->max_robots);
     w->candidates.resize(w->near.size());
+    w->near_discs.resize((size_t)def->max_robots);
     w->speakers.reserve((size_t)def->max_robots);
     w->robot_seen.resize((size_t)def->max_robots);
     *out = w;
@@ -233,6 +234,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     m.width = d.width;
     m.height = d.height;
     m.com = d.com;
+    m.shape = d.shape;
     m.max_speed = d.max_speed;
     m.curve = d.acceleration_curve;
     m.encoder = d.encoder;
@@ -244,6 +246,8 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
       m.sensors[k].mount = Vec(sd.x, sd.y);
       m.sensors[k].r = Vec(std::cos(sd.angle - h), std::sin(sd.angle - h));
       m.sensors[k].l = Vec(std::cos(sd.angle + h), std::sin(sd.angle + h));
+      m.sensors[k].axis = Vec(std::cos(sd.angle), std::sin(sd.angle));
+      m.sensors[k].geometry = sd.geometry;
       m.sensors[k].range = sd.model.max_range;
       m.sensors[k].model = nullptr;  // set once the model sits at its final address
       m.sensors[k].kind = sd.model.kind;
@@ -387,7 +391,7 @@ iws_status iws_world_robot_corners(const iws_world* w, int id, iws_vec2 out[4]) 
   if (i < 0 || !out) return IWS_ERR_ARGUMENT;
   const iws_robot_def& d = w->defs[(size_t)i];
   const iws_robot_state& s = w->state.robots[(size_t)i].pub;
-  iws::Obb o = iws::Obb::at(s.x, s.y, s.dir, d.width, d.height, d.com);
+  iws::Obb o = iws::body_at(s.x, s.y, s.dir, d.width, d.height, d.com, d.shape);
   for (int k = 0; k < 4; ++k) out[k] = iws_vec2{o.corner[k].x(), o.corner[k].y()};
   return IWS_OK;
 }
@@ -405,14 +409,14 @@ const iws_world_def* iws_world_get_def(const iws_world* w) { return w ? &w->def 
 extern "C" int iws_world_pose_is_free(const iws_world* w, const iws_robot_def* d, double x,
                                       double y, double dir) {
   if (!w || !d || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(dir)) return -1;
-  const iws::Obb b = iws::Obb::at(x, y, dir, d->width, d->height, d->com);
+  const iws::Obb b = iws::body_at(x, y, dir, d->width, d->height, d->com, d->shape);
   if (iws::touches_limits(w->width, w->height, b) ||
       iws::touches_walls(w->statics, b, nullptr, nullptr))
     return 0;
   for (size_t i = 0; i < w->models.size(); ++i) {
     const iws_robot_def& od = w->defs[i];
     const iws_robot_state& os = w->state.robots[i].pub;
-    if (iws::obb_overlap(b, iws::Obb::at(os.x, os.y, os.dir, od.width, od.height, od.com)))
+    if (iws::obb_overlap(b, iws::body_at(os.x, os.y, os.dir, od.width, od.height, od.com, od.shape)))
       return 0;
   }
   return 1;

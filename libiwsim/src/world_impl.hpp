@@ -21,6 +21,8 @@ struct SensorGeom {
   Vec mount;     // m, robot frame
   double mount_distance;  // m, |mount|: how far the apex is from the centre of movement
   Vec r, l;      // unit vectors of the cone's clockwise and counter-clockwise edges, robot frame
+  Vec axis;      // unit vector of the cone's axis, robot frame (Ciber-Rato's middle ray)
+  iws_sensor_geometry geometry;
   double range;  // m, max_range
   const iws_proximity_model* model;  // into iws_world::defs (the curve table lives there)
   iws_output_kind kind;
@@ -39,6 +41,7 @@ struct RobotModel {
   iws_robot_type type;
   int32_t sensor_count;
   double width, height, com;  // m, m, fraction
+  iws_body_shape shape;
   double max_speed;           // m/s
   double curve;               // acceleration curve
   iws_encoder_def encoder;
@@ -58,6 +61,19 @@ struct NearSegment {
   Vec a, b;
   Aabb box;
 };
+
+// A disc body near the robot whose sensors are being read.
+struct NearDisc {
+  Vec c;
+  double r;
+  Aabb box;
+};
+
+// A robot's body at a pose, of its shape.
+inline Obb body_at(double x, double y, double dir, double width, double height, double com,
+                   iws_body_shape shape) {
+  return shape == IWS_BODY_DISC ? Obb::disc(x, y, dir, width) : Obb::at(x, y, dir, width, height, com);
+}
 
 struct InboxEntry {
   int32_t from;
@@ -122,6 +138,8 @@ struct iws_world {
   // every static edge plus four per robot, the most one robot can gather.
   std::vector<iws::NearSegment> near;
   size_t near_count = 0;
+  std::vector<iws::NearDisc> near_discs;  // the disc bodies among them (sized once, as near)
+  size_t near_disc_count = 0;
   std::vector<int32_t> candidates;     // indices into `near` for one sensor (same size)
   std::vector<int32_t> speakers;
 

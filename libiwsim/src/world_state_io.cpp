@@ -121,6 +121,10 @@ uint64_t fingerprint(const iws_robot_def& d) {
   h(id); h(type); h(n);
   double body[] = {d.width, d.height, d.com, d.max_speed, d.acceleration_curve};
   h.bytes(body, sizeof body);
+  if (d.shape != IWS_BODY_RECTANGLE) {  // only when set: older snapshots keep their fingerprints
+    int32_t shape = (int32_t)d.shape;
+    h(shape);
+  }
   for (int k = 0; k < d.sensor_count; ++k) {
     const iws_proximity_def& s = d.sensors[k];
     double geo[] = {s.x, s.y, s.angle, s.cone, s.model.min_range, s.model.max_range,
@@ -129,6 +133,10 @@ uint64_t fingerprint(const iws_robot_def& d) {
     int32_t ids[] = {s.id, (int32_t)s.model.kind, s.model.curve_points};
     h.bytes(geo, sizeof geo);
     h.bytes(ids, sizeof ids);
+    if (s.geometry != IWS_GEOMETRY_CONE) {
+      int32_t geometry = (int32_t)s.geometry;
+      h(geometry);
+    }
   }
   return h.h;
 }

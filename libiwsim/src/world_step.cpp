@@ -149,7 +149,7 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
   const Aabb box{centre.x() - radius, centre.y() - radius, centre.x() + radius,
                  centre.y() + radius};
   NearSegment* near = w.near.data();
-  size_t n = 0;
+  size_t n = 0, nd = 0;
   // Walls: the one list of the sensing index's cell that holds the centre.
   const SenseIndex& si = w.sensing;
   int cx, cy, cx1, cy1;
@@ -172,6 +172,10 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
         if ((size_t)*r == i || !w.robot_seen.first_visit(*r)) continue;
         const Obb& body = w.scratch[(size_t)*r].next;
         if (!body.box.overlaps(box)) continue;
+        if (body.radius > 0) {
+          w.near_discs[nd++] = NearDisc{body.centre, body.radius, body.box};
+          continue;
+        }
         for (int k = 0; k < 4; ++k) {
           NearSegment& seg = near[n++];
           body.edge(k, &seg.a, &seg.b);
@@ -180,6 +184,7 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
       }
     }
   w.near_count = n;
+  w.near_disc_count = nd;
 }
 
 // The exact bounding box of a sensor's sector (apex p, edges r and l, radius R).
@@ -228,7 +233,7 @@ double output(const SensorGeom& g, double d) {
 // toss to the branch predictor): a segment counts when its box meets the sector's box and is
 // within range. Then squared distances, the root taken by the caller (sqrt is monotonic and
 // correctly rounded, so that equals the minimum of the roots bit for bit).
-double sensor_distance2(iws_world& w, const SensorGeom& g, const Wedge& wedge) {
+double sensor_distance2(iws_world& w, const SensorGeom& g, const Wedge& wedge, const Vec& axis) {
   const Aabb reach = sector_box(wedge, g.range);
   const double range2 = g.range * g.range;
   int32_t* cand = w.candidates.data();
@@ -240,9 +245,22 @@ double sensor_distance2(iws_world& w, const SensorGeom& g, const Wedge& wedge) {
     nc += seg.box.overlaps(reach) & (box_distance2(wedge.p, seg.box) <= range2);
   }
   double best2 = INFINITY;
-  for (size_t c = 0; c < nc; ++c) {
-    const NearSegment& seg = w.near[(size_t)cand[c]];
-    best2 = min2(best2, wedge_segment_distance2(wedge, seg.a, seg.b));
+  if (g.geometry == IWS_GEOMETRY_CIBERRATO) {
+    for (size_t c = 0; c < nc; ++c) {
+      const NearSegment& seg = w.near[(size_t)cand[c]];
+      best2 = min2(best2, ciberrato_segment_distance2(wedge, axis, seg.a, seg.b));
+    }
+  } else {
+    for (size_t c = 0; c < nc; ++c) {
+      const NearSegment& seg = w.near[(size_t)cand[c]];
+      best2 = min2(best2, wedge_segment_distance2(wedge, seg.a, seg.b));
+    }
+  }
+  // Disc bodies: exactly, in both geometries (Ciber-Rato's own formula is this one).
+  for (size_t k = 0; k < w.near_disc_count; ++k) {
+    const NearDisc& d = w.near_discs[k];
+    if (d.box.overlaps(reach) && box_distance2(wedge.p, d.box) <= range2)
+      best2 = min2(best2, wedge_disc_distance2(wedge, d.c, d.r));
   }
   return best2;
 }
@@ -257,9 +275,11 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
                       const Vec& v, double* dist2) {
   auto to_world = [&](const Vec& local) { return u * local.x() + v * local.y(); };
   Wedge wedges[IWS_MAX_SENSORS];
+  Vec axes[IWS_MAX_SENSORS];
   for (int k = 0; k < m.sensor_count; ++k) {
     const SensorGeom& g = m.sensors[k];
     wedges[k] = Wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
+    axes[k] = to_world(g.axis);
   }
   bool settled[IWS_MAX_SENSORS];
   bool all = true;
@@ -267,7 +287,7 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
   if (two_pass) {
     gather_near(w, i, pos, m.near_radius);
     for (int k = 0; k < m.sensor_count; ++k) {
-      dist2[k] = sensor_distance2(w, m.sensors[k], wedges[k]);
+      dist2[k] = sensor_distance2(w, m.sensors[k], wedges[k], axes[k]);
       // A nanometre of margin for the rounding of the rotated mount and of the boxes.
       const double sure = m.near_radius - m.sensors[k].mount_distance - 1e-9;
       settled[k] = sure > 0 && dist2[k] <= sure * sure;
@@ -277,7 +297,7 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
   }
   gather_near(w, i, pos, m.sense_radius);
   for (int k = 0; k < m.sensor_count; ++k)
-    if (!two_pass || !settled[k]) dist2[k] = sensor_distance2(w, m.sensors[k], wedges[k]);
+    if (!two_pass || !settled[k]) dist2[k] = sensor_distance2(w, m.sensors[k], wedges[k], axes[k]);
 }
 
 // The readings (model output, noise, quantisation, status) for the distances, in sensor order:
@@ -409,9 +429,9 @@ extern "C" void iws_world_step(iws_world* w) {
     iws_robot_state& s = w->state.robots[i].pub;
     // The last step's final body is this step's current one: the same Obb::at of the same pose.
     if (w->bodies_valid) sc.cur = sc.next;
-    else sc.cur = Obb::at(s.x, s.y, s.dir, d.width, d.height, d.com);
+    else sc.cur = body_at(s.x, s.y, s.dir, d.width, d.height, d.com, d.shape);
     next_pose(*w, w->models[i], w->state.robots[i], sc);
-    sc.next = Obb::at(sc.nx, sc.ny, sc.ndir, d.width, d.height, d.com);
+    sc.next = body_at(sc.nx, sc.ny, sc.ndir, d.width, d.height, d.com, d.shape);
   }
   index_bodies(*w, n);
   // Every decision reads only the current and next bodies, never a committed pose: the result is

@@ -511,3 +511,29 @@ def test_requestable_sensors_latencies_and_requests_per_cycle(root):
         # The state is recorded once a cycle from the first Measures on: index t holds cycle t's.
         assert ir(asked[t]) == (truth_ir[t - 3] if t >= 3 else "0"), t
         assert compass(asked[t]) == (truth_compass[t - 2] if t >= 2 else "0"), t
+
+
+def test_ciber_rato_robots_are_discs_with_ciber_ratos_ir_values(root, tmp_path):
+    """A Ciber-Rato registration gets Ciber-Rato's robot: a disc of diameter 1 with its IR sensors on
+    the rim, seeing by its three rays. CIBERRATO-PROTOCOL.md's hand-checked values: a robot at
+    (5, 7) heading 0 in a lab 10 m wide reads "0.2" in front (the limit, 4.5 m from the rim) and
+    "0.3" on its right (-60 degrees) from a robot at (5, 3), which is partly in that cone."""
+    lab, grid = tmp_path / "lab.xml", tmp_path / "grid.xml"
+    lab.write_text('<Lab Name="open" Width="10" Height="14"></Lab>\n')
+    grid.write_text('<Grid><Position X="5" Y="7" Dir="0"/><Position X="5" Y="3" Dir="0"/></Grid>\n')
+    port = free_port()
+    p = subprocess.Popen([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port",
+                          str(port), "--lockstep", "--agents", "2", "--autostart", "--no-noise",
+                          "--cycles", "3", "--json"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert "listening" in p.stderr.readline()
+    a = iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=1))
+    b = iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=2))
+    for _ in range(3):
+        m = a.measures()
+        b.measures()
+        a.actions(0, 0)
+        b.actions(0, 0)
+    ir = iwclient.ir_values(m)
+    assert ir[0] == 0.2 and ir[2] == 0.3
+    p.communicate(timeout=20)

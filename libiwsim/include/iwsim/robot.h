@@ -23,6 +23,21 @@ typedef enum iws_robot_type {
   IWS_ROBOT_DOOR = 2       /* moved like a Simulated robot (a door is a robot turning on a hinge) */
 } iws_robot_type;
 
+/* A body's outline. The seed's chairs are rectangles; Ciber-Rato's robots are discs. */
+typedef enum iws_body_shape {
+  IWS_BODY_RECTANGLE = 0, /* width along the heading, height across, COM as in Table 4.1 */
+  IWS_BODY_DISC = 1       /* diameter `width`, centred on the centre of movement (com unused);
+                             `height` is then only the wheel track */
+} iws_body_shape;
+
+/* How a proximity sensor finds its obstacle. */
+typedef enum iws_sensor_geometry {
+  IWS_GEOMETRY_CONE = 0,     /* the exact nearest point of anything inside the cone */
+  IWS_GEOMETRY_CIBERRATO = 1 /* Ciber-Rato's: walls and rectangles by three rays (the axis and
+                                both edges of the cone) and by their corners inside the cone;
+                                discs exactly */
+} iws_sensor_geometry;
+
 #define IWS_MOTOR_MAX_POWER 0.15 /* motor powers are clamped to [-0.15, 0.15] */
 
 typedef struct iws_proximity_def {
@@ -31,6 +46,7 @@ typedef struct iws_proximity_def {
   double angle;              /* rad, robot frame: cone axis */
   double cone;               /* rad, full aperture in ]0, pi[ */
   iws_proximity_model model; /* output model (default: the Ciber-Rato IR preset) */
+  iws_sensor_geometry geometry; /* default IWS_GEOMETRY_CONE */
 } iws_proximity_def;
 
 typedef struct iws_encoder_def {
@@ -75,6 +91,7 @@ typedef struct iws_robot_def {
   iws_proximity_def sensors[IWS_MAX_SENSORS];
   iws_encoder_def encoder;
   iws_nav_def nav;
+  iws_body_shape shape;      /* default IWS_BODY_RECTANGLE */
 } iws_robot_def;
 
 /** A definition with the seed's defaults (Table 4.3), no sensors (so Table 4.5 applies), pose 0. */
@@ -96,7 +113,8 @@ IWS_API iws_status iws_robot_def_check(const iws_robot_def* def, iws_error* err)
  *  AccelerationCurve>` with `<IRSensor Id X Y Angle Cone [Model] [Noise]/>` children, in degrees
  *  and metres as in the seed. Accepts the seed's aliases (Heigth, COMass, CenterOfMovement,
  *  AccerelationCurve). Missing attributes keep their defaults; `has_pose` (optional) tells whether X
- *  and Y were given. The result has passed iws_robot_def_check. */
+ *  and Y were given. iwsim's extensions: `Shape="Rectangle|Disc"` on the robot and
+ *  `Geometry="cone|ciberrato"` on a sensor. The result has passed iws_robot_def_check. */
 IWS_API iws_status iws_robot_def_parse(const char* data, size_t len, const char* source,
                                        iws_robot_def* out, int* has_pose, iws_error* err);
 IWS_API iws_status iws_robot_def_load(const char* path, iws_robot_def* out, int* has_pose,

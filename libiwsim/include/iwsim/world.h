@@ -132,7 +132,8 @@ IWS_API int iws_world_messages(const iws_world* world, int id, iws_message* out,
 IWS_API int iws_world_pose_is_free(const iws_world* world, const iws_robot_def* def, double x,
                                    double y, double dir);
 
-/** Corner k (0..3, seed Table 4.1 order) of robot `id`'s body in the world frame, m. */
+/** Corner k (0..3, seed Table 4.1 order) of robot `id`'s body in the world frame, m (for a disc,
+ *  of the square around it). */
 IWS_API iws_status iws_world_robot_corners(const iws_world* world, int id, iws_vec2 out[4]);
 
 typedef struct iws_world_counters {
