@@ -174,14 +174,20 @@ struct Server {
     if (iws_robot_def_parse(data, n, "registration", &d, &has_pose, &err) != IWS_OK)
       return *why = err.message, 0;
     if (forced_id) d.id = forced_id;
-    // Ciber-Rato's form names no body: it gets Ciber-Rato's robot, a disc of diameter 1, whose IR
-    // sensors sit on its rim at their angle, see by Ciber-Rato's three rays and carry the
-    // parameters' ObstacleNoise; its Measures keep Ciber-Rato's fields only.
+    // Ciber-Rato's form names no body: it gets Ciber-Rato's robot, a disc of diameter 1 moving as
+    // Ciber-Rato's does, whose IR sensors sit on its rim at their angle, see by Ciber-Rato's three
+    // rays and carry the parameters' ObstacleNoise; its Measures keep Ciber-Rato's fields only.
     const bool ciber = std::strstr(std::string(data, n).c_str(), "Width=") == nullptr;
     if (ciber) {
       d.shape = IWS_BODY_DISC;
       d.width = d.height = 1.0;
       d.com = 0.5;
+      // Ciber-Rato's kinematics: a wheel at power p moves p units a cycle (so full power, 0.15,
+      // is 0.15 / dt m/s), the filter is out = 0.5 in + 0.5 out_prev, the turn (r - l) / 1 rad a
+      // cycle, and motor noise is the parameters' MotorsNoise percent.
+      d.max_speed = IWS_MOTOR_MAX_POWER / iws_world_get_def(world)->dt;
+      d.acceleration_curve = 0.5;
+      d.nav.motor_noise = params.motors_noise / 100.0;
       for (int k = 0; k < d.sensor_count; ++k) {
         iws_proximity_def& s = d.sensors[k];
         s.x = 0.5 * std::cos(s.angle);

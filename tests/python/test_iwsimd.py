@@ -537,3 +537,36 @@ def test_ciber_rato_robots_are_discs_with_ciber_ratos_ir_values(root, tmp_path):
     ir = iwclient.ir_values(m)
     assert ir[0] == 0.2 and ir[2] == 0.3
     p.communicate(timeout=20)
+
+
+def test_ciber_rato_robots_move_as_ciber_ratos_do(root, tmp_path):
+    """Ciber-Rato's kinematics (CIBERRATO-PROTOCOL.md 6.1-6.2): from rest at power 0.1 on both
+    wheels, the filtered output after k cycles is 0.1 (1 - 0.5^k) and the robot moves that many
+    units a cycle; then at (-0.05, 0.05) it turns on the spot by out_r - out_l radians a cycle.
+    The poses come from the server's LCM log."""
+    lcm_mod, types = lcm_types()
+    log = tmp_path / "poses.lcmlog"
+    sv = Server(root, "--lockstep", "--autostart", "--no-noise", "--cycles", 12,
+                "--lcm", "file://%s?mode=w" % log)
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    for n in range(12):
+        a.measures()
+        a.actions(0.1, 0.1) if n < 6 else a.actions(-0.05, 0.05)
+    sv.finish()
+    poses = [types.pose_t.decode(e.data) for e in lcm_mod.EventLog(str(log), "r")
+             if e.channel == "IWSIM/1/POSE"]
+    # The log starts after step 1, taken at registration before any command: the start pose
+    # (grid position 1, heading -90 degrees). The Actions answering Measures T act in step T + 1.
+    x0, y0, d0 = poses[0].x, poses[0].y, poses[0].dir
+    assert len(poses) == 12 and (x0, y0) == (2.4, 12.8)
+    out, travelled = 0.0, 0.0
+    for k in range(1, 7):
+        out = 0.5 * 0.1 + 0.5 * out
+        travelled += out
+        assert abs(poses[k].y - (y0 - travelled)) < 1e-9 and abs(poses[k].x - x0) < 1e-9, k
+    left, right, heading = out, out, d0
+    for k in range(7, 12):
+        left, right = 0.5 * -0.05 + 0.5 * left, 0.5 * 0.05 + 0.5 * right
+        heading += right - left
+        assert abs(poses[k].dir - heading) < 1e-9, k
+
