@@ -75,6 +75,7 @@ struct Agent {
   sockaddr_in addr{};   // the only source that may drive it
   int robot = 0;        // 0: a viewer
   bool ciber = false;   // registered the Ciber-Rato way: Measures without the Intellwheels fields
+  bool panel = false;   // a <Panel/>: accepted, its commands ignored, sent nothing (as Ciber-Rato)
   bool answered = false;
   int budget = 0;       // datagrams it may still send this cycle (a flood beyond is dropped)
   int leds = 0;
@@ -146,8 +147,10 @@ struct Server {
     close(fd);
   }
 
-  void accept_agent(const sockaddr_in& from, int robot, bool ciber) {
+  // robot 0: a viewer, or with `panel` a panel.
+  void accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel = false) {
     Agent a;
+    a.panel = panel;
     a.fd = new_socket();
     if (a.fd < 0) {
       if (robot) iws_world_remove_robot(world, robot);
@@ -223,6 +226,19 @@ struct Server {
     const int id = add_robot(data, n, 0, &ciber, &why);
     if (!id) return refuse(from, why);
     accept_agent(from, id, ciber);
+  }
+
+  // Ciber-Rato's <RobotBeacon Name Id Height/>: a robot meant to be a beacon, refused when the lab
+  // has beacons. It is registered as a Ciber-Rato robot; other robots' beacon sensors do not see
+  // it (the real server places such a beacon at (0, 0), which is broken there too).
+  void register_robot_beacon(const char* data, size_t n, const sockaddr_in& from) {
+    if (iws_map_beacon_count(map) > 0) return refuse(from, "the lab has beacons: no RobotBeacon");
+    std::string xml(data, iwsd::datagram_length(data, n));
+    const size_t at = xml.find("RobotBeacon");
+    xml.replace(at, 11, "Robot");
+    const size_t close = xml.rfind("</RobotBeacon>");
+    if (close != std::string::npos) xml.replace(close, 14, "</Robot>");
+    register_robot(xml.data(), xml.size(), from);
   }
 
   Agent* lcm_agent(int robot) {
@@ -346,7 +362,9 @@ struct Server {
       return;
     }
     if (root == "Robot") register_robot(data, iwsd::datagram_length(data, n), from);
+    else if (root == "RobotBeacon") register_robot_beacon(data, n, from);
     else if (root == "View") accept_agent(from, 0, false);
+    else if (root == "Panel") accept_agent(from, 0, false, true);
     else ++c.unknown_root;  // Ciber-Rato drops these without a reply
   }
 
@@ -434,6 +452,7 @@ struct Server {
       return true;
     }
     --agent->budget;
+    if (agent->panel) return true;  // Ciber-Rato ignores a panel's commands
     if (agent->robot) on_robot_agent(*agent, buf, (size_t)n);
     else on_viewer(*agent, buf, (size_t)n);
     return true;
@@ -567,7 +586,7 @@ struct Server {
           m.heard.emplace_back(msgs[i].from, std::string(msgs[i].text, msgs[i].length));
         send_to(a.fd, a.addr, iwsd::measures(m));
         a.requests.clear();  // requests last one cycle
-      } else {
+      } else if (!a.panel) {
         int ids[IWS_MAX_GRID_POSITIONS];
         const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
         for (int i = 0; i < k; ++i)

@@ -570,3 +570,33 @@ def test_ciber_rato_robots_move_as_ciber_ratos_do(root, tmp_path):
         heading += right - left
         assert abs(poses[k].dir - heading) < 1e-9, k
 
+
+
+def test_a_panel_is_accepted_and_ignored_and_a_robot_beacon_needs_a_lab_without_beacons(root, tmp_path):
+    """Ciber-Rato's other registrations: <Panel/> gets Ok and then nothing, its commands ignored;
+    <RobotBeacon/> is refused in a lab with beacons and accepted as a robot in one without."""
+    sv = Server(root, "--autostart", "--cycle-ms", 10)  # the 2008 lab has beacons
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    panel = iwclient.Agent(sv.addr, "<Panel/>")
+    panel.send("<Stop/>")  # would stop the run if a viewer had said it
+    panel.sock.settimeout(0.3)
+    with pytest.raises(socket.timeout):  # and a panel gets no status lines
+        panel.receive()
+    a.drain()
+    assert a.measures().find("Buttons").get("Start") == "On"  # still running
+    with pytest.raises(iwclient.Refused, match="the lab has beacons"):
+        iwclient.Agent(sv.addr, '<RobotBeacon Name="b" Id="2" Height="2"/>')
+    s = sv.finish(stop=True)
+    assert s["registrations"] == 2 and s["refused"] == 1 and s["unknown_root"] == 0
+    lab, grid = tmp_path / "lab.xml", tmp_path / "grid.xml"
+    lab.write_text('<Lab Name="open" Width="10" Height="14"></Lab>\n')
+    grid.write_text('<Grid><Position X="5" Y="7" Dir="0"/></Grid>\n')
+    port = free_port()
+    p = subprocess.Popen([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port",
+                          str(port), "--autostart", "--cycle-ms", "10", "--json"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert "listening" in p.stderr.readline()
+    b = iwclient.Agent(("127.0.0.1", port), '<RobotBeacon Name="b" Id="1" Height="2"/>')
+    assert b.id == 1 and b.measures().get("Time") is not None
+    p.send_signal(signal.SIGTERM)
+    assert json.loads(p.communicate(timeout=20)[0])["robots"] == 1
