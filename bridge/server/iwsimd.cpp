@@ -61,6 +61,21 @@ void on_signal(int) { g_stop = 1; }
 using iwb::now_us;
 using iwb::sleep_until_us;
 
+// U+201C and U+201D (UTF-8) as '"'.
+std::string straight_quotes(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (i + 2 < s.size() && (unsigned char)s[i] == 0xE2 && (unsigned char)s[i + 1] == 0x80 &&
+        ((unsigned char)s[i + 2] == 0x9C || (unsigned char)s[i + 2] == 0x9D)) {
+      out += '"';
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
 // The p-th percentile (0..100) of v (sorted here); 0 when empty.
 int64_t percentile(std::vector<int64_t>& v, double p) {
   if (v.empty()) return 0;
@@ -357,9 +372,18 @@ struct Server {
 
   void on_reception(const char* data, size_t n, const sockaddr_in& from) {
     std::string root;
+    std::string straight;
     if (!iwsd::parse_root(data, n, &root)) {
-      ++c.malformed;
-      return;
+      // The seed's Fig 4.15 prints its registration with typographic quotes (Cone=”60”), as a
+      // word processor leaves them. Forgiving, as with the seed's spelling slips: straight
+      // quotes instead, and one more try.
+      straight = straight_quotes(std::string(data, n));
+      if (straight.size() == n || !iwsd::parse_root(straight.data(), straight.size(), &root)) {
+        ++c.malformed;
+        return;
+      }
+      data = straight.data();
+      n = straight.size();
     }
     if (root == "Robot") register_robot(data, iwsd::datagram_length(data, n), from);
     else if (root == "RobotBeacon") register_robot_beacon(data, n, from);

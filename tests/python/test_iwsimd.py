@@ -253,16 +253,30 @@ def test_the_seeds_registrations_are_accepted_with_their_values(root):
     sv = Server(root, "--no-noise", "--cycle-ms", 10)
     v = iwclient.Agent.viewer(sv.addr)
     # Fig 5.12, the prototype chair; Fig 4.13 with its typos (Heigth, COMass) and Table 4.3's
-    # AccerelationCurve
+    # AccerelationCurve; Fig 4.15 below
     iwclient.Agent.robot(sv.addr, open(root / "tests/data/robots/prototype.xml").read())
     iwclient.Agent.robot(sv.addr, '<Robot Name="Teste" Id="2" Type="Simulated" Heigth="0.8" '
                                   'Width="1.2" COMass="0.7" MaxSpeed="0.4" AccerelationCurve="0.5">'
                                   '<IRSensor Id="0" X="0.3" Y="0" Angle="0" Cone="40"/></Robot>')
+    # Fig 4.15 as the thesis prints it: Heigth, and typographic quotes around some values.
+    fig_4_15 = ('<Robot\nName="Teste" Id="3" Width="2.0" Heigth="1.0" DIR="0.0" COM="0.5" X="11.0" Y="11.0">\n'
+                '<IRSensor Id="0" X="1.0" Y="0.0" Angle="0.0" Cone=\u201d60\u201d/>\n'
+                '<IRSensor Id="1" X="0.0" Y="0.5" Angle="90" Cone=\u201d50\u201d/>\n'
+                '<IRSensor Id="2" X="0.0" Y="-0.5" Angle="-90" Cone=\u201d30\u201d/>\n'
+                '<IRSensor Id="3" X="-1.0" Y="0.0" Angle="180\u201d Cone=\u201d60"/>\n</Robot>')
+    three = iwclient.Agent.robot(sv.addr, fig_4_15)
+    assert three.id == 3
+    ir = iwclient.ir_values(three.measures())
+    assert sorted(ir) == [0, 1, 2, 3]
     seen = {}
-    while len(seen) < 2:
+    while len(seen) < 3:
         r = v.receive_root("Robot")
         seen[r.get("Id")] = r
     one, two = seen["1"], seen["2"]
+    three = seen["3"]
+    assert (three.get("Width"), three.get("Height"), three.get("CenterOfMovement")) == ("2", "1", "0.5")
+    pos = three.find("Position")
+    assert (pos.get("X"), pos.get("Y"), pos.get("Dir")) == ("11", "11", "0")
     assert (one.get("Name"), one.get("Height"), one.get("Width"), one.get("CenterOfMovement")) == \
         ("WheelChair1", "0.66", "1.04", "0.81")
     assert (two.get("Name"), two.get("Height"), two.get("Width"), two.get("CenterOfMovement"),
