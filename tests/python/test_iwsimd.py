@@ -383,6 +383,7 @@ def test_a_door_agent_opens_for_a_chair_agent_and_closes_after_it(root, tmp_path
         [os.environ["IWSIMD"], "--lab", str(root / "maps/door_hall.xml"),
          "--grid", str(root / "tests/data/server/door_grid.xml"), "--port", str(port), "--lockstep",
          "--agents", "2", "--autostart", "--cycles", "420", "--cycle-ms", "100", "--seed", "1",
+         "--agent-timeout-ms", "20000",
          "--lcm", "file://%s?mode=w" % log, "--json"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert "listening" in sv.stderr.readline()
@@ -421,7 +422,8 @@ def test_a_door_agent_opens_for_a_chair_agent_and_closes_after_it(root, tmp_path
 def test_the_wheelchair_agent_drives_several_chairs_with_a_live_readout(root, tmp_path):
     """tools/wheelchair_agent.py: two chairs from one program (the second placed by @X,Y,DIR), each
     driven by its own keys, each Measures answered, a readout line per chair every 5 cycles."""
-    sv = Server(root, "--lockstep", "--agents", 2, "--autostart", "--no-noise")
+    # A generous agent timeout: on a loaded machine a late answer must not let a step go by.
+    sv = Server(root, "--lockstep", "--agents", 2, "--autostart", "--no-noise", "--agent-timeout-ms", 20000)
     chair = root / "tests/data/robots/prototype.xml"
     p = subprocess.run(
         [sys.executable, str(root / "tools/wheelchair_agent.py"), "--server", "127.0.0.1:%d" % sv.port,
@@ -452,12 +454,13 @@ def test_the_wheelchair_agent_drives_several_chairs_with_a_live_readout(root, tm
     assert one[-1]["t"] - one[-2]["t"] == 5
     assert (one[-1]["x"], one[-1]["y"]) == (one[-2]["x"], one[-2]["y"])
     assert summary["robots"] == 2 and summary["registrations"] == 2
+    assert summary["lockstep_timeouts"] == 0
 
 
 def test_a_viewer_adds_a_body_that_sensors_see_and_removes_it(root):
     """The seed's future work: a viewer inserts a box in front of a robot at run time; the robot's
     front sensor sees it; the viewer removes it; a body without a pose is refused with the reason."""
-    sv = Server(root, "--lockstep", "--autostart", "--no-noise")
+    sv = Server(root, "--lockstep", "--autostart", "--no-noise", "--agent-timeout-ms", 20000)
     a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))  # grid position 1: (2.4, 12.8) facing -90
     v = iwclient.Agent.viewer(sv.addr)
 
@@ -490,7 +493,7 @@ def test_a_viewer_adds_a_body_that_sensors_see_and_removes_it(root):
 def requested_run(root, *extra):
     """One Ciber-Rato agent turning on the spot for 40 cycles, asking every cycle for IRSensor0 and
     the Compass, and in the first cycle a third sensor too; every Measures it got."""
-    sv = Server(root, "--lockstep", "--autostart", "--no-noise", *extra)
+    sv = Server(root, "--lockstep", "--autostart", "--no-noise", "--agent-timeout-ms", 20000, *extra)
     a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
     got = []
     for n in range(40):
@@ -538,7 +541,7 @@ def test_ciber_rato_robots_are_discs_with_ciber_ratos_ir_values(root, tmp_path):
     port = free_port()
     p = subprocess.Popen([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port",
                           str(port), "--lockstep", "--agents", "2", "--autostart", "--no-noise",
-                          "--cycles", "3", "--json"],
+                          "--cycles", "3", "--agent-timeout-ms", "20000", "--json"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert "listening" in p.stderr.readline()
     a = iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=1))
@@ -561,7 +564,7 @@ def test_ciber_rato_robots_move_as_ciber_ratos_do(root, tmp_path):
     lcm_mod, types = lcm_types()
     log = tmp_path / "poses.lcmlog"
     sv = Server(root, "--lockstep", "--autostart", "--no-noise", "--cycles", 12,
-                "--lcm", "file://%s?mode=w" % log)
+                "--agent-timeout-ms", 20000, "--lcm", "file://%s?mode=w" % log)
     a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
     for n in range(12):
         a.measures()

@@ -55,10 +55,10 @@ def virtual_run(root, tmp, cycles):
     link = tmp / "boards"
     in_namespace(f"""
 {iwsimd} --lab {root / 'maps/IW_LIACC.xml'} --grid {root / GRID} --lcm '{URL}' --lockstep --autostart \
-    --no-noise --cycle-ms 100 --json > {tmp / 'server.json'} 2> {tmp / 'server.err'} &
+    --no-noise --cycle-ms 100 --agent-timeout-ms 20000 --json > {tmp / 'server.json'} 2> {tmp / 'server.err'} &
 S=$!
 {bridge} --mode virtual --server {root / 'tests/data/robots/prototype.xml'} --lcm '{URL}' --pty {link} \
-    --lockstep --json > {tmp / 'bridge.json'} 2> {tmp / 'bridge.err'} &
+    --lockstep --server-timeout-ms 20000 --json > {tmp / 'bridge.json'} 2> {tmp / 'bridge.err'} &
 B=$!
 {wait_for(link)}
 {serial} --tty {link} --firmware avoid --params '{params(iwsim, root, SLALOM)}' --cycles {cycles} 2> /dev/null
@@ -103,11 +103,11 @@ def test_augmented_through_the_world_server_matches_the_in_process_virtual_world
 {emulator} > {tmp_path / 'emu_server.json'} 2> /dev/null &
 E=$!
 {iwsimd} --scenario {root / 'tests/data/server/box_b.xml'} --grid {root / GRID} --lcm '{URL}' \
-    --lockstep --autostart --json > {tmp_path / 'server.json'} 2> {tmp_path / 'server.err'} &
+    --lockstep --autostart --agent-timeout-ms 20000 --json > {tmp_path / 'server.json'} 2> {tmp_path / 'server.err'} &
 S=$!
 {wait_for(rb)}
 {bridge} --mode augmented --server {root / 'tests/data/robots/real_chair.xml'} --boards {rb} \
-    --lcm '{URL}' --pty {ctl} --lockstep --capture {cap} --json > {tmp_path / 'aug_server.json'} 2> {tmp_path / 'aug.err'} &
+    --lcm '{URL}' --pty {ctl} --lockstep --server-timeout-ms 20000 --capture {cap} --json > {tmp_path / 'aug_server.json'} 2> {tmp_path / 'aug.err'} &
 A=$!
 {wait_for(ctl)}
 {fw}
