@@ -52,15 +52,17 @@ def one_run(iwsimd, n, cycle_ms, seconds, directory):
                           "--no-noise"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert "listening" in p.stderr.readline()
+    # All registrations at once: the server takes them at its next cycle (as Ciber-Rato does).
     socks, peers = [], {}
     for i in range(n):
         s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         s.sendto(ROBOT.format(id=i + 1).encode(), ("127.0.0.1", port))
+        socks.append(s)
+    for s in socks:
         s.settimeout(5)
         data, peer = s.recvfrom(4096)
         assert b'Status="Ok"' in data, data
         s.setblocking(False)
-        socks.append(s)
         peers[s.fileno()] = (s, peer)
     answers = 0
     while p.poll() is None:

@@ -136,6 +136,14 @@ struct Server {
   uint64_t robot_cycles = 0;
   std::vector<int64_t> period_error_us;
   std::vector<pollfd> pollfds;
+  // recvmmsg's buffers, set up once.
+  struct Batch {
+    static constexpr int kSize = 16;
+    mmsghdr msgs[kSize];
+    iovec iov[kSize];
+    char buf[kSize][kMaxDatagram + 2];  // one byte more than is read: a longer one shows
+    sockaddr_in from[kSize];
+  } batch;
   bool lockstep = false;
   int cycle_ms = 0;
 
@@ -452,34 +460,48 @@ struct Server {
   }
 
   // Reads what has come on one socket; false when nothing was there.
-  bool drain(int fd, Agent* agent) {
-    char buf[kMaxDatagram + 2];
-    sockaddr_in from{};
-    socklen_t len = sizeof from;
-    const ssize_t n = recvfrom(fd, buf, sizeof buf, 0, (sockaddr*)&from, &len);
-    if (n < 0) return false;
-    if ((size_t)n > kMaxDatagram) {
+  // One datagram from the reception port (agent < 0) or from agent `agent`'s socket.
+  void on_datagram(const char* buf, size_t n, const sockaddr_in& from, long agent_index) {
+    if (n > kMaxDatagram) {
       ++c.oversize;
-      return true;
+      return;
     }
-    if (!agent) {
-      on_reception(buf, (size_t)n, from);
-      return true;
-    }
+    if (agent_index < 0) return on_reception(buf, n, from);
+    Agent* agent = &agents[(size_t)agent_index];  // afresh: a registration may grow the vector
     if (from.sin_addr.s_addr != agent->addr.sin_addr.s_addr || from.sin_port != agent->addr.sin_port) {
       ++c.spoofed;
-      return true;
+      return;
     }
     agent->last_heard_us = now_us();
     if (agent->budget <= 0) {
       ++c.flooded;
-      return true;
+      return;
     }
     --agent->budget;
-    if (agent->panel) return true;  // Ciber-Rato ignores a panel's commands
-    if (agent->robot) on_robot_agent(*agent, buf, (size_t)n);
-    else on_viewer(*agent, buf, (size_t)n);
-    return true;
+    if (agent->panel) return;  // Ciber-Rato ignores a panel's commands
+    if (agent->robot) on_robot_agent(*agent, buf, n);
+    else on_viewer(*agent, buf, n);
+  }
+
+  // Reads up to `max` datagrams from a socket, kBatch a call (recvmmsg: one call in the common
+  // case of a datagram or two, where recvfrom needed a second one to find the socket empty).
+  void drain(int fd, long agent_index, int max) {
+    Batch& b = batch;
+    for (int read = 0; read < max;) {
+      for (int k = 0; k < Batch::kSize; ++k) {
+        b.iov[k] = iovec{b.buf[k], sizeof b.buf[k]};
+        b.msgs[k].msg_hdr = msghdr{};
+        b.msgs[k].msg_hdr.msg_name = &b.from[k];
+        b.msgs[k].msg_hdr.msg_namelen = sizeof b.from[k];
+        b.msgs[k].msg_hdr.msg_iov = &b.iov[k];
+        b.msgs[k].msg_hdr.msg_iovlen = 1;
+      }
+      const int got = recvmmsg(fd, b.msgs, Batch::kSize, MSG_DONTWAIT, nullptr);
+      if (got <= 0) return;
+      for (int k = 0; k < got; ++k) on_datagram(b.buf[k], b.msgs[k].msg_len, b.from[k], agent_index);
+      read += got;
+      if (got < Batch::kSize) return;
+    }
   }
 
   // Waits up to timeout_ms for datagrams and reads all that are there.
@@ -496,12 +518,10 @@ struct Server {
     // cycle (what is left waits in the socket, or the kernel drops it).
     constexpr int kMaxReads = 256;
     const size_t udp_agents = p.size() - 2;
-    if (p[0].revents & POLLIN)
-      for (int n = 0; n < kMaxReads && drain(reception, nullptr); ++n) {}
+    if (p[0].revents & POLLIN) drain(reception, -1, kMaxReads);
     // Indexes, not references: a registration may grow the vector (new agents come after).
     for (size_t i = 0; i < udp_agents; ++i)
-      if (!agents[i].lcm && (p[i + 2].revents & POLLIN))
-        for (int n = 0; n < kMaxReads && drain(agents[i].fd, &agents[i]); ++n) {}
+      if (!agents[i].lcm && (p[i + 2].revents & POLLIN)) drain(agents[i].fd, (long)i, kMaxReads);
     if (p[1].revents & POLLIN) host.handle(kMaxReads);
   }
 

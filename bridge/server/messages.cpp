@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
+#include <charconv>
 #include <cstring>
 #include <sstream>
 #include <vector>
@@ -31,10 +32,12 @@ bool number(const iws::XmlDoc& doc, pugi::xml_node node, const char* name, doubl
   return node.attribute(name) && doc.number(node, name, true, out, &err);
 }
 
+// printf's %g (6 significant digits), which std::to_chars's general format with precision 6 is
+// defined to equal, without printf's locale and format parsing.
 std::string g(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace
