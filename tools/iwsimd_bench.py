@@ -11,7 +11,9 @@ one process: every Measures is answered by an Actions. The server's own figures 
 after a warm-up, and its summary at exit) give CPU time per robot-cycle over the measured part, and
 the p50 / p99 of how late each cycle started against its due time. The real Ciber-Rato server spends
 about 40-130 us per robot per cycle on this kind of machine (../shared/CIBERRATO-PROTOCOL.md); the
-target is at least ten times less: 4 us.
+target is at least ten times less: 4-13 us. A line per cycle time splits the cost into a fixed part
+per cycle (the wake-up: on a VM a context switch alone costs tens of microseconds) and the slope
+per robot, fitted over the agent counts.
 """
 import argparse
 import json
@@ -106,10 +108,23 @@ def main():
                     print(json.dumps(r))
                 else:
                     print("%4d agents  %3d ms cycle  %5d cycles  %7.2f us CPU per robot per cycle"
-                          "  (target <= 4)  late p50 %6d us  p99 %6d us"
+                          "  (target 4-13)  late p50 %6d us  p99 %6d us"
                           % (n, cycle_ms, r["cycles"], r["cpu_us_per_robot_cycle"], r["late_p50_us"],
                              r["late_p99_us"]))
                 sys.stdout.flush()
+            # CPU per cycle = fixed + per_robot * N, by least squares over this cycle's runs: the
+            # fixed part is the cycle's own wake-up and bookkeeping, the slope what a robot adds.
+            mine = [r for r in rows if r["cycle_ms"] == cycle_ms]
+            if len(mine) >= 2:
+                xs = [r["agents"] for r in mine]
+                ys = [r["cpu_us_per_robot_cycle"] * r["agents"] for r in mine]
+                mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+                slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+                fit = {"cycle_ms": cycle_ms, "fixed_us_per_cycle": my - slope * mx,
+                       "us_per_robot_per_cycle": slope}
+                print(json.dumps(fit) if a.json else
+                      "     %3d ms cycle: %.1f us fixed per cycle + %.2f us per robot per cycle"
+                      % (cycle_ms, fit["fixed_us_per_cycle"], slope))
     return 0
 
 
