@@ -125,6 +125,7 @@ struct Server {
   bool running = false;
   int time = 0;  // cycles stepped
   int max_per_cycle = 16;  // datagrams one agent may send per cycle
+  int max_agents = 256;    // robots and viewers over UDP and LCM; more are refused
   int64_t vanish_us = 0;   // an agent silent this long is dropped (0: never)
   bool keep_vanished = false;  // its robot stays, stopped, as an obstacle
   iwb::LcmOut out;  // every body's pose each cycle, stamped with simulation time
@@ -279,6 +280,11 @@ struct Server {
     r.cycle_ms = cycle_ms;
     const int64_t utime = std::llround(iws_world_time(world) * 1e6);
     const Agent* known = lcm_agent(robot);
+    if (!known && (int)agents.size() >= max_agents) {
+      ++c.refused;
+      r.reason = "too many agents (" + std::to_string(max_agents) + ")";
+      return host.registered(r, utime);
+    }
     if (known && known->session != session) {
       ++c.refused;
       r.reason = "Id " + std::to_string(robot) + " is taken";
@@ -393,6 +399,9 @@ struct Server {
       data = straight.data();
       n = straight.size();
     }
+    const bool registration = root == "Robot" || root == "RobotBeacon" || root == "View" || root == "Panel";
+    if (registration && (int)agents.size() >= max_agents)
+      return refuse(from, "too many agents (" + std::to_string(max_agents) + ")");
     if (root == "Robot") register_robot(data, iwsd::datagram_length(data, n), from);
     else if (root == "RobotBeacon") register_robot_beacon(data, n, from);
     else if (root == "View") accept_agent(from, 0, false);
@@ -645,9 +654,10 @@ struct Server {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: iwsimd (--lab LAB | --scenario FILE) --grid GRID [--param PARAMS] [--port 6000] [--bind ADDR] "
+               "usage: iwsimd (--lab LAB | --scenario FILE) [--grid GRID] [--param PARAMS] [--port 6000] [--bind ADDR] "
                "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
-               "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--vanish-ms N [--keep-vanished]] "
+               "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--max-agents 256] "
+               "[--vanish-ms N [--keep-vanished]] "
                "[--lcm URL] [--json] [--realtime | --speed K] [--status-every N] [--log FILE]\n");
   return 2;
 }
@@ -680,6 +690,7 @@ int main(int argc, char** argv) {
     else if (a == "--max-per-cycle" && more) sv.max_per_cycle = std::atoi(argv[++i]);
     else if (a == "--vanish-ms" && more) sv.vanish_us = std::atol(argv[++i]) * 1000L;
     else if (a == "--keep-vanished") sv.keep_vanished = true;
+    else if (a == "--max-agents" && more) sv.max_agents = std::atoi(argv[++i]);
     else if (a == "--agents" && more) min_agents = std::atoi(argv[++i]);
     else if (a == "--lcm" && more) lcm_url = argv[++i];
     else if (a == "--speed" && more) speed = std::atof(argv[++i]), speed_given = true;
@@ -692,7 +703,8 @@ int main(int argc, char** argv) {
     else if (a == "--json") json = true;
     else return usage();
   }
-  if (sv.lab_path.empty() == scenario_path.empty() || sv.grid_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
+  if (sv.lab_path.empty() == scenario_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
+      sv.max_agents < 1 ||
       agent_timeout_ms <= 0 || min_agents < 1 || !(speed >= 0) || sv.status_every < 0 ||
       (!lockstep && speed == 0) ||
       sv.max_per_cycle < 1 || sv.vanish_us < 0)
@@ -701,7 +713,7 @@ int main(int argc, char** argv) {
   sv.params = iws_params_default();
   if ((!param_path.empty() && iws_params_load(param_path.c_str(), &sv.params, &err) != IWS_OK) ||
       (!sv.lab_path.empty() && iws_map_load_lab(sv.lab_path.c_str(), &sv.own_map, &err) != IWS_OK) ||
-      iws_grid_load(sv.grid_path.c_str(), &sv.grid, &err) != IWS_OK) {
+      (!sv.grid_path.empty() && iws_grid_load(sv.grid_path.c_str(), &sv.grid, &err) != IWS_OK)) {
     std::fprintf(stderr, "%s\n", err.message);
     return 2;
   }

@@ -99,6 +99,34 @@ def test_refusals_say_why(root):
     assert s["registrations"] == 1 and s["refused"] == 3
 
 
+def test_too_many_agents_are_refused_and_a_run_without_a_grid_needs_poses(root):
+    """--max-agents bounds robots and viewers together; without --grid a robot must bring its
+    pose (Ciber-Rato refuses every robot without a grid)."""
+    sv = Server(root, "--max-agents", 2)
+    iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    iwclient.Agent.viewer(sv.addr)
+    with pytest.raises(iwclient.Refused, match=r"too many agents \(2\)"):
+        iwclient.Agent.robot(sv.addr, CIBER.format(id=2))
+    with pytest.raises(iwclient.Refused, match="too many agents"):
+        iwclient.Agent.viewer(sv.addr)
+    s = sv.finish(stop=True)
+    assert s["registrations"] == 2 and s["refused"] == 2
+    port = free_port()
+    p = subprocess.Popen([os.environ["IWSIMD"], "--lab", str(root / LAB), "--port", str(port), "--json"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert "listening" in p.stderr.readline()
+    with pytest.raises(iwclient.Refused, match=r"outside the grid \(0 positions\)"):
+        iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=1))
+    placed = iwclient.Agent.robot(("127.0.0.1", port),
+                                  '<Robot Name="p" Id="1" Width="1" Height="1" X="10" Y="2" DIR="0"/>')
+    assert placed.id == 1
+    v = iwclient.Agent.viewer(("127.0.0.1", port))
+    v.send("<GridReq/>")
+    assert v.receive_root("Grid").findall("Position") == []
+    p.send_signal(signal.SIGTERM)
+    assert json.loads(p.communicate(timeout=20)[0])["robots"] == 1
+
+
 def test_spoofed_malformed_and_oversize_datagrams_are_dropped_and_counted(root):
     sv = Server(root, "--lockstep", "--autostart", "--cycles", 30, "--no-noise")
     chair = open(root / "tests/data/robots/prototype.xml").read()
