@@ -81,6 +81,7 @@ class Door:
             self.state = OPENING
         elif self.state == OPENING and opened >= self.full:
             self.state = OPEN
+            self.last_seen = now  # reaching open starts the hold timer (Fig 5.5)
         elif self.state == OPEN and not seen and now - self.last_seen >= self.a.hold:
             self.state = CLOSING
         elif self.state == CLOSING and seen:

@@ -58,7 +58,7 @@ void iwfw_door_main(void) {
     if (seen) last_seen = now;
     const int prev = state;
     if (state == CLOSED && seen) state = OPENING;
-    else if (state == OPENING && opened >= full) state = OPEN;
+    else if (state == OPENING && opened >= full) state = OPEN, last_seen = now;  /* the timer starts */
     else if (state == OPEN && !seen && now - last_seen >= hold_us) state = CLOSING;
     else if (state == CLOSING && seen) state = OPENING;
     else if (state == CLOSING && opened <= 0) state = CLOSED;
