@@ -54,7 +54,7 @@ void SenseIndex::build(const StaticIndex& st, double width, double height, doubl
     return Aabb{b.x0 - r, b.y0 - r, b.x1 + r, b.y1 + r};
   };
   const int n = (int)st.edges.size();
-  for (double cell = std::fmax(st.shape.cell, r);; cell *= 2) {
+  for (double cell = std::fmax(st.shape.cell, 0.5 * r);; cell *= 2) {
     shape = GridShape::over(width, height, cell);
     double entries = 0;
     for (int i = 0; i < n; ++i) {

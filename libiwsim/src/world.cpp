@@ -196,6 +196,7 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     // Near segments: every static edge plus four per robot, the most one robot can gather.
     w->near.resize(w->statics.edges.size() + 4 * (size_t)def->max_robots);
     w->candidates.resize(w->near.size());
+    w->candidate_bounds.resize(w->near.size());
     w->near_discs.resize((size_t)def->max_robots);
     w->speakers.reserve((size_t)def->max_robots);
     w->robot_seen.resize((size_t)def->max_robots);
@@ -266,7 +267,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     // gathers only what lies within 2 m beyond the farthest mount (see RobotModel::near_radius).
     double mount = 0;
     for (int k = 0; k < d.sensor_count; ++k) mount = std::fmax(mount, m.sensors[k].mount_distance);
-    m.near_radius = mount + 2.0 < 0.75 * m.sense_radius ? mount + 2.0 : m.sense_radius;
+    m.near_radius = mount + 2.0 < 0.5 * m.sense_radius ? mount + 2.0 : m.sense_radius;
 
     iws::RobotState s;
     std::memset(&s, 0, sizeof s);

@@ -141,6 +141,7 @@ struct iws_world {
   std::vector<iws::NearDisc> near_discs;  // the disc bodies among them (sized once, as near)
   size_t near_disc_count = 0;
   std::vector<int32_t> candidates;     // indices into `near` for one sensor (same size)
+  std::vector<double> candidate_bounds;  // their boxes' squared distances from the sensor
   std::vector<int32_t> speakers;
 
   int index_of(int id) const;  // -1 when absent

@@ -237,25 +237,29 @@ double sensor_distance2(iws_world& w, const SensorGeom& g, const Wedge& wedge, c
   const Aabb reach = sector_box(wedge, g.range);
   const double range2 = g.range * g.range;
   int32_t* cand = w.candidates.data();
-  size_t nc = 0;
+  double* bound = w.candidate_bounds.data();
+  size_t nc = 0, nearest = 0;
   const size_t nn = w.near_count;
   for (size_t j = 0; j < nn; ++j) {
     const NearSegment& seg = w.near[j];
+    const double d2 = box_distance2(wedge.p, seg.box);
     cand[nc] = (int32_t)j;
-    nc += seg.box.overlaps(reach) & (box_distance2(wedge.p, seg.box) <= range2);
+    bound[nc] = d2;
+    const size_t keep = seg.box.overlaps(reach) & (d2 <= range2);
+    nearest = keep && d2 < bound[nearest] ? nc : nearest;
+    nc += keep;
   }
-  double best2 = INFINITY;
-  if (g.geometry == IWS_GEOMETRY_CIBERRATO) {
-    for (size_t c = 0; c < nc; ++c) {
-      const NearSegment& seg = w.near[(size_t)cand[c]];
-      best2 = min2(best2, ciberrato_segment_distance2(wedge, axis, seg.a, seg.b));
-    }
-  } else {
-    for (size_t c = 0; c < nc; ++c) {
-      const NearSegment& seg = w.near[(size_t)cand[c]];
-      best2 = min2(best2, wedge_segment_distance2(wedge, seg.a, seg.b));
-    }
-  }
+  // The box's distance bounds the segment's from below (and Ciber-Rato's rays are longer still):
+  // the candidate with the nearest box first, then only those whose box is nearer than the best
+  // so far. Skipping one whose bound is not below the best cannot change the minimum.
+  auto exact = [&](size_t c) {
+    const NearSegment& seg = w.near[(size_t)cand[c]];
+    return g.geometry == IWS_GEOMETRY_CIBERRATO ? ciberrato_segment_distance2(wedge, axis, seg.a, seg.b)
+                                                : wedge_segment_distance2(wedge, seg.a, seg.b);
+  };
+  double best2 = nc > 0 ? exact(nearest) : INFINITY;
+  for (size_t c = 0; c < nc; ++c)
+    if (bound[c] < best2) best2 = min2(best2, exact(c));
   // Disc bodies: exactly, in both geometries (Ciber-Rato's own formula is this one).
   for (size_t k = 0; k < w.near_disc_count; ++k) {
     const NearDisc& d = w.near_discs[k];
