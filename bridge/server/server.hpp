@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: MIT
+// iwsimd's world server: its agents (UDP and LCM), its counters, and the Server that owns the world.
+// The members are defined by topic: server_register.cpp (registrations and refusals),
+// server_traffic.cpp (datagrams: Actions, viewers, sockets, vanished agents), server_lcm.cpp
+// (robots that joined over LCM), server_cycle.cpp (a cycle: the step, Measures, latencies, status).
+#pragma once
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "iwhal/scenario.h"
+#include "iwsim/iwsim.h"
+#include "lcm_out.hpp"
+#include "messages.hpp"
+#include "world_link.hpp"
+
+namespace iwsd {
+
+constexpr size_t kMaxDatagram = 1023;  // what Ciber-Rato reads; longer ones are counted and dropped
+constexpr double kPi = 3.14159265358979323846;
+
+// U+201C and U+201D (UTF-8) as '"'.
+std::string straight_quotes(const std::string& s);
+// The p-th percentile (0..100) of v (sorted here); 0 when empty.
+int64_t percentile(std::vector<int64_t>& v, double p);
+
+struct Agent {
+  bool lcm = false;     // joined over LCM (iwbridge --server): reports and drives, no datagrams
+  int64_t session = 0;  // LCM agents: the only session that may drive it
+  int fd = -1;          // its own server socket (UDP agents)
+  sockaddr_in addr{};   // the only source that may drive it
+  int robot = 0;        // 0: a viewer
+  bool ciber = false;   // registered the Ciber-Rato way: Measures without the Intellwheels fields
+  bool panel = false;   // a <Panel/>: accepted, its commands ignored, sent nothing (as Ciber-Rato)
+  bool answered = false;
+  int budget = 0;       // datagrams it may still send this cycle (a flood beyond is dropped)
+  int leds = 0;
+  int64_t last_heard_us = 0;
+  int64_t asked_us = 0;  // when the first Measures it has not answered went out
+  // Ciber-Rato's latencies: the robot's states of the last cycles (a ring, newest at
+  // recorded - 1), and the sensor requests the next Measures answers.
+  std::vector<iws_robot_state> history;
+  uint64_t recorded = 0;
+  std::vector<std::string> requests;
+};
+
+struct Counters {
+  uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
+           spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0,
+           bodies_added = 0, requests_refused = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
+};
+
+struct Server {
+  const iws_map* map = nullptr;
+  iws_map* own_map = nullptr;     // --lab
+  iwh_scenario* sc = nullptr;     // --scenario: its map, obstacles and firmware robots (doors)
+  iwh_sim* sim = nullptr;
+  iws_grid grid{};
+  iws_params params{};
+  iws_world* world = nullptr;
+  std::string lab_path, grid_path;
+  sockaddr_in bind_addr{};
+  int reception = -1;
+  std::vector<Agent> agents;
+  Counters c;
+  bool running = false;
+  int time = 0;  // cycles stepped
+  int max_per_cycle = 16;  // datagrams one agent may send per cycle
+  int max_agents = 256;    // robots and viewers over UDP and LCM; more are refused
+  int64_t vanish_us = 0;   // an agent silent this long is dropped (0: never)
+  bool keep_vanished = false;  // its robot stays, stopped, as an obstacle
+  iwb::LcmOut out;  // every body's pose each cycle, stamped with simulation time
+  iwb::WorldHost host;  // robots that joined over LCM (iwbridge --server)
+  FILE* log = nullptr;  // --log: the status lines and the summary at exit
+  int status_every = 0;  // --status-every N: a status line every N cycles
+  // Load figures (wall clock; they never feed the world): robots served per cycle summed, and
+  // how far each real-time cycle's start was from its due time.
+  uint64_t robot_cycles = 0;
+  std::vector<int64_t> period_error_us;
+  std::vector<pollfd> pollfds;
+  // recvmmsg's buffers, set up once.
+  struct Batch {
+    static constexpr int kSize = 16;
+    mmsghdr msgs[kSize];
+    iovec iov[kSize];
+    char buf[kSize][kMaxDatagram + 2];  // one byte more than is read: a longer one shows
+    sockaddr_in from[kSize];
+  } batch;
+  bool lockstep = false;
+  int cycle_ms = 0;
+  // --- registrations (server_register.cpp) ---
+
+  void send_to(int fd, const sockaddr_in& to, const std::string& xml);
+  int new_socket();
+  void refuse(const sockaddr_in& from, const std::string& why);
+  // robot 0: a viewer, or with `panel` a panel.
+  void accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel = false);
+  // A <Robot> registration (the seed's body and sensors, or Ciber-Rato's name, id and IR angles)
+  // put into the world: its id, or 0 with *why. forced_id (LCM agents) overrides the XML's Id.
+  int add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why);
+  void register_robot(const char* data, size_t n, const sockaddr_in& from);
+  // Ciber-Rato's <RobotBeacon Name Id Height/>: a robot meant to be a beacon, refused when the lab
+  // has beacons. It is registered as a Ciber-Rato robot; other robots' beacon sensors do not see
+  // it (the real server places such a beacon at (0, 0), which is broken there too).
+  void register_robot_beacon(const char* data, size_t n, const sockaddr_in& from);
+  void on_reception(const char* data, size_t n, const sockaddr_in& from);
+
+  // --- datagrams from agents (server_traffic.cpp) ---
+  void on_robot_agent(Agent& a, const char* data, size_t n);
+  // A viewer inserts a body (a table, a box, a door leaf): a robot that no agent drives, placed
+  // where it says. It answers <BodyAdded Id="N"/> or <BodyRefused Reason="..."/>; the body goes as
+  // any robot does (<Robot Id="N" Removed="Yes"/>).
+  void add_body(const Agent& viewer, const char* data, size_t n);
+  void on_viewer(Agent& a, const char* data, size_t n);
+  // One datagram from the reception port (agent < 0) or from agent `agent`'s socket.
+  void on_datagram(const char* buf, size_t n, const sockaddr_in& from, long agent_index);
+  // Reads up to `max` datagrams from a socket, kBatch a call (recvmmsg: one call in the common
+  // case of a datagram or two, where recvfrom needed a second one to find the socket empty).
+  void drain(int fd, long agent_index, int max);
+  // Waits up to timeout_ms for datagrams and reads all that are there.
+  // Only the sockets poll marks are read: reading every agent's socket on every wake-up made a
+  // cycle cost grow with the square of the agents.
+  void receive(int timeout_ms);
+  // A robot agent that has not answered its Measures for vanish_us (and said nothing else
+  // meanwhile) is dropped; its robot is removed, or kept stopped. One that has answered and waits
+  // for the others is never dropped; viewers owe no answers and are kept.
+  void drop_vanished(int64_t now);
+
+  // --- robots over LCM (server_lcm.cpp) ---
+  Agent* lcm_agent(int robot);
+  // A robot joining over LCM. A repeat (the answer was lost) gets the same answer again; another
+  // session asking for the same robot is refused.
+  void on_lcm_register(int robot, int64_t session, const std::string& xml);
+  // A drive from a robot that joined over LCM: motors (Simulated) or its pose (Real). In lockstep
+  // a drive for an older cycle is a resend after a lost report: the report goes again, nothing
+  // else changes.
+  void on_lcm_drive(const iwb::Drive& d);
+  // What an LCM robot's boards would report this cycle.
+  void report_to(const Agent& a);
+
+  // --- a cycle (server_cycle.cpp) ---
+  // Ciber-Rato's latencies: the state is recorded every cycle (stepped or not, as Ciber-Rato's
+  // FIFOs advance while stopped) and each class reads the one `latency` cycles old.
+  void delay(Agent& a, const iws_robot_state& s, iwsd::MeasureInput* m);
+  // The counters, the world's state and the load figures, as one JSON object (the status line of
+  // --status-every, the log, and the summary at exit).
+  std::string status_json();
+  int robot_agents() const;
+  bool all_answered() const;
+  // One cycle: the world steps (if asked), then every agent hears of it.
+  void cycle(bool step);
+};
+
+}  // namespace iwsd

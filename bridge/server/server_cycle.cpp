@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// One cycle: the step, every agent's Measures or status, Ciber-Rato's latencies, the status line.
+#include <arpa/inet.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "iwproto/world_report.h"
+#include "server.hpp"
+#include "wall_clock.hpp"
+
+namespace iwsd {
+
+using iwb::now_us;
+
+// The p-th percentile (0..100) of v (sorted here); 0 when empty.
+int64_t percentile(std::vector<int64_t>& v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[(size_t)std::llround(p / 100.0 * (double)(v.size() - 1))];
+}
+
+void Server::delay(Agent& a, const iws_robot_state& s, iwsd::MeasureInput* m) {
+  const int lat[5] = {params.obstacle_latency, params.beacon_latency, params.ground_latency,
+                      params.compass_latency, params.collision_latency};
+  const int deepest = *std::max_element(lat, lat + 5);
+  if (deepest <= 0) return;
+  if (a.history.size() != (size_t)deepest + 1) a.history.assign((size_t)deepest + 1, iws_robot_state{});
+  a.history[a.recorded % a.history.size()] = s;
+  ++a.recorded;
+  auto ago = [&](int l) -> const iws_robot_state* {
+    if (a.recorded <= (uint64_t)l) return nullptr;
+    return &a.history[(a.recorded - 1 - (uint64_t)l) % a.history.size()];
+  };
+  m->delayed = true;
+  m->obstacle = ago(lat[0]), m->beacon = ago(lat[1]), m->ground = ago(lat[2]);
+  m->compass = ago(lat[3]), m->collision = ago(lat[4]);
+}
+
+std::string Server::status_json() {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  const int64_t cpu_us = (int64_t)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1000000 +
+                         ru.ru_utime.tv_usec + ru.ru_stime.tv_usec;
+  std::vector<int64_t> jitter = period_error_us;
+  const long long p50 = (long long)percentile(jitter, 50), p99 = (long long)percentile(jitter, 99);
+  char buf[1024];
+  auto u = [](uint64_t v) { return (unsigned long long)v; };
+  std::snprintf(
+      buf, sizeof buf,
+      "{\"cycles\":%d,\"robots\":%d,\"agents\":%zu,\"registrations\":%llu,\"refused\":%llu,"
+      "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
+      "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
+      "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
+      "\"stray_drives\":%llu,\"bodies_added\":%llu,\"requests_refused\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
+      "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld,\"hash\":\"%016llx\"}",
+      time, iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
+      u(c.malformed), u(c.unknown_root), u(c.oversize), u(c.spoofed), u(c.flooded), u(c.actions),
+      u(c.lockstep_timeouts), u(c.vanished), u(c.lcm_registrations), u(c.lcm_drives),
+      u(c.lcm_resends), u(c.stray_drives), u(c.bodies_added), u(c.requests_refused), (long long)cpu_us, u(robot_cycles), p50, p99,
+      u(iws_world_hash(world)));
+  return buf;
+}
+
+int Server::robot_agents() const {
+  int n = 0;
+  for (const Agent& a : agents) n += a.robot && iws_world_robot_state(world, a.robot);
+  return n;
+}
+
+bool Server::all_answered() const {
+  bool any = false;
+  for (const Agent& a : agents)
+    if (a.robot && iws_world_robot_state(world, a.robot)) {
+      any = true;
+      if (!a.answered) return false;
+    }
+  return any;
+}
+
+void Server::cycle(bool step) {
+  robot_cycles += (uint64_t)iws_world_robot_count(world);
+  if (status_every > 0 && time > 0 && time % status_every == 0 && step) {
+    const std::string s = status_json();
+    std::fprintf(stderr, "iwsimd: status %s\n", s.c_str());
+    if (log) std::fprintf(log, "status %s\n", s.c_str()), std::fflush(log);
+  }
+  if (step && sim) {  // the scenario's firmware (doors) runs in the server
+    iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
+    iwh_sim_run(sim, 1);
+    ++time;
+  } else if (step) {
+    iws_world_step(world);
+    ++time;
+  }
+  if (out.active()) {
+    int ids[IWS_MAX_GRID_POSITIONS];
+    const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+    const int64_t utime = std::llround(iws_world_time(world) * 1e6);
+    for (int i = 0; i < k; ++i) out.pose(utime, *iws_world_robot_state(world, ids[i]));
+  }
+  for (Agent& a : agents) {
+    if (a.answered) a.asked_us = now_us();  // the first Measures it has not answered yet
+    a.answered = false;
+    a.budget = max_per_cycle;
+    if (a.lcm) {
+      report_to(a);
+    } else if (a.robot) {
+      const iws_robot_state* s = iws_world_robot_state(world, a.robot);
+      if (!s) continue;
+      iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
+      m.params = &params;
+      m.requested = &a.requests;
+      delay(a, *s, &m);
+      iws_message msgs[8];
+      const int k = iws_world_messages(world, a.robot, msgs, 8);
+      for (int i = 0; i < k && i < 8; ++i)
+        m.heard.emplace_back(msgs[i].from, std::string(msgs[i].text, msgs[i].length));
+      send_to(a.fd, a.addr, iwsd::measures(m));
+      a.requests.clear();  // requests last one cycle
+    } else if (!a.panel) {
+      int ids[IWS_MAX_GRID_POSITIONS];
+      const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+      for (int i = 0; i < k; ++i)
+        send_to(a.fd, a.addr,
+                iwsd::robot_status(*iws_world_robot_state(world, ids[i]),
+                                   *iws_world_robot_def(world, ids[i]), time,
+                                   running ? "Running" : "Stopped"));
+    }
+  }
+}
+
+}  // namespace iwsd
