@@ -120,11 +120,9 @@ def main():
     ap.add_argument("--cycles", type=int, default=-1, help="stop after N Measures (default: never)")
     ap.add_argument("--log", help="every datagram both ways")
     a = ap.parse_args()
-    host, port = a.server.rsplit(":", 1)
-    log = open(a.log, "w") if a.log else None
-    trace = (lambda way, text: log.write("%s %s\n" % (way, " ".join(text.split())))) if log else None
     try:
-        agent = iwclient.Agent.robot((host, int(port)), registration(a), trace=trace)
+        agent = iwclient.Agent.robot(iwclient.address(a.server), registration(a),
+                                     trace=iwclient.file_trace(a.log))
     except iwclient.Refused as e:
         print("door_agent: refused: %s" % e, file=sys.stderr)
         return 2
@@ -141,9 +139,6 @@ def main():
             n += 1
     except (TimeoutError, OSError):  # the server has gone
         pass
-    finally:
-        if log:
-            log.close()
     return 0
 
 

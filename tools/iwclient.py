@@ -13,6 +13,21 @@ import socket
 import xml.etree.ElementTree as ET
 
 
+def address(text):
+    """"HOST:PORT" as (host, port)."""
+    host, port = text.rsplit(":", 1)
+    return host, int(port)
+
+
+def file_trace(path):
+    """A trace hook (see Agent) writing each datagram on a line to `path`, "> xml" sent and
+    "< xml" received; None without a path. The file is flushed line by line."""
+    if not path:
+        return None
+    log = open(path, "w", buffering=1)
+    return lambda way, text: log.write("%s %s\n" % (way, " ".join(text.split())))
+
+
 def free_port():
     """A UDP port on 127.0.0.1 that nothing holds right now (for a server started next)."""
     s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)

@@ -113,11 +113,8 @@ def main():
     ap.add_argument("--power", type=float, default=0.1)
     ap.add_argument("--log", help="every datagram both ways")
     a = ap.parse_args()
-    host, port = a.server.rsplit(":", 1)
-    log = open(a.log, "w") if a.log else None
-    trace = (lambda way, text: log.write("%s %s\n" % (way, " ".join(text.split())))) if log else None
     try:
-        chairs = Chairs((host, int(port)), a.chair, trace)
+        chairs = Chairs(iwclient.address(a.server), a.chair, iwclient.file_trace(a.log))
     except (iwclient.Refused, ValueError, OSError, ET.ParseError) as e:
         print("wheelchair_agent: %s" % e, file=sys.stderr)
         return 2

@@ -455,10 +455,15 @@ def test_the_wheelchair_agent_drives_several_chairs_with_a_live_readout(root, tm
     chair = root / "tests/data/robots/prototype.xml"
     p = subprocess.run(
         [sys.executable, str(root / "tools/wheelchair_agent.py"), "--server", "127.0.0.1:%d" % sv.port,
-         "--chair", str(chair), "--chair", "%s@1.0,10.0,0" % chair, "--readout-every", "5"],
+         "--chair", str(chair), "--chair", "%s@1.0,10.0,0" % chair, "--readout-every", "5",
+         "--log", str(tmp_path / "traffic.log")],
         input="1 f\n2 l\nwait 30\nall s\nwait 30\nquit\n", capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr
     summary = sv.finish(stop=True)
+    traffic = (tmp_path / "traffic.log").read_text().splitlines()
+    assert sum(line.startswith("> <Robot ") for line in traffic) == 2
+    assert sum(line.startswith("< <Measures ") for line in traffic) >= 120  # 2 chairs x 60 cycles
+    assert sum(line.startswith("> <Actions ") for line in traffic) >= 120
     rows = {1: [], 2: []}
     for line in p.stdout.splitlines():
         w = line.split()  # chair N id I t T pos X Y DIR ir ... enc L R collision C
