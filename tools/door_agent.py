@@ -131,7 +131,7 @@ def main():
     n = 0
     try:
         while a.cycles < 0 or n < a.cycles:
-            m = agent.measures()
+            m = agent.latest_measures()
             l, r, change, now = door.step(m)
             agent.actions(l, r)
             if change:

@@ -96,6 +96,25 @@ class Agent:
     def measures(self):
         return self.receive_root("Measures")
 
+    def latest_measures(self):
+        """The newest Measures: waits for one, then takes any that piled up behind it. An agent
+        that answers once per cycle this way keeps a lockstep server in step with it (answering
+        every queued Measures would answer, in effect, ones it has not seen yet)."""
+        m = self.measures()
+        self.sock.setblocking(False)
+        try:
+            while True:
+                data, _ = self.sock.recvfrom(65536)
+                self._trace("<", data.rstrip(b"\0"))
+                root = ET.fromstring(data.rstrip(b"\0").decode())
+                if root.tag == "Measures":
+                    m = root
+        except BlockingIOError:
+            pass
+        finally:
+            self.sock.settimeout(self.timeout)
+        return m
+
     def send(self, xml):
         self._trace(">", xml)
         self.sock.sendto(xml.encode() if isinstance(xml, str) else xml, self.peer)

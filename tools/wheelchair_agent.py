@@ -76,7 +76,10 @@ class Chairs:
         self.ids = [a.id for a in self.agents]
 
     def cycle(self, timeout=5.0):
-        """Waits for every chair's next Measures and answers each; False when the server is gone."""
+        """Waits for every chair's next Measures and answers each once; False when the server is
+        gone. Measures that piled up (a slow start, a busy machine) are read to the latest and
+        answered once: an answer to each would, in lockstep, count as answers to Measures the
+        chair has not seen yet, and the server would step ahead of it."""
         waiting = set(range(len(self.agents)))
         while waiting:
             socks = [self.agents[k].sock for k in waiting]
@@ -92,10 +95,11 @@ class Chairs:
                         root, _ = a.receive()
                         if root.tag == "Measures":
                             self.latest[k] = root
-                            a.actions(*self.commands[k])
                             waiting.discard(k)
                 except (BlockingIOError, ET.ParseError):
                     pass
+                if k not in waiting:
+                    a.actions(*self.commands[k])
         return True
 
 
