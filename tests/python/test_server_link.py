@@ -55,7 +55,8 @@ def virtual_run(root, tmp, cycles):
     link = tmp / "boards"
     in_namespace(f"""
 {iwsimd} --lab {root / 'maps/IW_LIACC.xml'} --grid {root / GRID} --lcm '{URL}' --lockstep --autostart \
-    --no-noise --cycle-ms 100 --agent-timeout-ms 20000 --json > {tmp / 'server.json'} 2> {tmp / 'server.err'} &
+    --no-noise --cycle-ms 100 --agent-timeout-ms 20000 --cycles {cycles + 1} --json \
+    > {tmp / 'server.json'} 2> {tmp / 'server.err'} &
 S=$!
 {bridge} --mode virtual --server {root / 'tests/data/robots/prototype.xml'} --lcm '{URL}' --pty {link} \
     --lockstep --server-timeout-ms 20000 --json > {tmp / 'bridge.json'} 2> {tmp / 'bridge.err'} &
@@ -63,7 +64,9 @@ B=$!
 {wait_for(link)}
 {serial} --tty {link} --firmware avoid --params '{params(iwsim, root, SLALOM)}' --cycles {cycles} 2> /dev/null
 wait $B
-kill $S; wait $S || true
+# The server ends on its own right after the step of the last command, so the firmware's closing
+# "motors off" (which may or may not have reached it before a kill) is not in the final state.
+wait $S
 """)
     return json.loads((tmp / "server.json").read_text()), json.loads((tmp / "bridge.json").read_text())
 
