@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: MIT
-// libFuzzer target: every XML entry point of the library on arbitrary bytes. Any crash, leak or
-// sanitizer report is a bug; errors must come back as statuses with a message.
+// libFuzzer target: every XML entry point of the library, and iwsimd's message parsers, on
+// arbitrary bytes. Any crash, leak or sanitizer report is a bug; errors must come back as statuses
+// with a message.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "iwproto/merge.h"
 #include "iwproto/protocol.h"
 #include "iwsim/iwsim.h"
+#include "messages.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const char* text = reinterpret_cast<const char*>(data);
@@ -39,7 +42,35 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   iws_params_load_buffer(text, size, "fuzz", &params, &err);
   iws_robot_def robot;
   int has_pose = 0;
-  iws_robot_def_parse(text, size, "fuzz", &robot, &has_pose, &err);
+  if (iws_robot_def_parse(text, size, "fuzz", &robot, &has_pose, &err) == IWS_OK) {
+    // A robot that parses must join an empty world (discs, Ciber-Rato's geometry and all) and
+    // survive steps beside another.
+    iws_error e;
+    iws_map* room = iws_map_create("room", 40, 40, &e);
+    iws_world_def def = iws_world_def_default();
+    iws_world* w = nullptr;
+    if (room && iws_world_create(&def, room, &w, &e) == IWS_OK) {
+      robot.x = 20, robot.y = 20, robot.id = 1;
+      iws_robot_def other = iws_robot_def_default();
+      other.x = 22, other.y = 20, other.id = 2;
+      other.shape = IWS_BODY_DISC;
+      if (iws_world_add_robot(w, &robot, nullptr, &e) == IWS_OK &&
+          iws_world_add_robot(w, &other, nullptr, &e) == IWS_OK) {
+        iws_world_set_motors(w, 1, 0.15, 0.15);
+        for (int k = 0; k < 3; ++k) iws_world_step(w);
+      }
+      iws_world_destroy(w);
+    }
+    iws_map_destroy(room);
+  }
+  // iwsimd's messages: roots, Actions, viewer bodies and removals.
+  std::string root, body;
+  iwsd::parse_root(text, size, &root);
+  iwsd::Actions act;
+  iwsd::parse_actions(text, size, &act);
+  iwsd::parse_add_body(text, size, &body);
+  iwsd::parse_removal(text, size);
+  iwsd::datagram_length(text, size);
   // The boards' protocol: a stream decoder over the same bytes, whole and split in two.
   iwp_decoder dec;
   iwp_decoder_init(&dec);

@@ -12,8 +12,10 @@ CC=clang CXX=clang++ cmake -S "$src" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_
   -DIWSIM_BUILD_TOOLS=OFF >/dev/null
 cmake --build "$scratch/build" --target iwsim_static >/dev/null
 clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I "$src/libiwsim/include" -I "$src/bridge/protocol/include" "$src/tests/fuzz/fuzz_parsers.cpp" \
-  "$src/bridge/protocol/src/protocol.c" "$src/bridge/protocol/src/merge.c" "$scratch/build/lib/libiwsim.a" \
+  -I "$src/libiwsim/include" -I "$src/libiwsim/src" -I "$src/bridge/protocol/include" \
+  -I "$src/bridge/server" -isystem /usr/include/eigen3 "$src/tests/fuzz/fuzz_parsers.cpp" \
+  "$src/bridge/protocol/src/protocol.c" "$src/bridge/protocol/src/merge.c" \
+  "$src/bridge/server/messages.cpp" "$scratch/build/lib/libiwsim.a" \
   -lpugixml -o "$scratch/fuzz_parsers"
 find "$src/tests/data" "$src/maps" -name '*.xml' -size -64k -exec cp -t "$scratch/corpus" {} +
 "$scratch/fuzz_parsers" -seed=1 -artifact_prefix="$scratch/" -runs="$runs" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
