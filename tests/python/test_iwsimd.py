@@ -30,13 +30,32 @@ def lcm_types():
     return lcm, types
 
 
+_running = []  # servers not finished yet: a failing test's server is stopped after it
+
+
+@pytest.fixture(autouse=True)
+def no_server_outlives_its_test():
+    yield
+    while _running:
+        p = _running.pop()
+        if p.poll() is None:
+            p.kill()
+        p.communicate()
+
+
+def spawn(args):
+    """A process of the test's, stopped after the test if it is still running."""
+    p = subprocess.Popen([str(a) for a in args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
+    _running.append(p)
+    return p
+
+
 class Server:
     def __init__(self, root, *extra):
         self.port = free_port()
-        self.p = subprocess.Popen(
-            [os.environ["IWSIMD"], "--lab", str(root / LAB), "--grid", str(root / GRID),
-             "--port", str(self.port), "--json", *[str(a) for a in extra]],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.p = spawn([os.environ["IWSIMD"], "--lab", root / LAB, "--grid", root / GRID,
+                        "--port", self.port, "--json", *extra])
         line = self.p.stderr.readline()
         assert "listening on 127.0.0.1:%d" % self.port in line, line + self.p.stderr.read()
         self.addr = ("127.0.0.1", self.port)
@@ -46,6 +65,7 @@ class Server:
         if stop:
             self.p.send_signal(signal.SIGTERM)
         out, err = self.p.communicate(timeout=20)
+        _running.remove(self.p)
         assert self.p.returncode == 0, err
         return json.loads(out)
 
@@ -112,8 +132,7 @@ def test_too_many_agents_are_refused_and_a_run_without_a_grid_needs_poses(root):
     s = sv.finish(stop=True)
     assert s["registrations"] == 2 and s["refused"] == 2
     port = free_port()
-    p = subprocess.Popen([os.environ["IWSIMD"], "--lab", str(root / LAB), "--port", str(port), "--json"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = spawn([os.environ["IWSIMD"], "--lab", str(root / LAB), "--port", str(port), "--json"])
     assert "listening" in p.stderr.readline()
     with pytest.raises(iwclient.Refused, match=r"outside the grid \(0 positions\)"):
         iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=1))
@@ -407,18 +426,14 @@ def test_a_door_agent_opens_for_a_chair_agent_and_closes_after_it(root, tmp_path
     lcm_mod, types = lcm_types()
     log = tmp_path / "poses.lcmlog"
     port = free_port()
-    sv = subprocess.Popen(
-        [os.environ["IWSIMD"], "--lab", str(root / "maps/door_hall.xml"),
+    sv = spawn([os.environ["IWSIMD"], "--lab", str(root / "maps/door_hall.xml"),
          "--grid", str(root / "tests/data/server/door_grid.xml"), "--port", str(port), "--lockstep",
          "--agents", "2", "--autostart", "--cycles", "420", "--cycle-ms", "100", "--seed", "1",
          "--agent-timeout-ms", "20000",
-         "--lcm", "file://%s?mode=w" % log, "--json"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+         "--lcm", "file://%s?mode=w" % log, "--json"])
     assert "listening" in sv.stderr.readline()
-    door = subprocess.Popen(
-        [sys.executable, str(root / "tools/door_agent.py"), "--server", "127.0.0.1:%d" % port,
-         "--id", "1", "--x", "5.08", "--y", "4.0", "--dir", "0", "--detect", "1.6", "--hold", "8"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    door = spawn([sys.executable, str(root / "tools/door_agent.py"), "--server", "127.0.0.1:%d" % port,
+         "--id", "1", "--x", "5.08", "--y", "4.0", "--dir", "0", "--detect", "1.6", "--hold", "8"])
     chair = iwclient.Agent.robot(("127.0.0.1", port), CHAIR)
     try:
         for n in range(420):
@@ -572,10 +587,9 @@ def test_ciber_rato_robots_are_discs_with_ciber_ratos_ir_values(root, tmp_path):
     lab.write_text('<Lab Name="open" Width="10" Height="14"></Lab>\n')
     grid.write_text('<Grid><Position X="5" Y="7" Dir="0"/><Position X="5" Y="3" Dir="0"/></Grid>\n')
     port = free_port()
-    p = subprocess.Popen([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port",
+    p = spawn([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port",
                           str(port), "--lockstep", "--agents", "2", "--autostart", "--no-noise",
-                          "--cycles", "3", "--agent-timeout-ms", "20000", "--json"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                          "--cycles", "3", "--agent-timeout-ms", "20000", "--json"])
     assert "listening" in p.stderr.readline()
     a = iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=1))
     b = iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=2))
@@ -642,9 +656,8 @@ def test_a_panel_is_accepted_and_ignored_and_a_robot_beacon_needs_a_lab_without_
     lab.write_text('<Lab Name="open" Width="10" Height="14"></Lab>\n')
     grid.write_text('<Grid><Position X="5" Y="7" Dir="0"/></Grid>\n')
     port = free_port()
-    p = subprocess.Popen([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port",
-                          str(port), "--autostart", "--cycle-ms", "10", "--json"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = spawn([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port",
+                          str(port), "--autostart", "--cycle-ms", "10", "--json"])
     assert "listening" in p.stderr.readline()
     b = iwclient.Agent(("127.0.0.1", port), '<RobotBeacon Name="b" Id="1" Height="2"/>')
     assert b.id == 1 and b.measures().get("Time") is not None

@@ -36,7 +36,9 @@ def wait_for(path):
 
 def in_namespace(script, timeout=120):
     """Runs a shell script inside a new network namespace with loopback multicast."""
-    body = "set -e\nip link set lo up\nip route add 224.0.0.0/4 dev lo\n" + script
+    # Whatever the script leaves running (a failure midway) goes with it.
+    body = ("set -e\ntrap 'kill $(jobs -p) 2>/dev/null || true' EXIT\n"
+            "ip link set lo up\nip route add 224.0.0.0/4 dev lo\n" + script)
     p = subprocess.run(["unshare", "-n", "sh", "-c", body], capture_output=True, text=True,
                        timeout=timeout)
     assert p.returncode == 0, p.stdout + p.stderr
