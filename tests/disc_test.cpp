@@ -220,3 +220,23 @@ TEST_CASE("disc: Shape and Geometry in a registration, and their errors with pos
   CHECK(iws_robot_def_parse(bad_geo.data(), bad_geo.size(), "g.xml", &d, nullptr, &err) == IWS_ERR_VALUE);
   CHECK(std::string(err.message) == "g.xml:2:18: <IRSensor> Geometry=\"rays\" is neither cone nor ciberrato");
 }
+
+TEST_CASE("disc: a blocked disc keeps turning in place (Ciber-Rato's rule)", "[disc][collision]") {
+  MapPtr map = empty_map(10, 10);
+  WorldPtr w = make_world(map.get());
+  const int a = add(w.get(), disc(9.5 - 0.02, 5, 0));  // 2 cm from the right limit
+  iws_world_set_motors(w.get(), a, 0.15, 0.15);
+  for (int k = 0; k < 5; ++k) iws_world_step(w.get());  // pressed against the limit: blocked
+  const iws_robot_state before = state(w.get(), a);
+  REQUIRE(before.collision == 1);
+  for (int k = 0; k < 10; ++k) {
+    iws_world_set_motors(w.get(), a, 0.05, 0.15);  // forward and turning left: still into the limit
+    iws_world_step(w.get());
+  }
+  const iws_robot_state& s = state(w.get(), a);
+  CHECK(s.x == before.x);  // no translation
+  CHECK(s.y == before.y);
+  CHECK(s.dir > before.dir + 0.05);  // but the heading turned
+  CHECK(s.encoder_ticks[1] > before.encoder_ticks[1]);  // the right wheel's ticks follow the turn
+  CHECK(s.encoder_ticks[0] < before.encoder_ticks[0]);  // the left one back: a turn on the spot
+}

@@ -97,7 +97,10 @@ void index_bodies(iws_world& w, size_t n) {
 void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc) {
   iws_robot_state& s = rs.pub;
   const bool real = m.type == IWS_ROBOT_REAL;
-  const bool moves = real || !sc.touch;
+  // A blocked disc still turns: turning in place leaves its outline where it was, so the turn
+  // touches nothing new (Ciber-Rato's rule: the translation is cancelled, the rotation kept).
+  const bool turns_only = sc.touch && !real && m.shape == IWS_BODY_DISC;
+  const bool moves = real || !sc.touch || turns_only;
   const int was = s.collision;
   s.collision = sc.touch;
   if (s.collision && !was) ++s.collisions;
@@ -110,10 +113,15 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
     rs.has_cmd = 0;
     return;
   }
+  if (turns_only) {
+    sc.nx = s.x, sc.ny = s.y;
+    sc.next = Obb::disc(s.x, s.y, sc.ndir, m.width);
+  }
   // Wheel travel (m): from the wheel speeds for a driven robot, from the pose change for a Real
-  // one (its own odometry is outside the world; this gives its encoders a consistent reading).
+  // one (its own odometry is outside the world; this gives its encoders a consistent reading) or
+  // a blocked disc that only turned.
   double dl, dr;
-  if (real) {
+  if (real || turns_only) {
     const double ds = (sc.nx - s.x) * sc.cur.u.x() + (sc.ny - s.y) * sc.cur.u.y();
     const double dth = normalize_angle(sc.ndir - s.dir);
     dl = ds - dth * m.height * 0.5;
