@@ -49,7 +49,7 @@ target_link_libraries(iwbridge_bench PRIVATE iwproto)
 
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
 add_executable(iwsimd server/iwsimd.cpp server/messages.cpp server/server_register.cpp server/server_lcm.cpp
-  server/server_traffic.cpp server/server_cycle.cpp src/lcm_out.cpp src/world_link.cpp)
+  server/server_traffic.cpp server/server_cycle.cpp server/server_legacy.cpp src/lcm_out.cpp src/world_link.cpp)
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd PRIVATE src)
 target_link_libraries(iwsimd PRIVATE iwsim_internal pugixml::static iwfw_registry iwboard iwsim_lcmtypes)

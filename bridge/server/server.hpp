@@ -28,6 +28,8 @@ constexpr double kPi = 3.14159265358979323846;
 std::string straight_quotes(const std::string& s);
 // The p-th percentile (0..100) of v (sorted here); 0 when empty.
 int64_t percentile(std::vector<int64_t>& v, double p);
+// A legacy binary robot's registration (22 bytes, comm 10)?
+bool is_legacy_registration(const char* data, size_t n);
 
 struct Agent {
   bool lcm = false;     // joined over LCM (iwbridge --server): reports and drives, no datagrams
@@ -37,6 +39,7 @@ struct Agent {
   int robot = 0;        // 0: a viewer
   bool ciber = false;   // registered the Ciber-Rato way: Measures without the Intellwheels fields
   bool panel = false;   // a <Panel/>: accepted, its commands ignored, sent nothing (as Ciber-Rato)
+  bool legacy = false;  // Ciber-Rato's binary MicroRato robot (server_legacy.cpp)
   bool answered = false;
   int budget = 0;       // datagrams it may still send this cycle (a flood beyond is dropped)
   int leds = 0;
@@ -142,6 +145,12 @@ struct Server {
   void on_lcm_drive(const iwb::Drive& d);
   // What an LCM robot's boards would report this cycle.
   void report_to(const Agent& a);
+
+  // --- the legacy binary robot (server_legacy.cpp) ---
+  void send_raw(int fd, const sockaddr_in& to, const std::string& bytes);  // no NUL added
+  void register_legacy(const char* data, const sockaddr_in& from);
+  void on_legacy_actions(Agent& a, const char* data, size_t n);
+  std::string legacy_sense(const Agent& a, const iws_robot_state& s) const;
 
   // --- a cycle (server_cycle.cpp) ---
   // Ciber-Rato's latencies: the state is recorded every cycle (stepped or not, as Ciber-Rato's

@@ -109,6 +109,9 @@ void Server::cycle(bool step) {
     a.budget = max_per_cycle;
     if (a.lcm) {
       report_to(a);
+    } else if (a.legacy) {
+      if (const iws_robot_state* s = iws_world_robot_state(world, a.robot))
+        send_raw(a.fd, a.addr, legacy_sense(a, *s));
     } else if (a.robot) {
       const iws_robot_state* s = iws_world_robot_state(world, a.robot);
       if (!s) continue;

@@ -145,6 +145,7 @@ void Server::register_robot_beacon(const char* data, size_t n, const sockaddr_in
 }
 
 void Server::on_reception(const char* data, size_t n, const sockaddr_in& from) {
+  if (is_legacy_registration(data, n)) return register_legacy(data, from);
   std::string root;
   std::string straight;
   if (!iwsd::parse_root(data, n, &root)) {

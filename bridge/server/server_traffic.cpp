@@ -91,6 +91,7 @@ void Server::on_datagram(const char* buf, size_t n, const sockaddr_in& from, lon
   }
   --agent->budget;
   if (agent->panel) return;  // Ciber-Rato ignores a panel's commands
+  if (agent->legacy) return on_legacy_actions(*agent, buf, n);
   if (agent->robot) on_robot_agent(*agent, buf, n);
   else on_viewer(*agent, buf, n);
 }

@@ -2,6 +2,7 @@
 """iwsimd over real UDP on loopback, driven by tools/iwclient.py (a Ciber-Rato-style client written
 from the protocol description)."""
 import json
+import math
 import os
 import signal
 import socket
@@ -663,3 +664,36 @@ def test_a_panel_is_accepted_and_ignored_and_a_robot_beacon_needs_a_lab_without_
     assert b.id == 1 and b.measures().get("Time") is not None
     p.send_signal(signal.SIGTERM)
     assert json.loads(p.communicate(timeout=20)[0])["robots"] == 1
+
+
+def test_the_legacy_binary_robot_registers_senses_and_drives(root):
+    """Ciber-Rato's binary MicroRato robot (CIBERRATO-PROTOCOL.md 4.6): a 22-byte registration
+    answered by comm 25 and the cycle time; 22-byte sense packets every cycle; 6-byte actions with
+    powers as (p + 2) * 1000. Driven forward, it moves (seen by a viewer)."""
+    import struct
+    sv = Server(root, "--autostart", "--cycle-ms", 20, "--no-noise")
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.settimeout(5)
+    s.sendto(struct.pack(">H20s", 10, b"micro"), sv.addr)
+    reply, peer = s.recvfrom(64)
+    assert len(reply) == 22 and struct.unpack(">HH", reply[:4]) == (25, 20)
+    v = iwclient.Agent.viewer(sv.addr)
+    start = v.receive_root("Robot").find("Position")
+    times = []
+    for _ in range(40):
+        data, _ = s.recvfrom(64)
+        assert len(data) == 22
+        fields = struct.unpack(">11H", data)
+        times.append(fields[0])
+        s.sendto(struct.pack(">HHH", 2100, 2100, 0), peer)  # 0.1 on both wheels
+    time_, left, right, center, light, compass, ground, collision, start_b, stop_b, end = fields
+    assert times == sorted(times) and times[-1] > times[0]
+    assert (start_b, stop_b) == (1, 0) and ground in (65535,) + tuple(range(10))
+    assert 180 <= compass <= 540  # compass + 360, degrees
+    v.drain()
+    now = v.receive_root("Robot").find("Position")
+    moved = math.hypot(float(now.get("X")) - float(start.get("X")), float(now.get("Y")) - float(start.get("Y")))
+    assert moved > 0.5
+    s.sendto(struct.pack(">H20s", 99, b"x"), sv.addr)  # not a registration: dropped, no reply
+    result = sv.finish(stop=True)
+    assert result["registrations"] == 2 and result["actions"] >= 39 and result["malformed"] == 1
