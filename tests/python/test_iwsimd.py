@@ -695,5 +695,7 @@ def test_the_legacy_binary_robot_registers_senses_and_drives(root):
     moved = math.hypot(float(now.get("X")) - float(start.get("X")), float(now.get("Y")) - float(start.get("Y")))
     assert moved > 0.5
     s.sendto(struct.pack(">H20s", 99, b"x"), sv.addr)  # not a registration: dropped, no reply
+    for _ in range(3):  # the server reads the port at its cycles: let a few go by
+        s.recvfrom(64)
     result = sv.finish(stop=True)
     assert result["registrations"] == 2 and result["actions"] >= 39 and result["malformed"] == 1
