@@ -699,3 +699,21 @@ def test_the_legacy_binary_robot_registers_senses_and_drives(root):
         s.recvfrom(64)
     result = sv.finish(stop=True)
     assert result["registrations"] == 2 and result["actions"] >= 39 and result["malformed"] == 1
+
+
+def test_a_scenario_served_by_the_server_runs_as_it_does_in_process(root):
+    """iwsimd --scenario runs the scenario's firmware robots (the 7.4 door and its joystick chair)
+    inside the server: in real time at twenty times the cycle rate, with no agents, its world
+    ends with the hash of `iwsim run` on the same scenario."""
+    scenario = root / "maps/scenarios/door.xml"
+    inproc = json.loads(subprocess.run([os.environ["IWSIM"], "run", str(scenario), "--json"],
+                                       capture_output=True, text=True, check=True).stdout)
+    port = free_port()
+    p = spawn([os.environ["IWSIMD"], "--scenario", scenario, "--autostart", "--speed", 20,
+               "--cycles", inproc["cycles"], "--port", port, "--json"])
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 0, err
+    served = json.loads(out)
+    assert served["cycles"] == inproc["cycles"] == 173 and served["robots"] == 2
+    assert served["hash"] == inproc["hash"]
+    assert inproc["robots"][0]["final"]["dir"] > 80  # the door did open for the chair
