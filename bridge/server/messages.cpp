@@ -212,12 +212,15 @@ std::string measures(const MeasureInput& m) {
   return out;
 }
 
-std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, const char* state) {
+std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, const char* state,
+                         const Progress& progress) {
   const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
   std::string out = "<Robot Name=\"" + std::string(d.name) + "\" Id=\"" + std::to_string(s.id) +
                     "\" Height=\"" + g(d.height) + "\" Width=\"" + g(d.width) +
                     "\" CenterOfMovement=\"" + g(d.com) + "\" Type=\"" + type + "\" Time=\"" +
-                    std::to_string(time) + "\" Score=\"0\" Collisions=\"" + std::to_string(s.collisions) +
+                    std::to_string(time) + "\" Score=\"0\" ArrivalTime=\"" + std::to_string(progress.arrival) +
+                    "\" ReturningTime=\"0\" VisitedMask=\"" + progress.visited +
+                    "\" Collisions=\"" + std::to_string(s.collisions) +
                     "\" Collision=\"" + (s.collision ? "True" : "False") + "\" State=\"" + state + "\">\n";
   out += "\t<Position X=\"" + g(s.x) + "\" Y=\"" + g(s.y) + "\" Dir=\"" + g(s.dir * kDeg) + "\"/>\n</Robot>\n";
   return out;

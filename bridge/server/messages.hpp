@@ -61,8 +61,15 @@ struct MeasureInput {
 };
 std::string measures(const MeasureInput& m);
 
+// A robot's progress in Ciber-Rato's terms: a '0'/'1' per lab target (visited: its centre was in
+// the target's disc), and the cycle of its first arrival at one (0: none yet). The score itself
+// is not modelled (0).
+struct Progress {
+  std::string visited;
+  int arrival = 0;
+};
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
-                         const char* state);
+                         const char* state, const Progress& progress);
 std::string lab_xml(const iws_map* map);
 std::string grid_xml(const iws_grid& g);
 

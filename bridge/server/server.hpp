@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,7 @@ struct Server {
   } batch;
   bool lockstep = false;
   int cycle_ms = 0;
+  std::map<int, Progress> progress;  // per robot id: targets visited, first arrival
   // --- registrations (server_register.cpp) ---
 
   void send_to(int fd, const sockaddr_in& to, const std::string& xml);
@@ -161,6 +163,8 @@ struct Server {
   std::string status_json();
   int robot_agents() const;
   bool all_answered() const;
+  // Ciber-Rato's progress fields of the viewer's status: targets visited, first arrival.
+  void track_progress();
   // One cycle: the world steps (if asked), then every agent hears of it.
   void cycle(bool step);
 };

@@ -41,6 +41,20 @@ void Server::delay(Agent& a, const iws_robot_state& s, iwsd::MeasureInput* m) {
   m->compass = ago(lat[3]), m->collision = ago(lat[4]);
 }
 
+void Server::track_progress() {
+  int ids[IWS_MAX_GRID_POSITIONS];
+  const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+  const size_t targets = (size_t)iws_map_target_count(map);
+  for (int i = 0; i < k; ++i) {
+    Progress& p = progress[ids[i]];
+    if (p.visited.size() != targets) p.visited.assign(targets, '0');
+    const int g = iws_world_robot_state(world, ids[i])->ground;
+    if (g < 0 || (size_t)g >= targets) continue;
+    if (p.arrival == 0 && time > 0) p.arrival = time;
+    p.visited[(size_t)g] = '1';
+  }
+}
+
 std::string Server::status_json() {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
@@ -97,6 +111,7 @@ void Server::cycle(bool step) {
     iws_world_step(world);
     ++time;
   }
+  track_progress();
   if (out.active()) {
     int ids[IWS_MAX_GRID_POSITIONS];
     const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
@@ -132,7 +147,7 @@ void Server::cycle(bool step) {
         send_to(a.fd, a.addr,
                 iwsd::robot_status(*iws_world_robot_state(world, ids[i]),
                                    *iws_world_robot_def(world, ids[i]), time,
-                                   running ? "Running" : "Stopped"));
+                                   running ? "Running" : "Stopped", progress[ids[i]]));
     }
   }
 }

@@ -717,3 +717,23 @@ def test_a_scenario_served_by_the_server_runs_as_it_does_in_process(root):
     assert served["cycles"] == inproc["cycles"] == 173 and served["robots"] == 2
     assert served["hash"] == inproc["hash"]
     assert inproc["robots"][0]["final"]["dir"] > 80  # the door did open for the chair
+
+
+def test_the_viewer_status_carries_ciber_ratos_progress_fields(root):
+    """<Robot> status lines carry ArrivalTime, ReturningTime and VisitedMask (a digit per lab
+    target) besides the seed's fields: a robot placed on the first target has visited it from its
+    first cycle; one on the grid has visited none."""
+    sv = Server(root, "--autostart", "--cycle-ms", 10, "--no-noise")
+    on_target = iwclient.Agent.robot(sv.addr, '<Robot Name="t" Id="2" Width="0.6" Height="0.6" '
+                                              'X="7.5" Y="12" DIR="0"/>')
+    iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    v = iwclient.Agent.viewer(sv.addr)
+    seen = {}
+    while len(seen) < 2 or int(seen["2"].get("Time")) < 3:
+        r = v.receive_root("Robot")
+        seen[r.get("Id")] = r
+    assert on_target.id == 2
+    assert seen["2"].get("VisitedMask") == "10" and int(seen["2"].get("ArrivalTime")) >= 1
+    assert seen["1"].get("VisitedMask") == "00" and seen["1"].get("ArrivalTime") == "0"
+    assert seen["1"].get("ReturningTime") == "0" and seen["1"].get("Score") == "0"
+    sv.finish(stop=True)
