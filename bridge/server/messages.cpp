@@ -162,7 +162,10 @@ std::string measures(const MeasureInput& m) {
     const iws_robot_state* c = source(m.collision);
     out += std::string(" Collision=\"") + (c && c->collision ? "Yes" : "No") + "\"";
   }
-  if (sent(p ? p->compass_requestable : 0, "Compass")) {
+  // A Ciber-Rato robot carries the sensors the parameters switch on (CompassSensor, BeaconSensor,
+  // GPS, ScoreSensor); an Intellwheels one carries them all.
+  const bool ciber_params = m.ciber && p;
+  if ((!ciber_params || p->compass_sensor) && sent(p ? p->compass_requestable : 0, "Compass")) {
     const iws_robot_state* c = source(m.compass);
     out += " Compass=\"" + g(c ? std::round(c->compass * kDeg) : 0.0) + "\"";
   }
@@ -187,7 +190,7 @@ std::string measures(const MeasureInput& m) {
     out += "\t\t<IRSensor Id=\"" + std::to_string(r.id) + "\" Value=\"" + g(r.value) + "\"" + status + "/>\n";
   }
   const iws_robot_state* bs = source(m.beacon);
-  for (int b = 0; b < s.beacon_count; ++b)
+  for (int b = 0; b < (!ciber_params || p->beacon_sensor ? s.beacon_count : 0); ++b)
     if (sent(p ? p->beacon_requestable : 0, "Beacon" + std::to_string(b)))
       out += "\t\t<BeaconSensor Id=\"" + std::to_string(b) + "\" Value=\"" +
              (bs && bs->beacon_visible[b] ? g(std::round(bs->beacon_angle[b] * kDeg)) : std::string("NotVisible")) + "\"/>\n";
@@ -195,7 +198,13 @@ std::string measures(const MeasureInput& m) {
     out += "\t\t<Encoders Left=\"" + std::to_string(s.encoder_ticks[0]) + "\" Right=\"" +
            std::to_string(s.encoder_ticks[1]) + "\"/>\n";
     out += "\t\t<GPS X=\"" + g(s.gps_x) + "\" Y=\"" + g(s.gps_y) + "\" Dir=\"" + g(s.gps_dir * kDeg) + "\" />\n";
+  } else if (ciber_params && p->gps) {  // Ciber-Rato's: position only, to 0.1 (no offset added)
+    out += "\t\t<GPS X=\"" + g(std::round(s.gps_x * 10) / 10) + "\" Y=\"" + g(std::round(s.gps_y * 10) / 10) + "\" />\n";
   }
+  if (ciber_params && p->score_sensor && m.progress)  // the score itself is not modelled: 0
+    out += "\t\t<Score Score=\"0\" ArrivalTime=\"" + std::to_string(m.progress->arrival) +
+           "\" ReturningTime=\"0\" Collisions=\"" + std::to_string(s.collisions) + "\" Collision=\"" +
+           (s.collision ? "True" : "False") + "\" VisitedMask=\"" + m.progress->visited + "\" />\n";
   for (const auto& h : m.heard)
     out += "\t\t<Message From=\"" + std::to_string(h.first) + "\"><![CDATA[" + h.second + "]]></Message>\n";
   out += "\t</Sensors>\n\t<Leds EndLed=\"";

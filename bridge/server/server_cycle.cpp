@@ -133,6 +133,7 @@ void Server::cycle(bool step) {
       iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
       m.params = &params;
       m.requested = &a.requests;
+      m.progress = &progress[a.robot];
       delay(a, *s, &m);
       iws_message msgs[8];
       const int k = iws_world_messages(world, a.robot, msgs, 8);

@@ -737,3 +737,31 @@ def test_the_viewer_status_carries_ciber_ratos_progress_fields(root):
     assert seen["1"].get("VisitedMask") == "00" and seen["1"].get("ArrivalTime") == "0"
     assert seen["1"].get("ReturningTime") == "0" and seen["1"].get("Score") == "0"
     sv.finish(stop=True)
+
+
+@pytest.mark.parametrize("switched", [False, True])
+def test_ciber_rato_robots_carry_the_sensors_the_parameters_switch_on(root, switched):
+    """A Ciber-Rato robot's Measures follow the parameters' CompassSensor (default On),
+    BeaconSensor, GPS and ScoreSensor (default Off); an Intellwheels robot carries them all."""
+    extra = ["--param", root / "tests/data/server/sensors_param.xml"] if switched else []
+    sv = Server(root, "--lockstep", "--autostart", "--no-noise", "--agents", 2,
+                "--agent-timeout-ms", 20000, *extra)
+    ciber = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    seed = iwclient.Agent.robot(sv.addr, open(root / "tests/data/robots/prototype.xml").read())
+    for _ in range(3):
+        m = ciber.measures()
+        s = seed.measures()
+        ciber.actions(0, 0)
+        seed.actions(0, 0)
+    sensors = m.find("Sensors")
+    assert (sensors.get("Compass") is None) == switched
+    assert (len(sensors.findall("BeaconSensor")) == 2) == switched  # the 2008 lab has two beacons
+    gps, score = sensors.find("GPS"), sensors.find("Score")
+    assert (gps is not None) == switched and (score is not None) == switched
+    if switched:
+        assert gps.get("Dir") is None and float(gps.get("X")) == 2.4  # grid position 1, to 0.1
+        assert score.get("VisitedMask") == "00" and score.get("Collision") == "False"
+    intellwheels = s.find("Sensors")
+    assert intellwheels.get("Compass") is not None and intellwheels.find("GPS").get("Dir") is not None
+    assert intellwheels.find("Encoders") is not None and intellwheels.find("Score") is None
+    sv.finish(stop=True)
