@@ -26,3 +26,11 @@ def iwsim():
 @pytest.fixture(scope="session")
 def root():
     return ROOT
+
+
+@pytest.fixture(autouse=True)
+def no_process_outlives_its_test():
+    """Whatever a test started through iwsimd_harness.spawn and left running is stopped."""
+    yield
+    import iwsimd_harness
+    iwsimd_harness.stop_leftovers()
