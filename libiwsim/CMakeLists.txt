@@ -11,6 +11,7 @@ set(IWSIM_SOURCES
   src/collide.cpp
   src/world.cpp
   src/world_step.cpp
+  src/sensor_scan.cpp
   src/world_state_io.cpp)
 
 add_library(iwsim_objects OBJECT ${IWSIM_SOURCES})

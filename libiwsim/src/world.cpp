@@ -194,10 +194,8 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     w->state.inboxes.reserve((size_t)def->max_robots);
     w->scratch.reserve((size_t)def->max_robots);
     // Near segments: every static edge plus four per robot, the most one robot can gather.
-    w->near.resize(w->statics.edges.size() + 4 * (size_t)def->max_robots);
-    w->candidates.resize(w->near.size());
-    w->candidate_bounds.resize(w->near.size());
-    w->near_discs.resize((size_t)def->max_robots);
+    w->near.reserve(w->statics.edges.size() + 4 * (size_t)def->max_robots, (size_t)def->max_robots);
+    w->near.width = iws::NearSet::widest();
     w->speakers.reserve((size_t)def->max_robots);
     w->robot_seen.resize((size_t)def->max_robots);
     *out = w;

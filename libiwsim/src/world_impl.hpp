@@ -9,6 +9,7 @@
 #include "geometry.hpp"
 #include "iwsim/world.h"
 #include "rng.hpp"
+#include "sensor_scan.hpp"
 #include "spatial_index.hpp"
 
 namespace iws {
@@ -54,19 +55,6 @@ struct RobotModel {
   double union_extent;   // m: largest side of the one box indexed around both bodies of a step
   size_t cells_bound;    // most grid cells one indexed box can overlap
   SensorGeom sensors[IWS_MAX_SENSORS];
-};
-
-// A segment a sensor might see this step (a wall edge or an edge of another body), with its box.
-struct NearSegment {
-  Vec a, b;
-  Aabb box;
-};
-
-// A disc body near the robot whose sensors are being read.
-struct NearDisc {
-  Vec c;
-  double r;
-  Aabb box;
 };
 
 // A robot's body at a pose, of its shape.
@@ -134,14 +122,9 @@ struct iws_world {
   // scratch[i].next holds each robot's body at its current pose (the last step's result). Any
   // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.
   bool bodies_valid = false;
-  // Segments near the robot whose sensors are being read: near[0..near_count). Sized once to
-  // every static edge plus four per robot, the most one robot can gather.
-  std::vector<iws::NearSegment> near;
-  size_t near_count = 0;
-  std::vector<iws::NearDisc> near_discs;  // the disc bodies among them (sized once, as near)
-  size_t near_disc_count = 0;
-  std::vector<int32_t> candidates;     // indices into `near` for one sensor (same size)
-  std::vector<double> candidate_bounds;  // their boxes' squared distances from the sensor
+  // What the robot whose sensors are being read might see. Sized once to every static edge plus
+  // four per robot, the most one robot can gather.
+  iws::NearSet near;
   std::vector<int32_t> speakers;
 
   int index_of(int id) const;  // -1 when absent

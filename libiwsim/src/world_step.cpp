@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "collide.hpp"
+#include "sensor_scan.hpp"
 #include "world_impl.hpp"
 
 namespace iws {
@@ -147,80 +148,6 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
 
 // --- sensors -------------------------------------------------------------------------------
 
-inline double min2(double a, double b) { return b < a ? b : a; }
-inline double max2(double a, double b) { return b > a ? b : a; }
-
-// Gathers the wall edges and the edges of other bodies that any sensor of robot i could see:
-// everything whose box meets the square of side 2 * radius around its centre. Appends without
-// branches (near[n] = x; n += keep), since whether a box meets the square is unpredictable.
-void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
-  const Aabb box{centre.x() - radius, centre.y() - radius, centre.x() + radius,
-                 centre.y() + radius};
-  NearSegment* near = w.near.data();
-  size_t n = 0, nd = 0;
-  // Walls: the one list of the sensing index's cell that holds the centre.
-  const SenseIndex& si = w.sensing;
-  int cx, cy, cx1, cy1;
-  si.shape.range(Aabb{centre.x(), centre.y(), centre.x(), centre.y()}, &cx, &cy, &cx1, &cy1);
-  const int cell = cy * si.shape.nx + cx;
-  const StaticIndex& st = w.statics;
-  for (const int32_t* e = si.cells.begin(cell); e != si.cells.end(cell); ++e) {
-    const Aabb& eb = st.edge_boxes[(size_t)*e];
-    near[n] = NearSegment{st.edges[(size_t)*e].a, st.edges[(size_t)*e].b, eb};
-    n += eb.overlaps(box);
-  }
-  // Bodies: at most 2 x 2 cells of the dynamic index.
-  int ix0, iy0, ix1, iy1;
-  w.bodies.shape().range(box, &ix0, &iy0, &ix1, &iy1);
-  w.robot_seen.next();
-  for (int iy = iy0; iy <= iy1; ++iy)
-    for (int ix = ix0; ix <= ix1; ++ix) {
-      const int c = iy * w.bodies.shape().nx + ix;
-      for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
-        if ((size_t)*r == i || !w.robot_seen.first_visit(*r)) continue;
-        const Obb& body = w.scratch[(size_t)*r].next;
-        if (!body.box.overlaps(box)) continue;
-        if (body.radius > 0) {
-          w.near_discs[nd++] = NearDisc{body.centre, body.radius, body.box};
-          continue;
-        }
-        for (int k = 0; k < 4; ++k) {
-          NearSegment& seg = near[n++];
-          body.edge(k, &seg.a, &seg.b);
-          seg.box = Aabb::of_segment(seg.a, seg.b);
-        }
-      }
-    }
-  w.near_count = n;
-  w.near_disc_count = nd;
-}
-
-// The exact bounding box of a sensor's sector (apex p, edges r and l, radius R).
-Aabb sector_box(const Wedge& wg, double R) {
-  Aabb b{wg.p.x(), wg.p.y(), wg.p.x(), wg.p.y()};
-  auto grow = [&](const Vec& q) {
-    b.x0 = min2(b.x0, q.x());
-    b.y0 = min2(b.y0, q.y());
-    b.x1 = max2(b.x1, q.x());
-    b.y1 = max2(b.y1, q.y());
-  };
-  grow(wg.p + wg.r * R);
-  grow(wg.p + wg.l * R);
-  // The arc's extreme points that lie inside the cone: direction c is inside when
-  // cross(r, c) >= 0 and cross(c, l) >= 0, which for the four axes reduces to signs.
-  // Without branches (the cone's direction is random from step to step): R * 0 leaves the box
-  // as it is, since the box already holds the apex.
-  const double px = R * (double)((wg.r.y() <= 0) & (wg.l.y() >= 0));  // +x
-  const double py = R * (double)((wg.r.x() >= 0) & (wg.l.x() <= 0));  // +y
-  const double nx = R * (double)((wg.r.y() >= 0) & (wg.l.y() <= 0));  // -x
-  const double ny = R * (double)((wg.r.x() <= 0) & (wg.l.x() >= 0));  // -y
-  b.x1 = max2(b.x1, wg.p.x() + px);
-  b.y1 = max2(b.y1, wg.p.y() + py);
-  b.x0 = min2(b.x0, wg.p.x() - nx);
-  b.y0 = min2(b.y0, wg.p.y() - ny);
-  return b;
-}
-
 // Rounds to the sensor's step (see SensorGeom::quantum_inverse).
 double quantise(double v, const SensorGeom& g, double q) {
   if (!(q > 0)) return v;
@@ -234,82 +161,6 @@ double output(const SensorGeom& g, double d) {
   if (g.kind == IWS_OUTPUT_DISTANCE) return d;
   if (g.kind == IWS_OUTPUT_CIBERRATO) return d <= 0.01 ? 100.0 : 1.0 / d;
   return iws_proximity_model_output(g.model, d);
-}
-
-// The squared distance from a sensor's apex to the nearest gathered segment inside its sector and
-// range (+inf: none). Candidates first, without branches (whether a box meets the cone is a coin
-// toss to the branch predictor): a segment counts when its box meets the sector's box and is
-// within range. Then squared distances, the root taken by the caller (sqrt is monotonic and
-// correctly rounded, so that equals the minimum of the roots bit for bit).
-double sensor_distance2(iws_world& w, const SensorGeom& g, const Wedge& wedge, const Vec& axis) {
-  const Aabb reach = sector_box(wedge, g.range);
-  const double range2 = g.range * g.range;
-  int32_t* cand = w.candidates.data();
-  double* bound = w.candidate_bounds.data();
-  size_t nc = 0, nearest = 0;
-  const size_t nn = w.near_count;
-  for (size_t j = 0; j < nn; ++j) {
-    const NearSegment& seg = w.near[j];
-    const double d2 = box_distance2(wedge.p, seg.box);
-    cand[nc] = (int32_t)j;
-    bound[nc] = d2;
-    const size_t keep = seg.box.overlaps(reach) & (d2 <= range2);
-    nearest = keep && d2 < bound[nearest] ? nc : nearest;
-    nc += keep;
-  }
-  // The box's distance bounds the segment's from below (and Ciber-Rato's rays are longer still):
-  // the candidate with the nearest box first, then only those whose box is nearer than the best
-  // so far. Skipping one whose bound is not below the best cannot change the minimum.
-  auto exact = [&](size_t c) {
-    const NearSegment& seg = w.near[(size_t)cand[c]];
-    return g.geometry == IWS_GEOMETRY_CIBERRATO ? ciberrato_segment_distance2(wedge, axis, seg.a, seg.b)
-                                                : wedge_segment_distance2(wedge, seg.a, seg.b);
-  };
-  double best2 = nc > 0 ? exact(nearest) : INFINITY;
-  for (size_t c = 0; c < nc; ++c)
-    if (bound[c] < best2) best2 = min2(best2, exact(c));
-  // Disc bodies: exactly, in both geometries (Ciber-Rato's own formula is this one).
-  for (size_t k = 0; k < w.near_disc_count; ++k) {
-    const NearDisc& d = w.near_discs[k];
-    if (d.box.overlaps(reach) && box_distance2(wedge.p, d.box) <= range2)
-      best2 = min2(best2, wedge_disc_distance2(wedge, d.c, d.r));
-  }
-  return best2;
-}
-
-// Every sensor's nearest distance, exact. With near_radius < sense_radius, a first pass over what
-// lies within near_radius of the centre settles each sensor whose answer d has d <= near_radius -
-// |mount|: anything not gathered lies wholly outside the square of half-side near_radius, hence
-// farther than near_radius from the centre and than d from the apex, so it cannot be nearer. The
-// others are scanned again over everything within sense_radius. A minimum over a superset holding
-// every candidate that could win is the same minimum, bit for bit.
-void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& pos, const Vec& u,
-                      const Vec& v, double* dist2) {
-  auto to_world = [&](const Vec& local) { return u * local.x() + v * local.y(); };
-  Wedge wedges[IWS_MAX_SENSORS];
-  Vec axes[IWS_MAX_SENSORS];
-  for (int k = 0; k < m.sensor_count; ++k) {
-    const SensorGeom& g = m.sensors[k];
-    wedges[k] = Wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
-    axes[k] = to_world(g.axis);
-  }
-  bool settled[IWS_MAX_SENSORS];
-  bool all = true;
-  const bool two_pass = m.near_radius < m.sense_radius;
-  if (two_pass) {
-    gather_near(w, i, pos, m.near_radius);
-    for (int k = 0; k < m.sensor_count; ++k) {
-      dist2[k] = sensor_distance2(w, m.sensors[k], wedges[k], axes[k]);
-      // A nanometre of margin for the rounding of the rotated mount and of the boxes.
-      const double sure = m.near_radius - m.sensors[k].mount_distance - 1e-9;
-      settled[k] = sure > 0 && dist2[k] <= sure * sure;
-      all = all && settled[k];
-    }
-    if (all) return;
-  }
-  gather_near(w, i, pos, m.sense_radius);
-  for (int k = 0; k < m.sensor_count; ++k)
-    if (!two_pass || !settled[k]) dist2[k] = sensor_distance2(w, m.sensors[k], wedges[k], axes[k]);
 }
 
 // The readings (model output, noise, quantisation, status) for the distances, in sensor order:
