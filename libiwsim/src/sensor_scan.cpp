@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The proximity scan (see sensor_scan.hpp). For each robot: gather what lies near it once, then
-// for each sensor filter the gathered boxes against the sensor's sector (two at a time), and take
-// exact distances only for the few candidates that could be nearest.
+// The proximity scan (see sensor_scan.hpp). For each robot: place its sensors' apexes, cones and
+// sector boxes at the pose; gather what lies near it once; test every gathered box against every
+// sector (four sensors at a time where the CPU has AVX2), listing each sensor's candidates; then
+// take exact distances only for the few candidates that could be nearest.
 #include "sensor_scan.hpp"
 
 #include <cmath>
@@ -15,6 +16,8 @@
 
 namespace iws {
 namespace {
+
+constexpr int kLanes = SensorLanes::kLanes;
 
 inline double min2(double a, double b) { return b < a ? b : a; }
 inline double max2(double a, double b) { return b > a ? b : a; }
@@ -72,12 +75,6 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
         }
       }
     }
-  // The padding slots: boxes no sector meets (every comparison with them is false), so the
-  // filter may read segments two or four at a time.
-  for (size_t p = n; p < n + NearSet::kPad; ++p) {
-    ns.x0[p] = ns.y0[p] = INFINITY;
-    ns.x1[p] = ns.y1[p] = -INFINITY;
-  }
   ns.count = n;
   ns.disc_count = nd;
 }
@@ -108,113 +105,224 @@ Aabb sector_box(const Wedge& wg, double R) {
   return b;
 }
 
-// Writes bound[j] for every gathered segment: its box's squared distance from the apex p when the
-// box meets `reach` and lies within range (a candidate), +inf otherwise. Returns the least bound.
-// Three forms of the same IEEE operations (maxpd(a, b) is a > b ? a : b, as in box_distance2):
-// four boxes at a time where the CPU has AVX2, two with SSE2, one otherwise. They give the same
-// bounds, and the bounds only choose which exact distances are taken, never what they are.
-double filter_plain(NearSet& ns, const Vec& p, const Aabb& reach, double range2) {
-  double least = INFINITY;
-  for (size_t j = 0; j < ns.count; ++j) {
-    const Aabb box{ns.x0[j], ns.y0[j], ns.x1[j], ns.y1[j]};
-    const double d2 = box_distance2(p, box);
-    ns.bound[j] = box.overlaps(reach) & (d2 <= range2) ? d2 : INFINITY;
-    least = min2(least, ns.bound[j]);
+// One robot's sensors at its pose, as columns padded to whole groups of four (world frame): the
+// apex, the cone's edges, the sector's box and the squared range; then what the filter found.
+// Lanes past the last sensor hold an empty box, which nothing meets.
+struct SensorColumns {
+  int groups = 0;
+  alignas(32) double px[IWS_MAX_SENSORS], py[IWS_MAX_SENSORS];  // apex (m)
+  alignas(32) double rx[IWS_MAX_SENSORS], ry[IWS_MAX_SENSORS];  // clockwise edge (unit)
+  alignas(32) double lx[IWS_MAX_SENSORS], ly[IWS_MAX_SENSORS];  // counter-clockwise edge (unit)
+  alignas(32) double x0[IWS_MAX_SENSORS], y0[IWS_MAX_SENSORS];  // sector box (m)
+  alignas(32) double x1[IWS_MAX_SENSORS], y1[IWS_MAX_SENSORS];
+  alignas(32) double range2[IWS_MAX_SENSORS];                   // m^2
+  int32_t count[IWS_MAX_SENSORS];  // candidates the last filter listed for each sensor
+
+  Wedge wedge(int k) const { return Wedge{Vec(px[k], py[k]), Vec(rx[k], ry[k]), Vec(lx[k], ly[k])}; }
+  Aabb reach(int k) const { return Aabb{x0[k], y0[k], x1[k], y1[k]}; }
+  void empty_lane(int k) {
+    x0[k] = y0[k] = INFINITY;
+    x1[k] = y1[k] = -INFINITY;
+    px[k] = py[k] = rx[k] = ry[k] = lx[k] = ly[k] = range2[k] = 0;
   }
-  return least;
+};
+
+// The columns at pose (pos, u, v). Both forms compute, lane by lane, exactly what the plain one
+// writes out (Eigen's u * x + v * y is u.x * x + v.x * y per coordinate, and min2(a, b) is
+// minpd(b, a)), so the wedges handed to the exact distances are the same bits either way.
+void place_plain(const RobotModel& m, const Vec& pos, const Vec& u, const Vec& v, SensorColumns* c) {
+  const SensorLanes& s = m.lanes;
+  auto to_world = [&](double x, double y) { return Vec(u * x + v * y); };
+  for (int k = 0; k < m.sensor_count; ++k) {
+    const Vec p = pos + to_world(s.mx[k], s.my[k]);
+    const Vec r = to_world(s.rx[k], s.ry[k]), l = to_world(s.lx[k], s.ly[k]);
+    const Aabb box = sector_box(Wedge{p, r, l}, s.range[k]);
+    c->px[k] = p.x(), c->py[k] = p.y();
+    c->rx[k] = r.x(), c->ry[k] = r.y();
+    c->lx[k] = l.x(), c->ly[k] = l.y();
+    c->x0[k] = box.x0, c->y0[k] = box.y0, c->x1[k] = box.x1, c->y1[k] = box.y1;
+    c->range2[k] = s.range[k] * s.range[k];
+  }
 }
 
 #if IWS_X86_SIMD
-double filter_sse2(NearSet& ns, const Vec& p, const Aabb& reach, double range2) {
-  const __m128d px = _mm_set1_pd(p.x()), py = _mm_set1_pd(p.y());
-  const __m128d rx0 = _mm_set1_pd(reach.x0), ry0 = _mm_set1_pd(reach.y0);
-  const __m128d rx1 = _mm_set1_pd(reach.x1), ry1 = _mm_set1_pd(reach.y1);
-  const __m128d r2 = _mm_set1_pd(range2), zero = _mm_setzero_pd(), inf = _mm_set1_pd(INFINITY);
-  __m128d least = inf;
-  for (size_t j = 0; j < ns.count; j += 2) {  // may end in the padding
-    const __m128d x0 = _mm_loadu_pd(&ns.x0[j]), x1 = _mm_loadu_pd(&ns.x1[j]);
-    const __m128d y0 = _mm_loadu_pd(&ns.y0[j]), y1 = _mm_loadu_pd(&ns.y1[j]);
-    const __m128d dx = _mm_max_pd(_mm_max_pd(_mm_sub_pd(x0, px), _mm_sub_pd(px, x1)), zero);
-    const __m128d dy = _mm_max_pd(_mm_max_pd(_mm_sub_pd(y0, py), _mm_sub_pd(py, y1)), zero);
-    const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-    __m128d keep = _mm_and_pd(_mm_cmple_pd(x0, rx1), _mm_cmple_pd(rx0, x1));
-    keep = _mm_and_pd(keep, _mm_and_pd(_mm_cmple_pd(y0, ry1), _mm_cmple_pd(ry0, y1)));
-    keep = _mm_and_pd(keep, _mm_cmple_pd(d2, r2));
-    const __m128d b = _mm_or_pd(_mm_and_pd(keep, d2), _mm_andnot_pd(keep, inf));
-    _mm_storeu_pd(&ns.bound[j], b);
-    least = _mm_min_pd(least, b);
-  }
-  return min2(_mm_cvtsd_f64(least), _mm_cvtsd_f64(_mm_unpackhi_pd(least, least)));
-}
+#define IWS_AVX2 __attribute__((target("avx2"), always_inline)) inline
+IWS_AVX2 __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
+IWS_AVX2 __m256d mul(__m256d a, __m256d b) { return _mm256_mul_pd(a, b); }
+IWS_AVX2 __m256d lo(__m256d a, __m256d b) { return _mm256_min_pd(b, a); }  // min2(a, b)
+IWS_AVX2 __m256d hi(__m256d a, __m256d b) { return _mm256_max_pd(b, a); }  // max2(a, b)
+IWS_AVX2 __m256d le(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
+#undef IWS_AVX2
 
-__attribute__((target("avx2"))) double filter_avx2(NearSet& ns, const Vec& p, const Aabb& reach,
-                                                    double range2) {
-  const __m256d px = _mm256_set1_pd(p.x()), py = _mm256_set1_pd(p.y());
-  const __m256d rx0 = _mm256_set1_pd(reach.x0), ry0 = _mm256_set1_pd(reach.y0);
-  const __m256d rx1 = _mm256_set1_pd(reach.x1), ry1 = _mm256_set1_pd(reach.y1);
-  const __m256d r2 = _mm256_set1_pd(range2), zero = _mm256_setzero_pd();
-  const __m256d inf = _mm256_set1_pd(INFINITY);
-  __m256d least = inf;
-  for (size_t j = 0; j < ns.count; j += 4) {  // may end in the padding
-    const __m256d x0 = _mm256_loadu_pd(&ns.x0[j]), x1 = _mm256_loadu_pd(&ns.x1[j]);
-    const __m256d y0 = _mm256_loadu_pd(&ns.y0[j]), y1 = _mm256_loadu_pd(&ns.y1[j]);
-    const __m256d dx =
-        _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(x0, px), _mm256_sub_pd(px, x1)), zero);
-    const __m256d dy =
-        _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(y0, py), _mm256_sub_pd(py, y1)), zero);
-    const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
-    __m256d keep = _mm256_and_pd(_mm256_cmp_pd(x0, rx1, _CMP_LE_OQ), _mm256_cmp_pd(rx0, x1, _CMP_LE_OQ));
-    keep = _mm256_and_pd(keep, _mm256_and_pd(_mm256_cmp_pd(y0, ry1, _CMP_LE_OQ),
-                                             _mm256_cmp_pd(ry0, y1, _CMP_LE_OQ)));
-    keep = _mm256_and_pd(keep, _mm256_cmp_pd(d2, r2, _CMP_LE_OQ));
-    const __m256d b = _mm256_blendv_pd(inf, d2, keep);
-    _mm256_storeu_pd(&ns.bound[j], b);
-    least = _mm256_min_pd(least, b);
+__attribute__((target("avx2"))) void place_avx2(const RobotModel& m, const Vec& pos, const Vec& u,
+                                                const Vec& v, SensorColumns* c) {
+  const SensorLanes& s = m.lanes;
+  const __m256d ux = _mm256_set1_pd(u.x()), uy = _mm256_set1_pd(u.y());
+  const __m256d vx = _mm256_set1_pd(v.x()), vy = _mm256_set1_pd(v.y());
+  const __m256d ox = _mm256_set1_pd(pos.x()), oy = _mm256_set1_pd(pos.y());
+  const __m256d zero = _mm256_setzero_pd();
+  for (int g = 0; g < c->groups; ++g) {
+    const int k = g * kLanes;
+    const __m256d mx = _mm256_load_pd(s.mx + k), my = _mm256_load_pd(s.my + k);
+    const __m256d rlx = _mm256_load_pd(s.rx + k), rly = _mm256_load_pd(s.ry + k);
+    const __m256d llx = _mm256_load_pd(s.lx + k), lly = _mm256_load_pd(s.ly + k);
+    const __m256d R = _mm256_load_pd(s.range + k);
+    const __m256d px = add(ox, add(mul(ux, mx), mul(vx, my)));
+    const __m256d py = add(oy, add(mul(uy, mx), mul(vy, my)));
+    const __m256d rx = add(mul(ux, rlx), mul(vx, rly)), ry = add(mul(uy, rlx), mul(vy, rly));
+    const __m256d lx = add(mul(ux, llx), mul(vx, lly)), ly = add(mul(uy, llx), mul(vy, lly));
+    // sector_box, four at a time.
+    const __m256d trx = add(px, mul(rx, R)), tryy = add(py, mul(ry, R));
+    const __m256d tlx = add(px, mul(lx, R)), tly = add(py, mul(ly, R));
+    __m256d x0 = lo(lo(px, trx), tlx), x1 = hi(hi(px, trx), tlx);
+    __m256d y0 = lo(lo(py, tryy), tly), y1 = hi(hi(py, tryy), tly);
+    const __m256d ex = _mm256_and_pd(_mm256_and_pd(le(ry, zero), le(zero, ly)), R);  // +x
+    const __m256d ey = _mm256_and_pd(_mm256_and_pd(le(zero, rx), le(lx, zero)), R);  // +y
+    const __m256d wx = _mm256_and_pd(_mm256_and_pd(le(zero, ry), le(ly, zero)), R);  // -x
+    const __m256d wy = _mm256_and_pd(_mm256_and_pd(le(rx, zero), le(zero, lx)), R);  // -y
+    x1 = hi(x1, add(px, ex));
+    y1 = hi(y1, add(py, ey));
+    x0 = lo(x0, _mm256_sub_pd(px, wx));
+    y0 = lo(y0, _mm256_sub_pd(py, wy));
+    _mm256_store_pd(c->px + k, px), _mm256_store_pd(c->py + k, py);
+    _mm256_store_pd(c->rx + k, rx), _mm256_store_pd(c->ry + k, ry);
+    _mm256_store_pd(c->lx + k, lx), _mm256_store_pd(c->ly + k, ly);
+    _mm256_store_pd(c->x0 + k, x0), _mm256_store_pd(c->y0 + k, y0);
+    _mm256_store_pd(c->x1 + k, x1), _mm256_store_pd(c->y1 + k, y1);
+    _mm256_store_pd(c->range2 + k, mul(R, R));
   }
-  const __m128d half = _mm_min_pd(_mm256_castpd256_pd128(least), _mm256_extractf128_pd(least, 1));
-  return min2(_mm_cvtsd_f64(half), _mm_cvtsd_f64(_mm_unpackhi_pd(half, half)));
 }
 #endif
 
-double filter_candidates(NearSet& ns, const Vec& p, const Aabb& reach, double range2) {
+void place(const RobotModel& m, NearSet::Width width, const Vec& pos, const Vec& u, const Vec& v,
+           SensorColumns* c) {
+  c->groups = (m.sensor_count + kLanes - 1) / kLanes;
 #if IWS_X86_SIMD
-  if (ns.width == NearSet::kWide4) return filter_avx2(ns, p, reach, range2);
-  if (ns.width == NearSet::kWide2) return filter_sse2(ns, p, reach, range2);
+  if (width == NearSet::kWide4) place_avx2(m, pos, u, v, c);
+  else place_plain(m, pos, u, v, c);
+#else
+  (void)width;
+  place_plain(m, pos, u, v, c);
 #endif
-  return filter_plain(ns, p, reach, range2);
+  for (int k = m.sensor_count; k < c->groups * kLanes; ++k) c->empty_lane(k);
 }
 
-// The squared distance from a sensor's apex to the nearest gathered segment or disc inside its
-// sector and range (+inf: none). Squared distances throughout, the root taken by the caller
+// Lists, for every sensor k, the gathered segments j whose box meets its sector's box within
+// range (the candidates), each with its bound: the squared distance from the apex to the box.
+// The two forms perform the same IEEE operations (maxpd(a, b) is a > b ? a : b, as in
+// box_distance2), so they list the same candidates with the same bounds; and the bounds only
+// choose which exact distances are taken, never what those are.
+void list_plain(NearSet& ns, SensorColumns& c) {
+  for (int k = 0; k < c.groups * kLanes; ++k) {
+    const Aabb reach = c.reach(k);
+    const Vec p(c.px[k], c.py[k]);
+    int32_t* cj = &ns.cand[ns.list_at(k)];
+    double* cb = &ns.cand_bound[ns.list_at(k)];
+    int32_t n = 0;
+    for (size_t j = 0; j < ns.count; ++j) {
+      const Aabb box{ns.x0[j], ns.y0[j], ns.x1[j], ns.y1[j]};
+      const double d2 = box_distance2(p, box);
+      cj[n] = (int32_t)j;
+      cb[n] = d2;
+      n += box.overlaps(reach) & (d2 <= c.range2[k]);
+    }
+    c.count[k] = n;
+  }
+}
+
+#if IWS_X86_SIMD
+__attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
+  const __m256d zero = _mm256_setzero_pd();
+  for (int g = 0; g < c.groups; ++g) {
+    const int k = g * kLanes;
+    const __m256d px = _mm256_load_pd(c.px + k), py = _mm256_load_pd(c.py + k);
+    const __m256d rx0 = _mm256_load_pd(c.x0 + k), ry0 = _mm256_load_pd(c.y0 + k);
+    const __m256d rx1 = _mm256_load_pd(c.x1 + k), ry1 = _mm256_load_pd(c.y1 + k);
+    const __m256d r2 = _mm256_load_pd(c.range2 + k);
+    int32_t n[kLanes] = {0, 0, 0, 0};
+    alignas(32) double d2s[kLanes];
+    for (size_t j = 0; j < ns.count; ++j) {
+      const __m256d x0 = _mm256_broadcast_sd(&ns.x0[j]), x1 = _mm256_broadcast_sd(&ns.x1[j]);
+      const __m256d y0 = _mm256_broadcast_sd(&ns.y0[j]), y1 = _mm256_broadcast_sd(&ns.y1[j]);
+      const __m256d dx =
+          _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(x0, px), _mm256_sub_pd(px, x1)), zero);
+      const __m256d dy =
+          _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(y0, py), _mm256_sub_pd(py, y1)), zero);
+      const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+      // Aabb::overlaps(reach) for the box, then within range.
+      __m256d keep = _mm256_and_pd(_mm256_cmp_pd(x0, rx1, _CMP_LE_OQ),
+                                   _mm256_cmp_pd(rx0, x1, _CMP_LE_OQ));
+      keep = _mm256_and_pd(keep, _mm256_and_pd(_mm256_cmp_pd(y0, ry1, _CMP_LE_OQ),
+                                               _mm256_cmp_pd(ry0, y1, _CMP_LE_OQ)));
+      keep = _mm256_and_pd(keep, _mm256_cmp_pd(d2, r2, _CMP_LE_OQ));
+      int mask = _mm256_movemask_pd(keep);
+      if (mask == 0) continue;  // most boxes meet none of the four sectors
+      _mm256_store_pd(d2s, d2);
+      for (; mask != 0; mask &= mask - 1) {
+        const int lane = __builtin_ctz((unsigned)mask);
+        const size_t at = ns.list_at(k + lane) + (size_t)n[lane]++;
+        ns.cand[at] = (int32_t)j;
+        ns.cand_bound[at] = d2s[lane];
+      }
+    }
+    for (int lane = 0; lane < kLanes; ++lane) c.count[k + lane] = n[lane];
+  }
+}
+#endif
+
+// Sensor k's squared distance to the nearest gathered segment or disc inside its sector and range
+// (+inf: none), from its candidates. Squared distances throughout, the root taken by the caller
 // (sqrt is monotonic and correctly rounded, so that equals the minimum of the roots bit for bit).
-double sensor_distance2(NearSet& ns, const SensorGeom& g, const Wedge& wedge, const Vec& axis) {
-  const Aabb reach = sector_box(wedge, g.range);
-  const double range2 = g.range * g.range;
-  auto exact = [&](size_t j) {
-    return g.geometry == IWS_GEOMETRY_CIBERRATO
-               ? ciberrato_segment_distance2(wedge, axis, ns.a[j], ns.b[j])
-               : wedge_segment_distance2(wedge, ns.a[j], ns.b[j]);
-  };
+double nearest2(const NearSet& ns, const SensorColumns& c, int k, const SensorGeom& g,
+                const Vec& u, const Vec& v) {
+  const int32_t n = c.count[k];
+  const Wedge wedge = c.wedge(k);
   double best2 = INFINITY;
-  const double least = ns.count > 0 ? filter_candidates(ns, wedge.p, reach, range2) : INFINITY;
-  if (least < INFINITY) {
+  if (n > 0) {
+    const Vec axis = g.geometry == IWS_GEOMETRY_CIBERRATO ? Vec(u * g.axis.x() + v * g.axis.y())
+                                                          : Vec(0, 0);
+    auto exact = [&](int32_t j) {
+      return g.geometry == IWS_GEOMETRY_CIBERRATO
+                 ? ciberrato_segment_distance2(wedge, axis, ns.a[(size_t)j], ns.b[(size_t)j])
+                 : wedge_segment_distance2(wedge, ns.a[(size_t)j], ns.b[(size_t)j]);
+    };
     // A box's distance bounds its segment's from below (and Ciber-Rato's rays are longer still):
     // the candidate with the nearest box first, then only those whose box is nearer than the
     // best so far. Skipping one whose bound is not below the best cannot change the minimum.
-    const double* bound = ns.bound.data();
-    size_t first = 0;
-    while (bound[first] != least) ++first;
-    best2 = exact(first);
-    for (size_t j = 0; j < ns.count; ++j)
-      if (bound[j] < best2 && j != first) best2 = min2(best2, exact(j));
+    const int32_t* cj = &ns.cand[ns.list_at(k)];
+    const double* cb = &ns.cand_bound[ns.list_at(k)];
+    int32_t first = 0;
+    for (int32_t q = 1; q < n; ++q) first = cb[q] < cb[first] ? q : first;
+    best2 = exact(cj[first]);
+    for (int32_t q = 0; q < n; ++q)
+      if (cb[q] < best2 && q != first) best2 = min2(best2, exact(cj[q]));
   }
   // Disc bodies: exactly, in both geometries (Ciber-Rato's own formula is this one).
-  for (size_t k = 0; k < ns.disc_count; ++k) {
-    const Aabb& box = ns.disc_box[k];
-    if (box.overlaps(reach) && box_distance2(wedge.p, box) <= range2)
-      best2 = min2(best2, wedge_disc_distance2(wedge, ns.disc_c[k], ns.disc_r[k]));
+  const Aabb reach = c.reach(k);
+  for (size_t d = 0; d < ns.disc_count; ++d) {
+    const Aabb& box = ns.disc_box[d];
+    if (box.overlaps(reach) && box_distance2(wedge.p, box) <= c.range2[k])
+      best2 = min2(best2, wedge_disc_distance2(wedge, ns.disc_c[d], ns.disc_r[d]));
   }
   return best2;
+}
+
+// Every sensor's squared distance over what gather_near last gathered, except those `skip` marks
+// (nullptr: none).
+void scan(NearSet& ns, const RobotModel& m, SensorColumns& c, const Vec& u, const Vec& v,
+          const bool* skip, double* dist2) {
+#if IWS_X86_SIMD
+  if (ns.width == NearSet::kWide4) list_avx2(ns, c);
+  else list_plain(ns, c);
+#else
+  list_plain(ns, c);
+#endif
+  for (int k = 0; k < m.sensor_count; ++k) {
+    if (skip && skip[k]) continue;
+    // Most sensors, most steps, have nothing to measure.
+    const bool none = c.count[k] == 0 && ns.disc_count == 0;
+    dist2[k] = none ? INFINITY : nearest2(ns, c, k, m.sensors[k], u, v);
+  }
 }
 
 }  // namespace
@@ -222,16 +330,17 @@ double sensor_distance2(NearSet& ns, const SensorGeom& g, const Wedge& wedge, co
 NearSet::Width NearSet::widest() {
 #if IWS_X86_SIMD
   if (__builtin_cpu_supports("avx2")) return kWide4;
-  return kWide2;
-#else
-  return kPlain;
 #endif
+  return kPlain;
 }
 
 void NearSet::reserve(size_t segments, size_t discs) {
-  for (std::vector<double>* col : {&x0, &y0, &x1, &y1, &bound}) col->resize(segments + kPad);
+  for (std::vector<double>* col : {&x0, &y0, &x1, &y1}) col->resize(segments);
   a.resize(segments);
   b.resize(segments);
+  list_stride = segments;
+  cand.resize(segments * IWS_MAX_SENSORS);
+  cand_bound.resize(segments * IWS_MAX_SENSORS);
   disc_c.resize(discs);
   disc_r.resize(discs);
   disc_box.resize(discs);
@@ -245,21 +354,15 @@ void NearSet::reserve(size_t segments, size_t discs) {
 // every candidate that could win is the same minimum, bit for bit.
 void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& pos, const Vec& u,
                       const Vec& v, double* dist2) {
-  auto to_world = [&](const Vec& local) { return u * local.x() + v * local.y(); };
-  Wedge wedges[IWS_MAX_SENSORS];
-  Vec axes[IWS_MAX_SENSORS];
-  for (int k = 0; k < m.sensor_count; ++k) {
-    const SensorGeom& g = m.sensors[k];
-    wedges[k] = Wedge{pos + to_world(g.mount), to_world(g.r), to_world(g.l)};
-    axes[k] = to_world(g.axis);
-  }
+  SensorColumns c;
+  place(m, w.near.width, pos, u, v, &c);
   bool settled[IWS_MAX_SENSORS];
-  bool all = true;
   const bool two_pass = m.near_radius < m.sense_radius;
   if (two_pass) {
     gather_near(w, i, pos, m.near_radius);
+    scan(w.near, m, c, u, v, nullptr, dist2);
+    bool all = true;
     for (int k = 0; k < m.sensor_count; ++k) {
-      dist2[k] = sensor_distance2(w.near, m.sensors[k], wedges[k], axes[k]);
       // A nanometre of margin for the rounding of the rotated mount and of the boxes.
       const double sure = m.near_radius - m.sensors[k].mount_distance - 1e-9;
       settled[k] = sure > 0 && dist2[k] <= sure * sure;
@@ -268,8 +371,22 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
     if (all) return;
   }
   gather_near(w, i, pos, m.sense_radius);
-  for (int k = 0; k < m.sensor_count; ++k)
-    if (!two_pass || !settled[k]) dist2[k] = sensor_distance2(w.near, m.sensors[k], wedges[k], axes[k]);
+  scan(w.near, m, c, u, v, two_pass ? settled : nullptr, dist2);
+}
+
+void set_lanes(RobotModel* m) {
+  SensorLanes& s = m->lanes;
+  for (int k = 0; k < IWS_MAX_SENSORS; ++k) {
+    const bool used = k < m->sensor_count;
+    const SensorGeom& g = m->sensors[k];
+    s.mx[k] = used ? g.mount.x() : 0;
+    s.my[k] = used ? g.mount.y() : 0;
+    s.rx[k] = used ? g.r.x() : 0;
+    s.ry[k] = used ? g.r.y() : 0;
+    s.lx[k] = used ? g.l.x() : 0;
+    s.ly[k] = used ? g.l.y() : 0;
+    s.range[k] = used ? g.range : 0;
+  }
 }
 
 }  // namespace iws

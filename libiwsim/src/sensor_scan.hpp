@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geometry.hpp"
+#include "iwsim/base.h"
 
 struct iws_world;
 
@@ -13,14 +14,23 @@ namespace iws {
 
 struct RobotModel;
 
+// A robot's sensor cones as columns (robot frame), filled once when the robot is added: the scan
+// places four at a time. Lanes past the last sensor are zero.
+struct SensorLanes {
+  static constexpr int kLanes = 4;  // sensors a pass handles at once
+  alignas(32) double mx[IWS_MAX_SENSORS], my[IWS_MAX_SENSORS];  // mount (m)
+  alignas(32) double rx[IWS_MAX_SENSORS], ry[IWS_MAX_SENSORS];  // clockwise edge (unit)
+  alignas(32) double lx[IWS_MAX_SENSORS], ly[IWS_MAX_SENSORS];  // counter-clockwise edge (unit)
+  alignas(32) double range[IWS_MAX_SENSORS];                    // m
+};
+static_assert(IWS_MAX_SENSORS % SensorLanes::kLanes == 0, "sensor lanes come in fours");
+
 // What one robot's sensors might see this step: segments (wall edges, edges of rectangular
 // bodies) and disc bodies near it. Segments are kept as columns (structure of arrays) so the
-// candidate filter reads each box coordinate as a contiguous run and can test two boxes at once.
+// candidate filter reads each box coordinate as a contiguous run.
 // Owned by the world, sized when robots are added (reserve), never inside a step.
 struct NearSet {
-  // Segment j: endpoints a[j]-b[j], box [x0, x1] x [y0, y1]. kPad padding slots beyond the last
-  // gathered one hold boxes that meet nothing, so the filter can read four at a time.
-  static constexpr size_t kPad = 3;
+  // Segment j: endpoints a[j]-b[j], box [x0, x1] x [y0, y1].
   std::vector<double> x0, y0, x1, y1;
   std::vector<Vec> a, b;
   size_t count = 0;
@@ -29,16 +39,23 @@ struct NearSet {
   std::vector<double> disc_r;
   std::vector<Aabb> disc_box;
   size_t disc_count = 0;
-  // Per-sensor scratch: segment j's lower bound for the sensor being read (+inf: not a candidate).
-  std::vector<double> bound;
-  // How many boxes the filter tests at once: the widest the CPU offers, chosen when the world is
-  // built. Every width gives the same results (tests compare them); only the speed differs.
-  enum Width { kPlain = 1, kWide2 = 2, kWide4 = 4 };
+  // Scratch of the scan: each sensor's candidates (indices of segments) and their bounds, a list
+  // of room list_stride per sensor.
+  std::vector<int32_t> cand;
+  std::vector<double> cand_bound;
+  size_t list_stride = 0;
+  size_t list_at(int sensor) const { return (size_t)sensor * list_stride; }
+  // How many sensors the scan handles at once: the widest the CPU offers, chosen when the world
+  // is built. Every width gives the same results (a test compares them); only the speed differs.
+  enum Width { kPlain = 1, kWide4 = 4 };
   Width width = kPlain;
   static Width widest();
 
   void reserve(size_t segments, size_t discs);
 };
+
+// Fills m->lanes from m->sensors and m->sensor_count.
+void set_lanes(RobotModel* m);
 
 // Every sensor's squared exact distance (+inf: nothing in its cone) of robot i, at pose `pos`
 // with unit axes u (heading) and v (left), written to dist2[0 .. sensor_count).

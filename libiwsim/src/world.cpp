@@ -14,6 +14,8 @@ using iws::fail;
 using iws::Vec;
 
 int iws_world::index_of(int id) const {
+  // Ids are usually 1..n in order (they are given out that way): then robot id sits at id - 1.
+  if (id >= 1 && (size_t)id <= models.size() && models[(size_t)id - 1].id == id) return id - 1;
   auto it = std::lower_bound(models.begin(), models.end(), id,
                              [](const iws::RobotModel& m, int v) { return m.id < v; });
   if (it == models.end() || it->id != id) return -1;
@@ -266,6 +268,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     double mount = 0;
     for (int k = 0; k < d.sensor_count; ++k) mount = std::fmax(mount, m.sensors[k].mount_distance);
     m.near_radius = mount + 2.0 < 0.5 * m.sense_radius ? mount + 2.0 : m.sense_radius;
+    iws::set_lanes(&m);
 
     iws::RobotState s;
     std::memset(&s, 0, sizeof s);

@@ -55,6 +55,7 @@ struct RobotModel {
   double union_extent;   // m: largest side of the one box indexed around both bodies of a step
   size_t cells_bound;    // most grid cells one indexed box can overlap
   SensorGeom sensors[IWS_MAX_SENSORS];
+  SensorLanes lanes;  // the sensors' cones again, as columns for the scan
 };
 
 // A robot's body at a pose, of its shape.
