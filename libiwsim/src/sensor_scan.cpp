@@ -58,8 +58,8 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
       const int c = iy * w.bodies.shape().nx + ix;
       for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
         if ((size_t)*r == i || !w.robot_seen.first_visit(*r)) continue;
+        if (!w.next_boxes[(size_t)*r].overlaps(box)) continue;
         const Obb& body = w.scratch[(size_t)*r].next;
-        if (!body.box.overlaps(box)) continue;
         if (body.radius > 0) {
           ns.disc_c[nd] = body.centre;
           ns.disc_r[nd] = body.radius;
@@ -386,6 +386,8 @@ void set_lanes(RobotModel* m) {
     s.lx[k] = used ? g.l.x() : 0;
     s.ly[k] = used ? g.l.y() : 0;
     s.range[k] = used ? g.range : 0;
+    s.no_return[k] = used ? g.no_return : 0;
+    s.id[k] = used ? g.id : 0;
   }
 }
 

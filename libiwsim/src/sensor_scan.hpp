@@ -22,6 +22,9 @@ struct SensorLanes {
   alignas(32) double rx[IWS_MAX_SENSORS], ry[IWS_MAX_SENSORS];  // clockwise edge (unit)
   alignas(32) double lx[IWS_MAX_SENSORS], ly[IWS_MAX_SENSORS];  // counter-clockwise edge (unit)
   alignas(32) double range[IWS_MAX_SENSORS];                    // m
+  // And what reading a sensor that saw nothing needs, so such a sensor is read from here only.
+  double no_return[IWS_MAX_SENSORS];
+  int32_t id[IWS_MAX_SENSORS];
 };
 static_assert(IWS_MAX_SENSORS % SensorLanes::kLanes == 0, "sensor lanes come in fours");
 

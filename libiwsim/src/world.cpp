@@ -195,6 +195,7 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     w->state.robots.reserve((size_t)def->max_robots);
     w->state.inboxes.reserve((size_t)def->max_robots);
     w->scratch.reserve((size_t)def->max_robots);
+    w->next_boxes.reserve((size_t)def->max_robots);
     // Near segments: every static edge plus four per robot, the most one robot can gather.
     w->near.reserve(w->statics.edges.size() + 4 * (size_t)def->max_robots, (size_t)def->max_robots);
     w->near.width = iws::NearSet::widest();
@@ -285,6 +286,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     empty.count = empty.bytes = 0;
     w->state.inboxes.insert(w->state.inboxes.begin() + (long)at, empty);
     w->scratch.resize(w->models.size());
+    w->next_boxes.resize(w->models.size());
     w->bodies_valid = false;
   } catch (const std::bad_alloc&) {
     return fail(err, IWS_ERR_MEMORY, "out of memory adding a robot");
@@ -303,6 +305,7 @@ iws_status iws_world_remove_robot(iws_world* w, int id) {
   w->state.robots.erase(w->state.robots.begin() + i);
   w->state.inboxes.erase(w->state.inboxes.begin() + i);
   w->scratch.resize(w->models.size());
+  w->next_boxes.resize(w->models.size());
   w->bodies_valid = false;
   return IWS_OK;
 }

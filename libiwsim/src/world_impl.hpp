@@ -119,6 +119,8 @@ struct iws_world {
   // Per-step scratch, sized when robots are added (never inside a step).
   std::vector<iws::RobotScratch> scratch;
   iws::DynamicIndex bodies;
+  // scratch[i].next.box again, compactly: the sensor scan tests every nearby body's box first.
+  std::vector<iws::Aabb> next_boxes;
   iws::Stamps edge_seen, polygon_seen, robot_seen;
   // scratch[i].next holds each robot's body at its current pose (the last step's result). Any
   // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.

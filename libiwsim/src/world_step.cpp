@@ -168,17 +168,18 @@ double output(const SensorGeom& g, double d) {
 void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const double* dist2) {
   iws_robot_state& s = rs.pub;
   const bool noise = w.def.noise != 0;
+  const SensorLanes& lanes = m.lanes;  // what a sensor with nothing in range needs, compactly
   for (int k = 0; k < m.sensor_count; ++k) {
-    const SensorGeom& g = m.sensors[k];
     const double dist = std::sqrt(dist2[k]);
     iws_proximity_reading& out = s.proximity[k];
-    out.id = g.id;
-    if (!(dist <= g.range)) {
+    out.id = lanes.id[k];
+    if (!(dist <= lanes.range[k])) {
       out.status = IWS_PROX_NO_RETURN;
-      out.value = g.no_return;
+      out.value = lanes.no_return[k];
       out.distance = -1;
       continue;
     }
+    const SensorGeom& g = m.sensors[k];
     out.distance = dist;
     if (noise && g.dropout > 0 && rs.rng.uniform() < g.dropout) {
       out.status = IWS_PROX_DROPOUT;
@@ -305,7 +306,10 @@ extern "C" void iws_world_step(iws_world* w) {
                touches_walls(w->statics, sc.next, &w->edge_seen, &w->polygon_seen) ||
                touches_bodies(*w, (int)i, sc.next);
   }
-  for (size_t i = 0; i < n; ++i) commit(*w, w->models[i], w->state.robots[i], w->scratch[i]);
+  for (size_t i = 0; i < n; ++i) {
+    commit(*w, w->models[i], w->state.robots[i], w->scratch[i]);
+    w->next_boxes[i] = w->scratch[i].next.box;
+  }
   // Sensors see the committed bodies (scratch.next now holds each robot's final body).
   for (size_t i = 0; i < n; ++i) {
     RobotState& rs = w->state.robots[i];
