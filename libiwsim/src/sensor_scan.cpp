@@ -374,11 +374,11 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
   scan(w.near, m, c, u, v, two_pass ? settled : nullptr, dist2);
 }
 
-void set_lanes(RobotModel* m) {
+void set_lanes(RobotModel* m, const SensorGeom* geoms) {
   SensorLanes& s = m->lanes;
   for (int k = 0; k < IWS_MAX_SENSORS; ++k) {
     const bool used = k < m->sensor_count;
-    const SensorGeom& g = m->sensors[k];
+    const SensorGeom& g = geoms[used ? k : 0];
     s.mx[k] = used ? g.mount.x() : 0;
     s.my[k] = used ? g.mount.y() : 0;
     s.rx[k] = used ? g.r.x() : 0;

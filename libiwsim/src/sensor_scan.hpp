@@ -57,8 +57,8 @@ struct NearSet {
   void reserve(size_t segments, size_t discs);
 };
 
-// Fills m->lanes from m->sensors and m->sensor_count.
-void set_lanes(RobotModel* m);
+// Fills m->lanes from its sensor_count sensors `geoms`.
+void set_lanes(RobotModel* m, const struct SensorGeom* geoms);
 
 // Every sensor's squared exact distance (+inf: nothing in its cone) of robot i, at pose `pos`
 // with unit axes u (heading) and v (left), written to dist2[0 .. sensor_count).

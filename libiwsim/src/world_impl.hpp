@@ -15,24 +15,28 @@
 namespace iws {
 
 // A proximity sensor's fixed geometry in the robot frame, precomputed when the robot is added so
-// the step needs one rotation per robot instead of trigonometry per sensor.
-// It also carries the model's fields the step reads, so reading a sensor touches this compact
-// array only, not the 14 KB definition.
-struct SensorGeom {
-  Vec mount;     // m, robot frame
-  double mount_distance;  // m, |mount|: how far the apex is from the centre of movement
-  Vec r, l;      // unit vectors of the cone's clockwise and counter-clockwise edges, robot frame
-  Vec axis;      // unit vector of the cone's axis, robot frame (Ciber-Rato's middle ray)
-  iws_sensor_geometry geometry;
-  double range;  // m, max_range
-  const iws_proximity_model* model;  // into iws_world::defs (the curve table lives there)
+// the step needs one rotation per robot instead of trigonometry per sensor, and the model's fields
+// the step reads, so reading a sensor touches this compact record only, not the 12 KB definition.
+// Line-aligned, with what a reading needs first: a sensor that saw something costs the step one
+// cache line here (one that saw nothing is read from RobotModel::lanes alone).
+struct alignas(64) SensorGeom {
+  // What reading a sensor that saw something needs, in its first cache line.
   iws_output_kind kind;
-  int32_t id;
-  double min_range, no_return, noise_sd, noise_rel, quantum, dropout;
+  iws_sensor_geometry geometry;
+  double min_range, noise_sd, noise_rel, quantum, dropout;
   // Steps like 0.1 or 0.01 round by dividing by their integer inverse (10, 100) instead of
   // multiplying by the step, so 0.2 comes out as the double nearest 0.2. 0 when the step is not
   // such a fraction.
   double quantum_inverse;
+  const iws_proximity_model* model;  // into iws_world::defs (the curve table lives there)
+  // The rest (the scan reads its copies in RobotModel::lanes).
+  Vec axis;      // unit vector of the cone's axis, robot frame (Ciber-Rato's middle ray)
+  double mount_distance;  // m, |mount|: how far the apex is from the centre of movement
+  Vec mount;     // m, robot frame
+  Vec r, l;      // unit vectors of the cone's clockwise and counter-clockwise edges, robot frame
+  double range;  // m, max_range
+  double no_return;
+  int32_t id;
 };
 
 // What the step reads of a robot's definition, copied compactly (the full iws_robot_def is 12 KB
@@ -54,8 +58,10 @@ struct RobotModel {
   double near_radius;
   double union_extent;   // m: largest side of the one box indexed around both bodies of a step
   size_t cells_bound;    // most grid cells one indexed box can overlap
-  SensorGeom sensors[IWS_MAX_SENSORS];
-  SensorLanes lanes;  // the sensors' cones again, as columns for the scan
+  SensorLanes lanes;  // the sensors' cones and what a silent sensor reads, as columns
+  // sensor_count entries in iws_world::sensor_geoms (kept apart so that the models, which every
+  // pass of the step walks, stay small). Relinked whenever robots are added or removed.
+  const SensorGeom* sensors = nullptr;
 };
 
 // A robot's body at a pose, of its shape.
@@ -114,6 +120,7 @@ struct iws_world {
   iws::SenseIndex sensing;              // wall edges per cell within the farthest sensor's reach
   std::vector<iws_robot_def> defs;      // ascending id: the definitions as added
   std::vector<iws::RobotModel> models;  // parallel to defs: the step's compact copy
+  std::vector<iws::SensorGeom> sensor_geoms;  // every robot's sensors, in the order of models
   iws::WorldState state;
 
   // Per-step scratch, sized when robots are added (never inside a step).
