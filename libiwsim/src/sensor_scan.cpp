@@ -30,13 +30,16 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
   const Aabb box{centre.x() - radius, centre.y() - radius, centre.x() + radius,
                  centre.y() + radius};
   size_t n = 0, nd = 0;
+  // Raw column pointers: the compiler would otherwise reload each vector's data every store.
+  double *x0 = ns.x0.data(), *y0 = ns.y0.data(), *x1 = ns.x1.data(), *y1 = ns.y1.data();
+  Vec *pa = ns.a.data(), *pb = ns.b.data();
   auto put = [&](const Vec& a, const Vec& b, const Aabb& eb) {
-    ns.x0[n] = eb.x0;
-    ns.y0[n] = eb.y0;
-    ns.x1[n] = eb.x1;
-    ns.y1[n] = eb.y1;
-    ns.a[n] = a;
-    ns.b[n] = b;
+    x0[n] = eb.x0;
+    y0[n] = eb.y0;
+    x1[n] = eb.x1;
+    y1[n] = eb.y1;
+    pa[n] = a;
+    pb[n] = b;
   };
   // Walls: the one list of the sensing index's cell that holds the centre.
   const SenseIndex& si = w.sensing;
@@ -244,19 +247,20 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
     for (size_t j = 0; j < ns.count; ++j) {
       const __m256d x0 = _mm256_broadcast_sd(&ns.x0[j]), x1 = _mm256_broadcast_sd(&ns.x1[j]);
       const __m256d y0 = _mm256_broadcast_sd(&ns.y0[j]), y1 = _mm256_broadcast_sd(&ns.y1[j]);
+      // Aabb::overlaps(reach) for the box first: most boxes meet none of the four sectors.
+      __m256d keep = _mm256_and_pd(_mm256_cmp_pd(x0, rx1, _CMP_LE_OQ),
+                                   _mm256_cmp_pd(rx0, x1, _CMP_LE_OQ));
+      keep = _mm256_and_pd(keep, _mm256_and_pd(_mm256_cmp_pd(y0, ry1, _CMP_LE_OQ),
+                                               _mm256_cmp_pd(ry0, y1, _CMP_LE_OQ)));
+      if (_mm256_testz_pd(keep, keep)) continue;
+      // Then within range.
       const __m256d dx =
           _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(x0, px), _mm256_sub_pd(px, x1)), zero);
       const __m256d dy =
           _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(y0, py), _mm256_sub_pd(py, y1)), zero);
       const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
-      // Aabb::overlaps(reach) for the box, then within range.
-      __m256d keep = _mm256_and_pd(_mm256_cmp_pd(x0, rx1, _CMP_LE_OQ),
-                                   _mm256_cmp_pd(rx0, x1, _CMP_LE_OQ));
-      keep = _mm256_and_pd(keep, _mm256_and_pd(_mm256_cmp_pd(y0, ry1, _CMP_LE_OQ),
-                                               _mm256_cmp_pd(ry0, y1, _CMP_LE_OQ)));
       keep = _mm256_and_pd(keep, _mm256_cmp_pd(d2, r2, _CMP_LE_OQ));
       int mask = _mm256_movemask_pd(keep);
-      if (mask == 0) continue;  // most boxes meet none of the four sectors
       _mm256_store_pd(d2s, d2);
       for (; mask != 0; mask &= mask - 1) {
         const int lane = __builtin_ctz((unsigned)mask);

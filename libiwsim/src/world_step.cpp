@@ -170,7 +170,8 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const dou
   const bool noise = w.def.noise != 0;
   const SensorLanes& lanes = m.lanes;  // what a sensor with nothing in range needs, compactly
   for (int k = 0; k < m.sensor_count; ++k) {
-    const double dist = std::sqrt(dist2[k]);
+    // sqrt(+inf) is +inf, beyond any range: most sensors need no root.
+    const double dist = dist2[k] == INFINITY ? INFINITY : std::sqrt(dist2[k]);
     iws_proximity_reading& out = s.proximity[k];
     out.id = lanes.id[k];
     if (!(dist <= lanes.range[k])) {
