@@ -74,12 +74,12 @@ struct Obb {
     o.hx = width * 0.5;
     o.hy = half;
     o.box = Aabb{o.corner[0].x(), o.corner[0].y(), o.corner[0].x(), o.corner[0].y()};
-    for (int k = 1; k < 4; ++k) {
+    for (int k = 1; k < 4; ++k) {  // selects, not branches: the heading is random
       const double x = o.corner[k].x(), y = o.corner[k].y();
-      if (x < o.box.x0) o.box.x0 = x;
-      if (x > o.box.x1) o.box.x1 = x;
-      if (y < o.box.y0) o.box.y0 = y;
-      if (y > o.box.y1) o.box.y1 = y;
+      o.box.x0 = x < o.box.x0 ? x : o.box.x0;
+      o.box.x1 = x > o.box.x1 ? x : o.box.x1;
+      o.box.y0 = y < o.box.y0 ? y : o.box.y0;
+      o.box.y1 = y > o.box.y1 ? y : o.box.y1;
     }
     return o;
   }

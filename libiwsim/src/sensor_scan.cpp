@@ -277,16 +277,16 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
 // Sensor k's squared distance to the nearest gathered segment or disc inside its sector and range
 // (+inf: none), from its candidates. Squared distances throughout, the root taken by the caller
 // (sqrt is monotonic and correctly rounded, so that equals the minimum of the roots bit for bit).
-double nearest2(const NearSet& ns, const SensorColumns& c, int k, const SensorGeom& g,
+double nearest2(const NearSet& ns, const SensorColumns& c, int k, const SensorLanes& g,
                 const Vec& u, const Vec& v) {
   const int32_t n = c.count[k];
   const Wedge wedge = c.wedge(k);
   double best2 = INFINITY;
   if (n > 0) {
-    const Vec axis = g.geometry == IWS_GEOMETRY_CIBERRATO ? Vec(u * g.axis.x() + v * g.axis.y())
-                                                          : Vec(0, 0);
+    const bool ciberrato = g.geometry[k] == IWS_GEOMETRY_CIBERRATO;
+    const Vec axis = ciberrato ? Vec(u * g.ax[k] + v * g.ay[k]) : Vec(0, 0);
     auto exact = [&](int32_t j) {
-      return g.geometry == IWS_GEOMETRY_CIBERRATO
+      return ciberrato
                  ? ciberrato_segment_distance2(wedge, axis, ns.a[(size_t)j], ns.b[(size_t)j])
                  : wedge_segment_distance2(wedge, ns.a[(size_t)j], ns.b[(size_t)j]);
     };
@@ -325,7 +325,7 @@ void scan(NearSet& ns, const RobotModel& m, SensorColumns& c, const Vec& u, cons
     if (skip && skip[k]) continue;
     // Most sensors, most steps, have nothing to measure.
     const bool none = c.count[k] == 0 && ns.disc_count == 0;
-    dist2[k] = none ? INFINITY : nearest2(ns, c, k, m.sensors[k], u, v);
+    dist2[k] = none ? INFINITY : nearest2(ns, c, k, m.lanes, u, v);
   }
 }
 
@@ -392,6 +392,9 @@ void set_lanes(RobotModel* m, const SensorGeom* geoms) {
     s.range[k] = used ? g.range : 0;
     s.no_return[k] = used ? g.no_return : 0;
     s.id[k] = used ? g.id : 0;
+    s.ax[k] = used ? g.axis.x() : 0;
+    s.ay[k] = used ? g.axis.y() : 0;
+    s.geometry[k] = used ? g.geometry : IWS_GEOMETRY_CONE;
   }
 }
 

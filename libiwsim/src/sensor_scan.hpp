@@ -7,6 +7,7 @@
 
 #include "geometry.hpp"
 #include "iwsim/base.h"
+#include "iwsim/robot.h"
 
 struct iws_world;
 
@@ -25,6 +26,9 @@ struct SensorLanes {
   // And what reading a sensor that saw nothing needs, so such a sensor is read from here only.
   double no_return[IWS_MAX_SENSORS];
   int32_t id[IWS_MAX_SENSORS];
+  // The exact distances' part: the geometry, and the cone's axis (robot frame) for Ciber-Rato's.
+  double ax[IWS_MAX_SENSORS], ay[IWS_MAX_SENSORS];
+  iws_sensor_geometry geometry[IWS_MAX_SENSORS];
 };
 static_assert(IWS_MAX_SENSORS % SensorLanes::kLanes == 0, "sensor lanes come in fours");
 
