@@ -151,10 +151,12 @@ void place_plain(const RobotModel& m, const Vec& pos, const Vec& u, const Vec& v
 #if IWS_X86_SIMD
 #define IWS_AVX2 __attribute__((target("avx2"), always_inline)) inline
 IWS_AVX2 __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
+IWS_AVX2 __m256d sub(__m256d a, __m256d b) { return _mm256_sub_pd(a, b); }
 IWS_AVX2 __m256d mul(__m256d a, __m256d b) { return _mm256_mul_pd(a, b); }
 IWS_AVX2 __m256d lo(__m256d a, __m256d b) { return _mm256_min_pd(b, a); }  // min2(a, b)
 IWS_AVX2 __m256d hi(__m256d a, __m256d b) { return _mm256_max_pd(b, a); }  // max2(a, b)
 IWS_AVX2 __m256d le(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
+IWS_AVX2 __m256d lt(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
 #undef IWS_AVX2
 
 __attribute__((target("avx2"))) void place_avx2(const RobotModel& m, const Vec& pos, const Vec& u,
@@ -274,34 +276,37 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
 }
 #endif
 
-// Sensor k's squared distance to the nearest gathered segment or disc inside its sector and range
-// (+inf: none), from its candidates. Squared distances throughout, the root taken by the caller
-// (sqrt is monotonic and correctly rounded, so that equals the minimum of the roots bit for bit).
-double nearest2(const NearSet& ns, const SensorColumns& c, int k, const SensorLanes& g,
-                const Vec& u, const Vec& v) {
+// Sensor k's squared distance to the nearest of its candidate segments (+inf: none), one exact
+// distance at a time. A box's distance bounds its segment's from below (and Ciber-Rato's rays
+// are longer still): the candidate with the nearest box first, then only those whose box is
+// nearer than the best so far. Skipping one whose bound is not below the best cannot change the
+// minimum. Squared distances throughout, the root taken by the caller (sqrt is monotonic and
+// correctly rounded, so that equals the minimum of the roots bit for bit).
+double nearest_segment2(const NearSet& ns, const SensorColumns& c, int k, const SensorLanes& g,
+                        const Vec& u, const Vec& v) {
   const int32_t n = c.count[k];
+  if (n == 0) return INFINITY;
   const Wedge wedge = c.wedge(k);
-  double best2 = INFINITY;
-  if (n > 0) {
-    const bool ciberrato = g.geometry[k] == IWS_GEOMETRY_CIBERRATO;
-    const Vec axis = ciberrato ? Vec(u * g.ax[k] + v * g.ay[k]) : Vec(0, 0);
-    auto exact = [&](int32_t j) {
-      return ciberrato
-                 ? ciberrato_segment_distance2(wedge, axis, ns.a[(size_t)j], ns.b[(size_t)j])
-                 : wedge_segment_distance2(wedge, ns.a[(size_t)j], ns.b[(size_t)j]);
-    };
-    // A box's distance bounds its segment's from below (and Ciber-Rato's rays are longer still):
-    // the candidate with the nearest box first, then only those whose box is nearer than the
-    // best so far. Skipping one whose bound is not below the best cannot change the minimum.
-    const int32_t* cj = &ns.cand[ns.list_at(k)];
-    const double* cb = &ns.cand_bound[ns.list_at(k)];
-    int32_t first = 0;
-    for (int32_t q = 1; q < n; ++q) first = cb[q] < cb[first] ? q : first;
-    best2 = exact(cj[first]);
-    for (int32_t q = 0; q < n; ++q)
-      if (cb[q] < best2 && q != first) best2 = min2(best2, exact(cj[q]));
-  }
-  // Disc bodies: exactly, in both geometries (Ciber-Rato's own formula is this one).
+  const bool ciberrato = g.geometry[k] == IWS_GEOMETRY_CIBERRATO;
+  const Vec axis = ciberrato ? Vec(u * g.ax[k] + v * g.ay[k]) : Vec(0, 0);
+  auto exact = [&](int32_t j) {
+    return ciberrato ? ciberrato_segment_distance2(wedge, axis, ns.a[(size_t)j], ns.b[(size_t)j])
+                     : wedge_segment_distance2(wedge, ns.a[(size_t)j], ns.b[(size_t)j]);
+  };
+  const int32_t* cj = &ns.cand[ns.list_at(k)];
+  const double* cb = &ns.cand_bound[ns.list_at(k)];
+  int32_t first = 0;
+  for (int32_t q = 1; q < n; ++q) first = cb[q] < cb[first] ? q : first;
+  double best2 = exact(cj[first]);
+  for (int32_t q = 0; q < n; ++q)
+    if (cb[q] < best2 && q != first) best2 = min2(best2, exact(cj[q]));
+  return best2;
+}
+
+// Sensor k's squared distance to the nearest disc body inside its sector and range, or best2 if
+// that is nearer: exactly, in both geometries (Ciber-Rato's own formula is this one).
+double nearest_disc2(const NearSet& ns, const SensorColumns& c, int k, double best2) {
+  const Wedge wedge = c.wedge(k);
   const Aabb reach = c.reach(k);
   for (size_t d = 0; d < ns.disc_count; ++d) {
     const Aabb& box = ns.disc_box[d];
@@ -311,21 +316,110 @@ double nearest2(const NearSet& ns, const SensorColumns& c, int k, const SensorLa
   return best2;
 }
 
+#if IWS_X86_SIMD
+// (sensor, segment) pairs waiting for their exact cone distance, gathered four to a batch.
+struct PairBatch {
+  alignas(32) double px[4], py[4], rx[4], ry[4], lx[4], ly[4], ax[4], ay[4], bx[4], by[4];
+  int sensor[4];
+  int n = 0;
+};
+
+// wedge_segment_distance2 for the four pairs of a batch, lane by lane, with selects where it
+// branches: the same IEEE operations in the same order, so the same bits (maxpd(a, b) is
+// a > b ? a : b and minpd(a, b) is a < b ? a : b, which is what fmax and fmin give for the
+// finite, nonzero-denominator values they are kept for).
+__attribute__((target("avx2"))) void exact4(const PairBatch& b, double out[4]) {
+  const __m256d px = _mm256_load_pd(b.px), py = _mm256_load_pd(b.py);
+  const __m256d rx = _mm256_load_pd(b.rx), ry = _mm256_load_pd(b.ry);
+  const __m256d lx = _mm256_load_pd(b.lx), ly = _mm256_load_pd(b.ly);
+  const __m256d ax = _mm256_load_pd(b.ax), ay = _mm256_load_pd(b.ay);
+  const __m256d bx = _mm256_load_pd(b.bx), by = _mm256_load_pd(b.by);
+  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+  const __m256d dax = sub(ax, px), day = sub(ay, py), dbx = sub(bx, px), dby = sub(by, py);
+  // f1 = cross(r, d) >= 0: left of r; f2 = cross(d, l) >= 0: right of l.
+  const __m256d f1a = sub(mul(rx, day), mul(ry, dax)), f1b = sub(mul(rx, dby), mul(ry, dbx));
+  const __m256d f2a = sub(mul(dax, ly), mul(day, lx)), f2b = sub(mul(dbx, ly), mul(dby, lx));
+  const __m256d n1a = lt(f1a, zero), n1b = lt(f1b, zero), n2a = lt(f2a, zero), n2b = lt(f2b, zero);
+  const __m256d miss = _mm256_or_pd(_mm256_and_pd(n1a, n1b), _mm256_and_pd(n2a, n2b));
+  const __m256d q1 = _mm256_div_pd(f1a, sub(f1a, f1b)), q2 = _mm256_div_pd(f2a, sub(f2a, f2b));
+  __m256d t0 = zero, t1 = one;
+  t0 = _mm256_blendv_pd(t0, _mm256_max_pd(t0, q1), n1a);
+  t1 = _mm256_blendv_pd(t1, _mm256_min_pd(t1, q1), _mm256_andnot_pd(n1a, n1b));
+  t0 = _mm256_blendv_pd(t0, _mm256_max_pd(t0, q2), n2a);
+  t1 = _mm256_blendv_pd(t1, _mm256_min_pd(t1, q2), _mm256_andnot_pd(n2a, n2b));
+  const __m256d empty = _mm256_cmp_pd(t0, t1, _CMP_GT_OQ);
+  // The clipped segment [A, B] = [a + e t0, a + e t1], then point_segment_distance2(p, A, B).
+  const __m256d ex = sub(bx, ax), ey = sub(by, ay);
+  const __m256d Ax = add(ax, mul(ex, t0)), Ay = add(ay, mul(ey, t0));
+  const __m256d Bx = add(ax, mul(ex, t1)), By = add(ay, mul(ey, t1));
+  const __m256d Ex = sub(Bx, Ax), Ey = sub(By, Ay);
+  const __m256d len2 = add(mul(Ex, Ex), mul(Ey, Ey));
+  const __m256d along = add(mul(sub(px, Ax), Ex), mul(sub(py, Ay), Ey));
+  __m256d t = _mm256_blendv_pd(zero, _mm256_div_pd(along, len2), _mm256_cmp_pd(len2, zero, _CMP_GT_OQ));
+  t = _mm256_blendv_pd(_mm256_blendv_pd(t, one, _mm256_cmp_pd(t, one, _CMP_GT_OQ)), zero, lt(t, zero));
+  const __m256d dx = sub(px, add(Ax, mul(Ex, t))), dy = sub(py, add(Ay, mul(Ey, t)));
+  const __m256d d2 = add(mul(dx, dx), mul(dy, dy));
+  _mm256_storeu_pd(out, _mm256_blendv_pd(d2, _mm256_set1_pd(INFINITY), _mm256_or_pd(miss, empty)));
+}
+
+// The exact distance of every candidate of every cone sensor, four at a time, folded into best2
+// (the same minimum as nearest_segment2's: over all candidates instead of the unpruned ones).
+void cone_segments_avx2(const NearSet& ns, const SensorColumns& c, const SensorLanes& g, int count,
+                        const bool* skip, double* best2) {
+  PairBatch b;
+  auto flush = [&] {
+    for (int lane = b.n; lane < 4; ++lane) {  // pad with lane 0's pair; its results are dropped
+      b.px[lane] = b.px[0], b.py[lane] = b.py[0], b.rx[lane] = b.rx[0], b.ry[lane] = b.ry[0];
+      b.lx[lane] = b.lx[0], b.ly[lane] = b.ly[0], b.ax[lane] = b.ax[0], b.ay[lane] = b.ay[0];
+      b.bx[lane] = b.bx[0], b.by[lane] = b.by[0];
+    }
+    double out[4];
+    exact4(b, out);
+    for (int lane = 0; lane < b.n; ++lane) best2[b.sensor[lane]] = min2(best2[b.sensor[lane]], out[lane]);
+    b.n = 0;
+  };
+  for (int k = 0; k < count; ++k) {
+    if ((skip && skip[k]) || g.geometry[k] != IWS_GEOMETRY_CONE) continue;
+    const int32_t* cj = &ns.cand[ns.list_at(k)];
+    for (int32_t q = 0; q < c.count[k]; ++q) {
+      const Vec& a = ns.a[(size_t)cj[q]];
+      const Vec& e = ns.b[(size_t)cj[q]];
+      const int lane = b.n++;
+      b.px[lane] = c.px[k], b.py[lane] = c.py[k], b.rx[lane] = c.rx[k], b.ry[lane] = c.ry[k];
+      b.lx[lane] = c.lx[k], b.ly[lane] = c.ly[k];
+      b.ax[lane] = a.x(), b.ay[lane] = a.y(), b.bx[lane] = e.x(), b.by[lane] = e.y();
+      b.sensor[lane] = k;
+      if (b.n == 4) flush();
+    }
+  }
+  if (b.n > 0) flush();
+}
+#endif
+
 // Every sensor's squared distance over what gather_near last gathered, except those `skip` marks
 // (nullptr: none).
 void scan(NearSet& ns, const RobotModel& m, SensorColumns& c, const Vec& u, const Vec& v,
           const bool* skip, double* dist2) {
+  const int count = m.sensor_count;
+  double best2[IWS_MAX_SENSORS];
+  bool wide = false;
 #if IWS_X86_SIMD
-  if (ns.width == NearSet::kWide4) list_avx2(ns, c);
+  wide = ns.width == NearSet::kWide4;
+  if (wide) list_avx2(ns, c);
   else list_plain(ns, c);
+  if (wide) {
+    for (int k = 0; k < count; ++k) best2[k] = INFINITY;
+    cone_segments_avx2(ns, c, m.lanes, count, skip, best2);
+  }
 #else
   list_plain(ns, c);
 #endif
-  for (int k = 0; k < m.sensor_count; ++k) {
+  for (int k = 0; k < count; ++k) {
     if (skip && skip[k]) continue;
-    // Most sensors, most steps, have nothing to measure.
-    const bool none = c.count[k] == 0 && ns.disc_count == 0;
-    dist2[k] = none ? INFINITY : nearest2(ns, c, k, m.lanes, u, v);
+    // The AVX2 pass did the cone sensors' segments; Ciber-Rato's rays are done here.
+    if (!wide || m.lanes.geometry[k] != IWS_GEOMETRY_CONE)
+      best2[k] = nearest_segment2(ns, c, k, m.lanes, u, v);
+    dist2[k] = ns.disc_count > 0 ? nearest_disc2(ns, c, k, best2[k]) : best2[k];
   }
 }
 
