@@ -110,6 +110,8 @@ def test_bench_json_reports_every_case(iwsim):
     assert [c["case"] for c in out["cases"]] == ["liacc-1", "crowd-100", "crowd-1000", "slalom-fw"]
     for c in out["cases"]:
         assert c["steps"] == 50 and c["steps_per_second"] > 0 and len(c["hash"]) == 16
+        if c["case"] != "slalom-fw":
+            assert c["best_chunk_steps_per_second"] >= c["median_chunk_steps_per_second"] > 0
     assert [c["robots"] for c in out["cases"]] == [1, 100, 1000, 1]
 
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // iwsim bench: steps per second of named cases. Figures, not tests: the machine is shared, so a
 // calibration kernel is timed in the same run for comparison between runs.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,7 @@ namespace iwcli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr long kChunks = 10;  // the timed run's parts
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -126,26 +128,40 @@ int cmd_bench(int argc, char** argv) {
       wander(c.world, c.ids);
       iws_world_step(c.world);
     }
-    auto t0 = Clock::now();
-    for (long s = 0; s < steps; ++s) {
-      wander(c.world, c.ids);
-      iws_world_step(c.world);
+    // Timed in ten chunks as well as whole: on a shared machine a neighbour only ever slows a
+    // chunk down, so the fastest chunk is the best estimate of the code's own speed, the median
+    // a typical one, and the whole run what this run got.
+    std::vector<double> chunk_rates;
+    double secs = 0;
+    for (long done = 0, k = 0; done < steps; ++k) {
+      const long n = (steps - done) / (kChunks - k);
+      auto t0 = Clock::now();
+      for (long s = 0; s < n; ++s) {
+        wander(c.world, c.ids);
+        iws_world_step(c.world);
+      }
+      const double t = seconds_since(t0);
+      secs += t;
+      done += n;
+      if (n > 0) chunk_rates.push_back(n / t);
     }
-    const double secs = seconds_since(t0);
+    std::sort(chunk_rates.begin(), chunk_rates.end());
     const double sps = steps / secs;
+    const double best = chunk_rates.back(), median = chunk_rates[chunk_rates.size() / 2];
     const uint64_t hash = iws_world_hash(c.world);
     const iws_world_counters k = iws_world_get_counters(c.world);
     out.begin_object().key("case").str(name).key("robots").integer((long long)c.ids.size());
     out.key("steps").integer(steps).key("seconds").num(secs).key("steps_per_second").num(sps);
     out.key("times_real_time").num(sps * dt);
     out.key("robot_steps_per_second").num(sps * (double)c.ids.size());
+    out.key("best_chunk_steps_per_second").num(best).key("median_chunk_steps_per_second").num(median);
     out.key("blocked_moves").integer((long long)k.blocked_moves);
     out.key("hash").hex64(hash).end_object();
     if (!json)
       std::printf("%-11s %5zu robots %8ld steps %8.3f s %12.0f steps/s %10.0fx real time  "
-                  "hash %016llx\n",
+                  "hash %016llx  (chunks: best %.0f, median %.0f steps/s)\n",
                   name.c_str(), c.ids.size(), steps, secs, sps, sps * dt,
-                  (unsigned long long)hash);
+                  (unsigned long long)hash, best, median);
   }
   out.end_array().end_object();
   if (json) std::printf("%s\n", out.text().c_str());
