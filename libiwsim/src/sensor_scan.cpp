@@ -137,14 +137,16 @@ void place_plain(const RobotModel& m, const Vec& pos, const Vec& u, const Vec& v
   const SensorLanes& s = m.lanes;
   auto to_world = [&](double x, double y) { return Vec(u * x + v * y); };
   for (int k = 0; k < m.sensor_count; ++k) {
-    const Vec p = pos + to_world(s.mx[k], s.my[k]);
-    const Vec r = to_world(s.rx[k], s.ry[k]), l = to_world(s.lx[k], s.ly[k]);
-    const Aabb box = sector_box(Wedge{p, r, l}, s.range[k]);
+    const Vec p = pos + to_world(s.at(SensorLanes::kMx, k), s.at(SensorLanes::kMy, k));
+    const Vec r = to_world(s.at(SensorLanes::kRx, k), s.at(SensorLanes::kRy, k));
+    const Vec l = to_world(s.at(SensorLanes::kLx, k), s.at(SensorLanes::kLy, k));
+    const double range = s.at(SensorLanes::kRange, k);
+    const Aabb box = sector_box(Wedge{p, r, l}, range);
     c->px[k] = p.x(), c->py[k] = p.y();
     c->rx[k] = r.x(), c->ry[k] = r.y();
     c->lx[k] = l.x(), c->ly[k] = l.y();
     c->x0[k] = box.x0, c->y0[k] = box.y0, c->x1[k] = box.x1, c->y1[k] = box.y1;
-    c->range2[k] = s.range[k] * s.range[k];
+    c->range2[k] = range * range;
   }
 }
 
@@ -168,10 +170,13 @@ __attribute__((target("avx2"))) void place_avx2(const RobotModel& m, const Vec& 
   const __m256d zero = _mm256_setzero_pd();
   for (int g = 0; g < c->groups; ++g) {
     const int k = g * kLanes;
-    const __m256d mx = _mm256_load_pd(s.mx + k), my = _mm256_load_pd(s.my + k);
-    const __m256d rlx = _mm256_load_pd(s.rx + k), rly = _mm256_load_pd(s.ry + k);
-    const __m256d llx = _mm256_load_pd(s.lx + k), lly = _mm256_load_pd(s.ly + k);
-    const __m256d R = _mm256_load_pd(s.range + k);
+    const __m256d mx = _mm256_load_pd(s.col(SensorLanes::kMx, k));
+    const __m256d my = _mm256_load_pd(s.col(SensorLanes::kMy, k));
+    const __m256d rlx = _mm256_load_pd(s.col(SensorLanes::kRx, k));
+    const __m256d rly = _mm256_load_pd(s.col(SensorLanes::kRy, k));
+    const __m256d llx = _mm256_load_pd(s.col(SensorLanes::kLx, k));
+    const __m256d lly = _mm256_load_pd(s.col(SensorLanes::kLy, k));
+    const __m256d R = _mm256_load_pd(s.col(SensorLanes::kRange, k));
     const __m256d px = add(ox, add(mul(ux, mx), mul(vx, my)));
     const __m256d py = add(oy, add(mul(uy, mx), mul(vy, my)));
     const __m256d rx = add(mul(ux, rlx), mul(vx, rly)), ry = add(mul(uy, rlx), mul(vy, rly));
@@ -288,7 +293,8 @@ double nearest_segment2(const NearSet& ns, const SensorColumns& c, int k, const 
   if (n == 0) return INFINITY;
   const Wedge wedge = c.wedge(k);
   const bool ciberrato = g.geometry[k] == IWS_GEOMETRY_CIBERRATO;
-  const Vec axis = ciberrato ? Vec(u * g.ax[k] + v * g.ay[k]) : Vec(0, 0);
+  const Vec axis = ciberrato ? Vec(u * g.at(SensorLanes::kAx, k) + v * g.at(SensorLanes::kAy, k))
+                             : Vec(0, 0);
   auto exact = [&](int32_t j) {
     return ciberrato ? ciberrato_segment_distance2(wedge, axis, ns.a[(size_t)j], ns.b[(size_t)j])
                      : wedge_segment_distance2(wedge, ns.a[(size_t)j], ns.b[(size_t)j]);
@@ -477,17 +483,17 @@ void set_lanes(RobotModel* m, const SensorGeom* geoms) {
   for (int k = 0; k < IWS_MAX_SENSORS; ++k) {
     const bool used = k < m->sensor_count;
     const SensorGeom& g = geoms[used ? k : 0];
-    s.mx[k] = used ? g.mount.x() : 0;
-    s.my[k] = used ? g.mount.y() : 0;
-    s.rx[k] = used ? g.r.x() : 0;
-    s.ry[k] = used ? g.r.y() : 0;
-    s.lx[k] = used ? g.l.x() : 0;
-    s.ly[k] = used ? g.l.y() : 0;
-    s.range[k] = used ? g.range : 0;
-    s.no_return[k] = used ? g.no_return : 0;
+    s.at(SensorLanes::kMx, k) = used ? g.mount.x() : 0;
+    s.at(SensorLanes::kMy, k) = used ? g.mount.y() : 0;
+    s.at(SensorLanes::kRx, k) = used ? g.r.x() : 0;
+    s.at(SensorLanes::kRy, k) = used ? g.r.y() : 0;
+    s.at(SensorLanes::kLx, k) = used ? g.l.x() : 0;
+    s.at(SensorLanes::kLy, k) = used ? g.l.y() : 0;
+    s.at(SensorLanes::kRange, k) = used ? g.range : 0;
+    s.at(SensorLanes::kNoReturn, k) = used ? g.no_return : 0;
+    s.at(SensorLanes::kAx, k) = used ? g.axis.x() : 0;
+    s.at(SensorLanes::kAy, k) = used ? g.axis.y() : 0;
     s.id[k] = used ? g.id : 0;
-    s.ax[k] = used ? g.axis.x() : 0;
-    s.ay[k] = used ? g.axis.y() : 0;
     s.geometry[k] = used ? g.geometry : IWS_GEOMETRY_CONE;
   }
 }

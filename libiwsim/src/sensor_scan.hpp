@@ -16,21 +16,31 @@ namespace iws {
 struct RobotModel;
 
 // A robot's sensor cones as columns (robot frame), filled once when the robot is added: the scan
-// places four at a time. Lanes past the last sensor are zero.
+// places four at a time. The fields of each eight sensors share one contiguous block, so a robot
+// with up to eight sensors reads one run of cache lines. Lanes past the last sensor are zero.
 struct SensorLanes {
   static constexpr int kLanes = 4;  // sensors a pass handles at once
-  alignas(32) double mx[IWS_MAX_SENSORS], my[IWS_MAX_SENSORS];  // mount (m)
-  alignas(32) double rx[IWS_MAX_SENSORS], ry[IWS_MAX_SENSORS];  // clockwise edge (unit)
-  alignas(32) double lx[IWS_MAX_SENSORS], ly[IWS_MAX_SENSORS];  // counter-clockwise edge (unit)
-  alignas(32) double range[IWS_MAX_SENSORS];                    // m
-  // And what reading a sensor that saw nothing needs, so such a sensor is read from here only.
-  double no_return[IWS_MAX_SENSORS];
+  static constexpr int kBlock = 8;  // sensors whose fields share a block
+  enum Field {
+    kMx, kMy,        // mount (m)
+    kRx, kRy,        // clockwise edge (unit)
+    kLx, kLy,        // counter-clockwise edge (unit)
+    kRange,          // m
+    kNoReturn,       // what a sensor that saw nothing reads
+    kAx, kAy,        // the cone's axis (unit), for Ciber-Rato's rays
+    kFields
+  };
+  alignas(64) double block[IWS_MAX_SENSORS / kBlock][kFields][kBlock];
   int32_t id[IWS_MAX_SENSORS];
-  // The exact distances' part: the geometry, and the cone's axis (robot frame) for Ciber-Rato's.
-  double ax[IWS_MAX_SENSORS], ay[IWS_MAX_SENSORS];
   iws_sensor_geometry geometry[IWS_MAX_SENSORS];
+
+  // Field f of sensor k; for k a multiple of kLanes, the kLanes values from k on are contiguous.
+  const double* col(Field f, int k) const { return &block[k / kBlock][f][k % kBlock]; }
+  double at(Field f, int k) const { return *col(f, k); }
+  double& at(Field f, int k) { return block[k / kBlock][f][k % kBlock]; }
 };
-static_assert(IWS_MAX_SENSORS % SensorLanes::kLanes == 0, "sensor lanes come in fours");
+static_assert(IWS_MAX_SENSORS % SensorLanes::kBlock == 0 && SensorLanes::kBlock % SensorLanes::kLanes == 0,
+              "sensor lanes come in fours, within blocks of eight");
 
 // What one robot's sensors might see this step: segments (wall edges, edges of rectangular
 // bodies) and disc bodies near it. Segments are kept as columns (structure of arrays) so the

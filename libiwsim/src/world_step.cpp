@@ -174,9 +174,9 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const dou
     const double dist = dist2[k] == INFINITY ? INFINITY : std::sqrt(dist2[k]);
     iws_proximity_reading& out = s.proximity[k];
     out.id = lanes.id[k];
-    if (!(dist <= lanes.range[k])) {
+    if (!(dist <= lanes.at(SensorLanes::kRange, k))) {
       out.status = IWS_PROX_NO_RETURN;
-      out.value = lanes.no_return[k];
+      out.value = lanes.at(SensorLanes::kNoReturn, k);
       out.distance = -1;
       continue;
     }
