@@ -18,6 +18,8 @@ namespace iws {
 namespace {
 
 constexpr int kLanes = SensorLanes::kLanes;
+// m: how far outside a cone's edge a box must lie to be dropped before the exact distances.
+constexpr double kConeMargin = 1e-9;
 
 inline double min2(double a, double b) { return b < a ? b : a; }
 inline double max2(double a, double b) { return b > a ? b : a; }
@@ -52,7 +54,7 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
     put(st.edges[(size_t)*e].a, st.edges[(size_t)*e].b, eb);
     n += eb.overlaps(box);
   }
-  // Bodies: at most 2 x 2 cells of the dynamic index.
+  // Bodies: at most 3 x 3 cells of the dynamic index.
   int ix0, iy0, ix1, iy1;
   w.bodies.shape().range(box, &ix0, &iy0, &ix1, &iy1);
   w.robot_seen.next();
@@ -249,6 +251,11 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
     const __m256d rx0 = _mm256_load_pd(c.x0 + k), ry0 = _mm256_load_pd(c.y0 + k);
     const __m256d rx1 = _mm256_load_pd(c.x1 + k), ry1 = _mm256_load_pd(c.y1 + k);
     const __m256d r2 = _mm256_load_pd(c.range2 + k);
+    const __m256d erx = _mm256_load_pd(c.rx + k), ery = _mm256_load_pd(c.ry + k);
+    const __m256d elx = _mm256_load_pd(c.lx + k), ely = _mm256_load_pd(c.ly + k);
+    const __m256d rx_up = le(zero, erx), ry_up = le(zero, ery);
+    const __m256d lx_up = le(zero, elx), ly_up = le(zero, ely);
+    const __m256d outside = _mm256_set1_pd(-kConeMargin);
     int32_t n[kLanes] = {0, 0, 0, 0};
     alignas(32) double d2s[kLanes];
     for (size_t j = 0; j < ns.count; ++j) {
@@ -261,12 +268,21 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
                                                _mm256_cmp_pd(ry0, y1, _CMP_LE_OQ)));
       if (_mm256_testz_pd(keep, keep)) continue;
       // Then within range.
-      const __m256d dx =
-          _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(x0, px), _mm256_sub_pd(px, x1)), zero);
-      const __m256d dy =
-          _mm256_max_pd(_mm256_max_pd(_mm256_sub_pd(y0, py), _mm256_sub_pd(py, y1)), zero);
+      const __m256d ax0 = sub(x0, px), ax1 = sub(x1, px), ay0 = sub(y0, py), ay1 = sub(y1, py);
+      const __m256d dx = _mm256_max_pd(_mm256_max_pd(ax0, sub(px, x1)), zero);
+      const __m256d dy = _mm256_max_pd(_mm256_max_pd(ay0, sub(py, y1)), zero);
       const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
       keep = _mm256_and_pd(keep, _mm256_cmp_pd(d2, r2, _CMP_LE_OQ));
+      // And not wholly outside either edge of the cone: the box corner farthest to the left of
+      // r (to the right of l) is still more than kConeMargin outside. Such a segment's ends are
+      // both outside that edge, which both exact distances answer with +inf (Ciber-Rato's rays
+      // lie inside the cone too), so dropping it changes nothing; the margin dwarfs the
+      // rounding of these few operations.
+      const __m256d f1 = sub(mul(erx, _mm256_blendv_pd(ay0, ay1, rx_up)),
+                             mul(ery, _mm256_blendv_pd(ax1, ax0, ry_up)));
+      const __m256d f2 = sub(mul(_mm256_blendv_pd(ax0, ax1, ly_up), ely),
+                             mul(_mm256_blendv_pd(ay1, ay0, lx_up), elx));
+      keep = _mm256_andnot_pd(_mm256_or_pd(lt(f1, outside), lt(f2, outside)), keep);
       int mask = _mm256_movemask_pd(keep);
       _mm256_store_pd(d2s, d2);
       for (; mask != 0; mask &= mask - 1) {

@@ -93,7 +93,7 @@ void relink_models(iws_world* w) {
 }
 
 // Sizes the indexes that depend on the robots. The sensing index covers the farthest sensor's
-// reach; the dynamic index's cells are twice that, so a sensing query visits at most 2 x 2 cells
+// reach; the dynamic index's cells are as large, so a sensing query visits at most 3 x 3 cells
 // (and never fewer than the static index's cells). Each robot's indexed box and the storage the
 // step fills are sized here, never inside a step. Rebuilding only when a robot sees farther than
 // any before keeps adding robots cheap.
@@ -103,7 +103,7 @@ void refit_indexes(iws_world* w, bool reach_grew) {
     double reach = 0;
     for (const iws::RobotModel& m : w->models) reach = std::fmax(reach, m.sense_radius);
     w->sensing.build(st, w->width, w->height, reach);
-    double cell = std::fmax(st.shape.cell, 2 * reach);
+    double cell = std::fmax(st.shape.cell, reach);
     iws::GridShape dyn = iws::GridShape::over(w->width, w->height, cell);
     while ((double)dyn.nx * dyn.ny > iws::StaticIndex::kMaxCells)
       dyn = iws::GridShape::over(w->width, w->height, cell *= 2);
