@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The sensor scan's two forms (four sensors at a time with AVX2, one at a time without) give the
-// same readings bit for bit, every step, in worlds that use every path of the scan: rectangles,
+// The sensor scan's forms (one sensor at a time; four with AVX2; candidates eight at a time with
+// AVX-512) give the same readings bit for bit, every step, in worlds that use every path of the scan: rectangles,
 // discs, Ciber-Rato's geometry, its long-range two-pass scan, more than four sensors, a count that
 // is not a multiple of four.
 #include <cstring>
@@ -32,11 +32,19 @@ std::vector<unsigned char> readings(const iws_world* w, const std::vector<int>& 
   return out;
 }
 
-// Steps two copies of a world, one scanned plainly and one as wide as the CPU allows, comparing
-// every reading after every step; returns how many readings saw something.
-long compare_widths(iwcli::Case& plain, iwcli::Case& wide, int steps) {
+// The widths this CPU can run, narrowest first.
+std::vector<iws::NearSet::Width> widths() {
+  std::vector<iws::NearSet::Width> out{iws::NearSet::kPlain};
+  for (iws::NearSet::Width w : {iws::NearSet::kWide4, iws::NearSet::kWide8})
+    if (w <= iws::NearSet::widest()) out.push_back(w);
+  return out;
+}
+
+// Steps two copies of a world, one scanned plainly and one at `width`, comparing every reading
+// after every step; returns how many readings saw something.
+long compare_widths(iwcli::Case& plain, iwcli::Case& wide, iws::NearSet::Width width, int steps) {
   plain.world->near.width = iws::NearSet::kPlain;
-  wide.world->near.width = iws::NearSet::widest();
+  wide.world->near.width = width;
   long seen = 0;
   for (int s = 0; s < steps; ++s) {
     iwcli::wander(plain.world, plain.ids);
@@ -57,7 +65,8 @@ long compare_widths(iwcli::Case& plain, iwcli::Case& wide, int steps) {
 }
 
 // A mixed world in the seed's IW_LIACC lab: prototype chairs (8 SRF08s), Ciber-Rato discs (4 IR
-// sensors, Ciber-Rato's geometry, 20 m: the two-pass scan), and chairs with 5 distance sensors.
+// sensors, Ciber-Rato's geometry, 20 m: the two-pass scan), and chairs with 5 or 11 distance
+// sensors.
 void mixed(iwcli::Case* c) {
   MapPtr map = load_map(maps_dir() + "/IW_LIACC.xml");
   iws_world_def def = iws_world_def_default();
@@ -79,10 +88,12 @@ void mixed(iwcli::Case* c) {
         d.sensors[k].geometry = IWS_GEOMETRY_CIBERRATO;
       }
     } else if (n % 3 == 2) {
+      // 5 sensors (one group of four and one lane), or 11 (more than one block of eight).
       d = robot(0, 0, 0, 0.9, 0.6, 0.7);
-      d.sensor_count = 5;
-      for (int k = 0; k < 5; ++k)
-        d.sensors[k] = iws_proximity_def_preset(k, 0.3, 0.0, deg(-60 + 30 * k), IWS_PRESET_DISTANCE);
+      d.sensor_count = n % 6 == 5 ? 11 : 5;
+      const double first = n % 6 == 5 ? -150 : -60;
+      for (int k = 0; k < d.sensor_count; ++k)
+        d.sensors[k] = iws_proximity_def_preset(k, 0.3, 0.0, deg(first + 30 * k), IWS_PRESET_DISTANCE);
     }
     d.id = 0;
     // Spots on a lattice over the lab; those that do not fit are left out.
@@ -98,20 +109,26 @@ void mixed(iwcli::Case* c) {
 
 }  // namespace
 
-TEST_CASE("scan: the AVX2 and the plain scan read the crowd alike, bit for bit", "[scan]") {
+TEST_CASE("scan: the wide and the plain scans read the crowd alike, bit for bit", "[scan]") {
   if (iws::NearSet::widest() == iws::NearSet::kPlain)
     WARN("this CPU has no AVX2: only the plain scan runs, compared with itself");
-  iwcli::Case plain, wide;
-  std::string err;
-  REQUIRE(iwcli::build_case("crowd-100", maps_dir(), 7, &plain, &err));
-  REQUIRE(iwcli::build_case("crowd-100", maps_dir(), 7, &wide, &err));
-  CHECK(compare_widths(plain, wide, 300) > 10000);  // the sonars saw plenty
+  for (iws::NearSet::Width width : widths()) {
+    INFO("width " << (int)width);
+    iwcli::Case plain, wide;
+    std::string err;
+    REQUIRE(iwcli::build_case("crowd-100", maps_dir(), 7, &plain, &err));
+    REQUIRE(iwcli::build_case("crowd-100", maps_dir(), 7, &wide, &err));
+    CHECK(compare_widths(plain, wide, width, 300) > 10000);  // the sonars saw plenty
+  }
 }
 
-TEST_CASE("scan: the AVX2 and the plain scan agree on discs, Ciber-Rato's rays and odd sensor counts",
+TEST_CASE("scan: the wide and the plain scans agree on discs, Ciber-Rato's rays and odd sensor counts",
           "[scan][disc]") {
-  iwcli::Case plain, wide;
-  mixed(&plain);
-  mixed(&wide);
-  CHECK(compare_widths(plain, wide, 400) > 1000);
+  for (iws::NearSet::Width width : widths()) {
+    INFO("width " << (int)width);
+    iwcli::Case plain, wide;
+    mixed(&plain);
+    mixed(&wide);
+    CHECK(compare_widths(plain, wide, width, 400) > 1000);
+  }
 }

@@ -110,17 +110,17 @@ Aabb sector_box(const Wedge& wg, double R) {
   return b;
 }
 
-// One robot's sensors at its pose, as columns padded to whole groups of four (world frame): the
+// One robot's sensors at its pose, as columns padded to whole groups of eight (world frame): the
 // apex, the cone's edges, the sector's box and the squared range; then what the filter found.
 // Lanes past the last sensor hold an empty box, which nothing meets.
 struct SensorColumns {
-  int groups = 0;
-  alignas(32) double px[IWS_MAX_SENSORS], py[IWS_MAX_SENSORS];  // apex (m)
-  alignas(32) double rx[IWS_MAX_SENSORS], ry[IWS_MAX_SENSORS];  // clockwise edge (unit)
-  alignas(32) double lx[IWS_MAX_SENSORS], ly[IWS_MAX_SENSORS];  // counter-clockwise edge (unit)
-  alignas(32) double x0[IWS_MAX_SENSORS], y0[IWS_MAX_SENSORS];  // sector box (m)
-  alignas(32) double x1[IWS_MAX_SENSORS], y1[IWS_MAX_SENSORS];
-  alignas(32) double range2[IWS_MAX_SENSORS];                   // m^2
+  int groups = 0;  // of four; lanes up to the next multiple of eight are valid (empty or not)
+  alignas(64) double px[IWS_MAX_SENSORS], py[IWS_MAX_SENSORS];  // apex (m)
+  alignas(64) double rx[IWS_MAX_SENSORS], ry[IWS_MAX_SENSORS];  // clockwise edge (unit)
+  alignas(64) double lx[IWS_MAX_SENSORS], ly[IWS_MAX_SENSORS];  // counter-clockwise edge (unit)
+  alignas(64) double x0[IWS_MAX_SENSORS], y0[IWS_MAX_SENSORS];  // sector box (m)
+  alignas(64) double x1[IWS_MAX_SENSORS], y1[IWS_MAX_SENSORS];
+  alignas(64) double range2[IWS_MAX_SENSORS];                   // m^2
   int32_t count[IWS_MAX_SENSORS];  // candidates the last filter listed for each sensor
 
   Wedge wedge(int k) const { return Wedge{Vec(px[k], py[k]), Vec(rx[k], ry[k]), Vec(lx[k], ly[k])}; }
@@ -210,13 +210,14 @@ void place(const RobotModel& m, NearSet::Width width, const Vec& pos, const Vec&
            SensorColumns* c) {
   c->groups = (m.sensor_count + kLanes - 1) / kLanes;
 #if IWS_X86_SIMD
-  if (width == NearSet::kWide4) place_avx2(m, pos, u, v, c);
+  if (width != NearSet::kPlain) place_avx2(m, pos, u, v, c);
   else place_plain(m, pos, u, v, c);
 #else
   (void)width;
   place_plain(m, pos, u, v, c);
 #endif
-  for (int k = m.sensor_count; k < c->groups * kLanes; ++k) c->empty_lane(k);
+  const int padded = (m.sensor_count + 7) / 8 * 8;  // the eight-lane pass reads this far
+  for (int k = m.sensor_count; k < padded; ++k) c->empty_lane(k);
 }
 
 // Lists, for every sensor k, the gathered segments j whose box meets its sector's box within
@@ -295,6 +296,62 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
     for (int lane = 0; lane < kLanes; ++lane) c.count[k + lane] = n[lane];
   }
 }
+// GCC 12's AVX-512 intrinsics start from an undefined vector, which its own warnings then flag.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+__attribute__((target("avx512f"), always_inline)) inline __m512d splat8(double v) {
+  return _mm512_set1_pd(v);
+}
+
+// list_avx2 with eight sensors a pass, where the CPU has AVX-512: the same tests in the same
+// order, on eight lanes.
+__attribute__((target("avx512f"))) void list_avx512(NearSet& ns, SensorColumns& c) {
+  const __m512d zero = _mm512_setzero_pd(), outside = splat8(-kConeMargin);
+  for (int k = 0; k < c.groups * kLanes; k += 8) {
+    const __m512d px = _mm512_load_pd(c.px + k), py = _mm512_load_pd(c.py + k);
+    const __m512d rx0 = _mm512_load_pd(c.x0 + k), ry0 = _mm512_load_pd(c.y0 + k);
+    const __m512d rx1 = _mm512_load_pd(c.x1 + k), ry1 = _mm512_load_pd(c.y1 + k);
+    const __m512d r2 = _mm512_load_pd(c.range2 + k);
+    const __m512d erx = _mm512_load_pd(c.rx + k), ery = _mm512_load_pd(c.ry + k);
+    const __m512d elx = _mm512_load_pd(c.lx + k), ely = _mm512_load_pd(c.ly + k);
+    const __mmask8 rx_up = _mm512_cmp_pd_mask(zero, erx, _CMP_LE_OQ);
+    const __mmask8 ry_up = _mm512_cmp_pd_mask(zero, ery, _CMP_LE_OQ);
+    const __mmask8 lx_up = _mm512_cmp_pd_mask(zero, elx, _CMP_LE_OQ);
+    const __mmask8 ly_up = _mm512_cmp_pd_mask(zero, ely, _CMP_LE_OQ);
+    int32_t n[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    alignas(64) double d2s[8];
+    for (size_t j = 0; j < ns.count; ++j) {
+      const __m512d x0 = splat8(ns.x0[j]), x1 = splat8(ns.x1[j]);
+      const __m512d y0 = splat8(ns.y0[j]), y1 = splat8(ns.y1[j]);
+      __mmask8 keep = _mm512_cmp_pd_mask(x0, rx1, _CMP_LE_OQ) & _mm512_cmp_pd_mask(rx0, x1, _CMP_LE_OQ) &
+                      _mm512_cmp_pd_mask(y0, ry1, _CMP_LE_OQ) & _mm512_cmp_pd_mask(ry0, y1, _CMP_LE_OQ);
+      if (keep == 0) continue;
+      const __m512d ax0 = _mm512_sub_pd(x0, px), ax1 = _mm512_sub_pd(x1, px);
+      const __m512d ay0 = _mm512_sub_pd(y0, py), ay1 = _mm512_sub_pd(y1, py);
+      const __m512d dx = _mm512_max_pd(_mm512_max_pd(ax0, _mm512_sub_pd(px, x1)), zero);
+      const __m512d dy = _mm512_max_pd(_mm512_max_pd(ay0, _mm512_sub_pd(py, y1)), zero);
+      const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+      keep &= _mm512_cmp_pd_mask(d2, r2, _CMP_LE_OQ);
+      // _mm512_mask_blend_pd(m, a, b) is b where m is set: the corners of list_avx2's blendv.
+      const __m512d f1 = _mm512_sub_pd(_mm512_mul_pd(erx, _mm512_mask_blend_pd(rx_up, ay0, ay1)),
+                                       _mm512_mul_pd(ery, _mm512_mask_blend_pd(ry_up, ax1, ax0)));
+      const __m512d f2 = _mm512_sub_pd(_mm512_mul_pd(_mm512_mask_blend_pd(ly_up, ax0, ax1), ely),
+                                       _mm512_mul_pd(_mm512_mask_blend_pd(lx_up, ay1, ay0), elx));
+      keep &= (__mmask8) ~(_mm512_cmp_pd_mask(f1, outside, _CMP_LT_OQ) |
+                           _mm512_cmp_pd_mask(f2, outside, _CMP_LT_OQ));
+      _mm512_store_pd(d2s, d2);
+      for (unsigned mask = keep; mask != 0; mask &= mask - 1) {
+        const int lane = __builtin_ctz(mask);
+        const size_t at = ns.list_at(k + lane) + (size_t)n[lane]++;
+        ns.cand[at] = (int32_t)j;
+        ns.cand_bound[at] = d2s[lane];
+      }
+    }
+    for (int lane = 0; lane < 8 && k + lane < IWS_MAX_SENSORS; ++lane) c.count[k + lane] = n[lane];
+  }
+}
+#pragma GCC diagnostic pop
 #endif
 
 // Sensor k's squared distance to the nearest of its candidate segments (+inf: none), one exact
@@ -426,8 +483,9 @@ void scan(NearSet& ns, const RobotModel& m, SensorColumns& c, const Vec& u, cons
   double best2[IWS_MAX_SENSORS];
   bool wide = false;
 #if IWS_X86_SIMD
-  wide = ns.width == NearSet::kWide4;
-  if (wide) list_avx2(ns, c);
+  wide = ns.width != NearSet::kPlain;
+  if (ns.width == NearSet::kWide8) list_avx512(ns, c);
+  else if (wide) list_avx2(ns, c);
   else list_plain(ns, c);
   if (wide) {
     for (int k = 0; k < count; ++k) best2[k] = INFINITY;
@@ -449,6 +507,7 @@ void scan(NearSet& ns, const RobotModel& m, SensorColumns& c, const Vec& u, cons
 
 NearSet::Width NearSet::widest() {
 #if IWS_X86_SIMD
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx2")) return kWide8;
   if (__builtin_cpu_supports("avx2")) return kWide4;
 #endif
   return kPlain;

@@ -64,7 +64,7 @@ struct NearSet {
   size_t list_at(int sensor) const { return (size_t)sensor * list_stride; }
   // How many sensors the scan handles at once: the widest the CPU offers, chosen when the world
   // is built. Every width gives the same results (a test compares them); only the speed differs.
-  enum Width { kPlain = 1, kWide4 = 4 };
+  enum Width { kPlain = 1, kWide4 = 4, kWide8 = 8 };  // kWide8: candidates by AVX-512
   Width width = kPlain;
   static Width widest();
 
