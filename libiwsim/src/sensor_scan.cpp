@@ -99,10 +99,10 @@ Aabb sector_box(const Wedge& wg, double R) {
   // cross(r, c) >= 0 and cross(c, l) >= 0, which for the four axes reduces to signs.
   // Without branches (the cone's direction is random from step to step): R * 0 leaves the box
   // as it is, since the box already holds the apex.
-  const double px = R * (double)((wg.r.y() <= 0) & (wg.l.y() >= 0));  // +x
-  const double py = R * (double)((wg.r.x() >= 0) & (wg.l.x() <= 0));  // +y
-  const double nx = R * (double)((wg.r.y() >= 0) & (wg.l.y() <= 0));  // -x
-  const double ny = R * (double)((wg.r.x() <= 0) & (wg.l.x() >= 0));  // -y
+  const double px = R * (double)((int)(wg.r.y() <= 0) & (int)(wg.l.y() >= 0));  // +x
+  const double py = R * (double)((int)(wg.r.x() >= 0) & (int)(wg.l.x() <= 0));  // +y
+  const double nx = R * (double)((int)(wg.r.y() >= 0) & (int)(wg.l.y() <= 0));  // -x
+  const double ny = R * (double)((int)(wg.r.x() <= 0) & (int)(wg.l.x() >= 0));  // -y
   b.x1 = max2(b.x1, wg.p.x() + px);
   b.y1 = max2(b.y1, wg.p.y() + py);
   b.x0 = min2(b.x0, wg.p.x() - nx);
@@ -298,8 +298,10 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
 }
 // GCC 12's AVX-512 intrinsics start from an undefined vector, which its own warnings then flag.
 #pragma GCC diagnostic push
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 __attribute__((target("avx512f"), always_inline)) inline __m512d splat8(double v) {
   return _mm512_set1_pd(v);
 }
