@@ -63,8 +63,8 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
       const int c = iy * w.bodies.shape().nx + ix;
       for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
         if ((size_t)*r == i || !w.robot_seen.first_visit(*r)) continue;
-        if (!w.next_boxes[(size_t)*r].overlaps(box)) continue;
-        const Obb& body = w.scratch[(size_t)*r].next;
+        const BodyView& body = w.views[(size_t)*r];
+        if (!body.box.overlaps(box)) continue;
         if (body.radius > 0) {
           ns.disc_c[nd] = body.centre;
           ns.disc_r[nd] = body.radius;
@@ -73,8 +73,8 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
           continue;
         }
         for (int k = 0; k < 4; ++k) {
-          Vec a, b;
-          body.edge(k, &a, &b);
+          const Vec& a = body.ring[k];
+          const Vec& b = body.ring[(k + 1) & 3];
           put(a, b, Aabb::of_segment(a, b));
           ++n;
         }

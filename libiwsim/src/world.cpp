@@ -15,11 +15,10 @@ using iws::Vec;
 
 int iws_world::index_of(int id) const {
   // Ids are usually 1..n in order (they are given out that way): then robot id sits at id - 1.
-  if (id >= 1 && (size_t)id <= models.size() && models[(size_t)id - 1].id == id) return id - 1;
-  auto it = std::lower_bound(models.begin(), models.end(), id,
-                             [](const iws::RobotModel& m, int v) { return m.id < v; });
-  if (it == models.end() || it->id != id) return -1;
-  return (int)(it - models.begin());
+  if (id >= 1 && (size_t)id <= ids.size() && ids[(size_t)id - 1] == id) return id - 1;
+  auto it = std::lower_bound(ids.begin(), ids.end(), id);
+  if (it == ids.end() || *it != id) return -1;
+  return (int)(it - ids.begin());
 }
 
 namespace {
@@ -80,8 +79,10 @@ size_t cells_bound(double extent, double cell) {
 }
 
 // RobotModel::sensors points into sensor_geoms and SensorGeom::model into defs, whose elements
-// move when one is inserted or erased.
+// move when one is inserted or erased; ids follows models.
 void relink_models(iws_world* w) {
+  w->ids.resize(w->models.size());
+  for (size_t i = 0; i < w->models.size(); ++i) w->ids[i] = w->models[i].id;
   size_t first = 0;
   for (size_t i = 0; i < w->models.size(); ++i) {
     iws::RobotModel& m = w->models[i];
@@ -201,7 +202,7 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     w->state.robots.reserve((size_t)def->max_robots);
     w->state.inboxes.reserve((size_t)def->max_robots);
     w->scratch.reserve((size_t)def->max_robots);
-    w->next_boxes.reserve((size_t)def->max_robots);
+    w->views.reserve((size_t)def->max_robots);
     // Near segments: every static edge plus four per robot, the most one robot can gather.
     w->near.reserve(w->statics.edges.size() + 4 * (size_t)def->max_robots, (size_t)def->max_robots);
     w->near.width = iws::NearSet::widest();
@@ -296,7 +297,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     empty.count = empty.bytes = 0;
     w->state.inboxes.insert(w->state.inboxes.begin() + (long)at, empty);
     w->scratch.resize(w->models.size());
-    w->next_boxes.resize(w->models.size());
+    w->views.resize(w->models.size());
     w->bodies_valid = false;
   } catch (const std::bad_alloc&) {
     return fail(err, IWS_ERR_MEMORY, "out of memory adding a robot");
@@ -319,7 +320,7 @@ iws_status iws_world_remove_robot(iws_world* w, int id) {
   w->state.robots.erase(w->state.robots.begin() + i);
   w->state.inboxes.erase(w->state.inboxes.begin() + i);
   w->scratch.resize(w->models.size());
-  w->next_boxes.resize(w->models.size());
+  w->views.resize(w->models.size());
   w->bodies_valid = false;
   return IWS_OK;
 }

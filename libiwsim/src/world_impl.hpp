@@ -101,6 +101,15 @@ struct WorldState {
   bool any_inbox = false;          // some inbox is not empty (skips clearing them all)
 };
 
+// A committed body as the sensor scan reads it, in two cache lines: its box first (the line most
+// lookups stop at), then its outline: a rectangle's corners in order around it, or a disc.
+struct alignas(64) BodyView {
+  Aabb box;
+  Vec ring[4];    // ring[k] to ring[(k + 1) % 4] is Obb::edge(k)
+  Vec centre;
+  double radius;  // > 0: a disc of this radius about centre
+};
+
 struct RobotScratch {
   Obb cur, next;
   double nx, ny, ndir;   // next pose
@@ -121,13 +130,14 @@ struct iws_world {
   std::vector<iws_robot_def> defs;      // ascending id: the definitions as added
   std::vector<iws::RobotModel> models;  // parallel to defs: the step's compact copy
   std::vector<iws::SensorGeom> sensor_geoms;  // every robot's sensors, in the order of models
+  std::vector<int32_t> ids;  // models[i].id, compactly: index_of searches it
   iws::WorldState state;
 
   // Per-step scratch, sized when robots are added (never inside a step).
   std::vector<iws::RobotScratch> scratch;
   iws::DynamicIndex bodies;
-  // scratch[i].next.box again, compactly: the sensor scan tests every nearby body's box first.
-  std::vector<iws::Aabb> next_boxes;
+  // scratch[i].next again, compactly, as the sensor scan reads it (it looks up every nearby body).
+  std::vector<iws::BodyView> views;
   iws::Stamps edge_seen, polygon_seen, robot_seen;
   // scratch[i].next holds each robot's body at its current pose (the last step's result). Any
   // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.

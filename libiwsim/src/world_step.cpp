@@ -309,7 +309,12 @@ extern "C" void iws_world_step(iws_world* w) {
   }
   for (size_t i = 0; i < n; ++i) {
     commit(*w, w->models[i], w->state.robots[i], w->scratch[i]);
-    w->next_boxes[i] = w->scratch[i].next.box;
+    const Obb& body = w->scratch[i].next;
+    BodyView& view = w->views[i];
+    view.box = body.box;
+    for (int k = 0; k < 4; ++k) body.edge(k, &view.ring[k], &view.ring[(k + 1) & 3]);
+    view.centre = body.centre;
+    view.radius = body.radius;
   }
   // Sensors see the committed bodies (scratch.next now holds each robot's final body).
   for (size_t i = 0; i < n; ++i) {
