@@ -169,17 +169,25 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const dou
   iws_robot_state& s = rs.pub;
   const bool noise = w.def.noise != 0;
   const SensorLanes& lanes = m.lanes;  // what a sensor with nothing in range needs, compactly
+  // Every sensor first as if it saw nothing, without branches (which ones did is a coin toss to
+  // the branch predictor); then the ones that did, in sensor order.
+  uint32_t seen = 0;
+  double dists[IWS_MAX_SENSORS];
   for (int k = 0; k < m.sensor_count; ++k) {
     // sqrt(+inf) is +inf, beyond any range: most sensors need no root.
     const double dist = dist2[k] == INFINITY ? INFINITY : std::sqrt(dist2[k]);
     iws_proximity_reading& out = s.proximity[k];
     out.id = lanes.id[k];
-    if (!(dist <= lanes.at(SensorLanes::kRange, k))) {
-      out.status = IWS_PROX_NO_RETURN;
-      out.value = lanes.at(SensorLanes::kNoReturn, k);
-      out.distance = -1;
-      continue;
-    }
+    out.status = IWS_PROX_NO_RETURN;
+    out.value = lanes.at(SensorLanes::kNoReturn, k);
+    out.distance = -1;
+    dists[k] = dist;
+    seen |= (uint32_t)(dist <= lanes.at(SensorLanes::kRange, k)) << k;
+  }
+  for (; seen != 0; seen &= seen - 1) {
+    const int k = __builtin_ctz(seen);
+    const double dist = dists[k];
+    iws_proximity_reading& out = s.proximity[k];
     const SensorGeom& g = m.sensors[k];
     out.distance = dist;
     if (noise && g.dropout > 0 && rs.rng.uniform() < g.dropout) {
