@@ -353,6 +353,7 @@ __attribute__((target("avx512f"))) void list_avx512(NearSet& ns, SensorColumns& 
     for (int lane = 0; lane < 8 && k + lane < IWS_MAX_SENSORS; ++lane) c.count[k + lane] = n[lane];
   }
 }
+
 #pragma GCC diagnostic pop
 #endif
 
@@ -398,10 +399,12 @@ double nearest_disc2(const NearSet& ns, const SensorColumns& c, int k, double be
 }
 
 #if IWS_X86_SIMD
-// (sensor, segment) pairs waiting for their exact cone distance, gathered four to a batch.
+// (sensor, segment) pairs waiting for their exact cone distance, gathered eight to a batch.
 struct PairBatch {
-  alignas(32) double px[4], py[4], rx[4], ry[4], lx[4], ly[4], ax[4], ay[4], bx[4], by[4];
-  int sensor[4];
+  static constexpr int kSize = 8;
+  alignas(64) double px[kSize], py[kSize], rx[kSize], ry[kSize], lx[kSize], ly[kSize];
+  alignas(64) double ax[kSize], ay[kSize], bx[kSize], by[kSize];
+  int sensor[kSize];
   int n = 0;
 };
 
@@ -409,12 +412,12 @@ struct PairBatch {
 // branches: the same IEEE operations in the same order, so the same bits (maxpd(a, b) is
 // a > b ? a : b and minpd(a, b) is a < b ? a : b, which is what fmax and fmin give for the
 // finite, nonzero-denominator values they are kept for).
-__attribute__((target("avx2"))) void exact4(const PairBatch& b, double out[4]) {
-  const __m256d px = _mm256_load_pd(b.px), py = _mm256_load_pd(b.py);
-  const __m256d rx = _mm256_load_pd(b.rx), ry = _mm256_load_pd(b.ry);
-  const __m256d lx = _mm256_load_pd(b.lx), ly = _mm256_load_pd(b.ly);
-  const __m256d ax = _mm256_load_pd(b.ax), ay = _mm256_load_pd(b.ay);
-  const __m256d bx = _mm256_load_pd(b.bx), by = _mm256_load_pd(b.by);
+__attribute__((target("avx2"))) void exact4(const PairBatch& b, int from, double out[4]) {
+  const __m256d px = _mm256_load_pd(b.px + from), py = _mm256_load_pd(b.py + from);
+  const __m256d rx = _mm256_load_pd(b.rx + from), ry = _mm256_load_pd(b.ry + from);
+  const __m256d lx = _mm256_load_pd(b.lx + from), ly = _mm256_load_pd(b.ly + from);
+  const __m256d ax = _mm256_load_pd(b.ax + from), ay = _mm256_load_pd(b.ay + from);
+  const __m256d bx = _mm256_load_pd(b.bx + from), by = _mm256_load_pd(b.by + from);
   const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
   const __m256d dax = sub(ax, px), day = sub(ay, py), dbx = sub(bx, px), dby = sub(by, py);
   // f1 = cross(r, d) >= 0: left of r; f2 = cross(d, l) >= 0: right of l.
@@ -443,19 +446,76 @@ __attribute__((target("avx2"))) void exact4(const PairBatch& b, double out[4]) {
   _mm256_storeu_pd(out, _mm256_blendv_pd(d2, _mm256_set1_pd(INFINITY), _mm256_or_pd(miss, empty)));
 }
 
-// The exact distance of every candidate of every cone sensor, four at a time, folded into best2
-// (the same minimum as nearest_segment2's: over all candidates instead of the unpruned ones).
-void cone_segments_avx2(const NearSet& ns, const SensorColumns& c, const SensorLanes& g, int count,
-                        const bool* skip, double* best2) {
+#pragma GCC diagnostic push
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+// exact4 on eight lanes, where the CPU has AVX-512: the same operations, with mask registers for
+// the selects (_mm512_mask_blend_pd(m, a, b) is b where m is set, as blendv(a, b, m)).
+__attribute__((target("avx512f"))) void exact8(const PairBatch& b, double out[8]) {
+  const __m512d px = _mm512_load_pd(b.px), py = _mm512_load_pd(b.py);
+  const __m512d rx = _mm512_load_pd(b.rx), ry = _mm512_load_pd(b.ry);
+  const __m512d lx = _mm512_load_pd(b.lx), ly = _mm512_load_pd(b.ly);
+  const __m512d ax = _mm512_load_pd(b.ax), ay = _mm512_load_pd(b.ay);
+  const __m512d bx = _mm512_load_pd(b.bx), by = _mm512_load_pd(b.by);
+  const __m512d zero = _mm512_setzero_pd(), one = splat8(1.0);
+  const __m512d dax = _mm512_sub_pd(ax, px), day = _mm512_sub_pd(ay, py);
+  const __m512d dbx = _mm512_sub_pd(bx, px), dby = _mm512_sub_pd(by, py);
+  const __m512d f1a = _mm512_sub_pd(_mm512_mul_pd(rx, day), _mm512_mul_pd(ry, dax));
+  const __m512d f1b = _mm512_sub_pd(_mm512_mul_pd(rx, dby), _mm512_mul_pd(ry, dbx));
+  const __m512d f2a = _mm512_sub_pd(_mm512_mul_pd(dax, ly), _mm512_mul_pd(day, lx));
+  const __m512d f2b = _mm512_sub_pd(_mm512_mul_pd(dbx, ly), _mm512_mul_pd(dby, lx));
+  const __mmask8 n1a = _mm512_cmp_pd_mask(f1a, zero, _CMP_LT_OQ);
+  const __mmask8 n1b = _mm512_cmp_pd_mask(f1b, zero, _CMP_LT_OQ);
+  const __mmask8 n2a = _mm512_cmp_pd_mask(f2a, zero, _CMP_LT_OQ);
+  const __mmask8 n2b = _mm512_cmp_pd_mask(f2b, zero, _CMP_LT_OQ);
+  const __mmask8 miss = (__mmask8)((n1a & n1b) | (n2a & n2b));
+  const __m512d q1 = _mm512_div_pd(f1a, _mm512_sub_pd(f1a, f1b));
+  const __m512d q2 = _mm512_div_pd(f2a, _mm512_sub_pd(f2a, f2b));
+  __m512d t0 = zero, t1 = one;
+  t0 = _mm512_mask_blend_pd(n1a, t0, _mm512_max_pd(t0, q1));
+  t1 = _mm512_mask_blend_pd((__mmask8)(~n1a & n1b), t1, _mm512_min_pd(t1, q1));
+  t0 = _mm512_mask_blend_pd(n2a, t0, _mm512_max_pd(t0, q2));
+  t1 = _mm512_mask_blend_pd((__mmask8)(~n2a & n2b), t1, _mm512_min_pd(t1, q2));
+  const __mmask8 empty = _mm512_cmp_pd_mask(t0, t1, _CMP_GT_OQ);
+  const __m512d ex = _mm512_sub_pd(bx, ax), ey = _mm512_sub_pd(by, ay);
+  const __m512d Ax = _mm512_add_pd(ax, _mm512_mul_pd(ex, t0)), Ay = _mm512_add_pd(ay, _mm512_mul_pd(ey, t0));
+  const __m512d Bx = _mm512_add_pd(ax, _mm512_mul_pd(ex, t1)), By = _mm512_add_pd(ay, _mm512_mul_pd(ey, t1));
+  const __m512d Ex = _mm512_sub_pd(Bx, Ax), Ey = _mm512_sub_pd(By, Ay);
+  const __m512d len2 = _mm512_add_pd(_mm512_mul_pd(Ex, Ex), _mm512_mul_pd(Ey, Ey));
+  const __m512d along = _mm512_add_pd(_mm512_mul_pd(_mm512_sub_pd(px, Ax), Ex),
+                                      _mm512_mul_pd(_mm512_sub_pd(py, Ay), Ey));
+  __m512d t = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(len2, zero, _CMP_GT_OQ), zero,
+                                   _mm512_div_pd(along, len2));
+  t = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(t, one, _CMP_GT_OQ), t, one);
+  t = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(t, zero, _CMP_LT_OQ), t, zero);
+  const __m512d dx = _mm512_sub_pd(px, _mm512_add_pd(Ax, _mm512_mul_pd(Ex, t)));
+  const __m512d dy = _mm512_sub_pd(py, _mm512_add_pd(Ay, _mm512_mul_pd(Ey, t)));
+  const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+  _mm512_store_pd(out, _mm512_mask_blend_pd((__mmask8)(miss | empty), d2, splat8(INFINITY)));
+}
+#pragma GCC diagnostic pop
+
+// The exact distance of every candidate of every cone sensor, in batches of eight (one AVX-512
+// pass or two AVX2 ones), folded into best2 (the same minimum as nearest_segment2's: over all
+// candidates instead of the unpruned ones).
+void cone_segments_wide(const NearSet& ns, const SensorColumns& c, const SensorLanes& g, int count,
+                        const bool* skip, NearSet::Width width, double* best2) {
   PairBatch b;
   auto flush = [&] {
-    for (int lane = b.n; lane < 4; ++lane) {  // pad with lane 0's pair; its results are dropped
+    for (int lane = b.n; lane < PairBatch::kSize; ++lane) {  // lane 0's pair; results dropped
       b.px[lane] = b.px[0], b.py[lane] = b.py[0], b.rx[lane] = b.rx[0], b.ry[lane] = b.ry[0];
       b.lx[lane] = b.lx[0], b.ly[lane] = b.ly[0], b.ax[lane] = b.ax[0], b.ay[lane] = b.ay[0];
       b.bx[lane] = b.bx[0], b.by[lane] = b.by[0];
     }
-    double out[4];
-    exact4(b, out);
+    alignas(64) double out[PairBatch::kSize];
+    if (width == NearSet::kWide8) {
+      exact8(b, out);
+    } else {
+      exact4(b, 0, out);
+      if (b.n > 4) exact4(b, 4, out + 4);
+    }
     for (int lane = 0; lane < b.n; ++lane) best2[b.sensor[lane]] = min2(best2[b.sensor[lane]], out[lane]);
     b.n = 0;
   };
@@ -470,7 +530,7 @@ void cone_segments_avx2(const NearSet& ns, const SensorColumns& c, const SensorL
       b.lx[lane] = c.lx[k], b.ly[lane] = c.ly[k];
       b.ax[lane] = a.x(), b.ay[lane] = a.y(), b.bx[lane] = e.x(), b.by[lane] = e.y();
       b.sensor[lane] = k;
-      if (b.n == 4) flush();
+      if (b.n == PairBatch::kSize) flush();
     }
   }
   if (b.n > 0) flush();
@@ -491,7 +551,7 @@ void scan(NearSet& ns, const RobotModel& m, SensorColumns& c, const Vec& u, cons
   else list_plain(ns, c);
   if (wide) {
     for (int k = 0; k < count; ++k) best2[k] = INFINITY;
-    cone_segments_avx2(ns, c, m.lanes, count, skip, best2);
+    cone_segments_wide(ns, c, m.lanes, count, skip, ns.width, best2);
   }
 #else
   list_plain(ns, c);
