@@ -206,11 +206,17 @@ __attribute__((target("avx2"))) void place_avx2(const RobotModel& m, const Vec& 
 }
 #endif
 
+#if IWS_X86_SIMD
+__attribute__((target("avx512f"))) void place_avx512(const RobotModel& m, const Vec& pos,
+                                                    const Vec& u, const Vec& v, SensorColumns* c);
+#endif
+
 void place(const RobotModel& m, NearSet::Width width, const Vec& pos, const Vec& u, const Vec& v,
            SensorColumns* c) {
   c->groups = (m.sensor_count + kLanes - 1) / kLanes;
 #if IWS_X86_SIMD
-  if (width != NearSet::kPlain) place_avx2(m, pos, u, v, c);
+  if (width == NearSet::kWide8) place_avx512(m, pos, u, v, c);
+  else if (width == NearSet::kWide4) place_avx2(m, pos, u, v, c);
   else place_plain(m, pos, u, v, c);
 #else
   (void)width;
@@ -304,6 +310,56 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
 #endif
 __attribute__((target("avx512f"), always_inline)) inline __m512d splat8(double v) {
   return _mm512_set1_pd(v);
+}
+
+// place_avx2 on eight lanes, where the CPU has AVX-512 (the same operations).
+#define IWS_AVX512 __attribute__((target("avx512f"), always_inline)) inline
+IWS_AVX512 __m512d add8(__m512d a, __m512d b) { return _mm512_add_pd(a, b); }
+IWS_AVX512 __m512d mul8(__m512d a, __m512d b) { return _mm512_mul_pd(a, b); }
+IWS_AVX512 __m512d lo8(__m512d a, __m512d b) { return _mm512_min_pd(b, a); }  // min2(a, b)
+IWS_AVX512 __m512d hi8(__m512d a, __m512d b) { return _mm512_max_pd(b, a); }  // max2(a, b)
+IWS_AVX512 __mmask8 le8(__m512d a, __m512d b) { return _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ); }
+#undef IWS_AVX512
+
+__attribute__((target("avx512f"))) void place_avx512(const RobotModel& m, const Vec& pos, const Vec& u,
+                                                    const Vec& v, SensorColumns* c) {
+  const SensorLanes& s = m.lanes;
+  const __m512d ux = splat8(u.x()), uy = splat8(u.y());
+  const __m512d vx = splat8(v.x()), vy = splat8(v.y());
+  const __m512d ox = splat8(pos.x()), oy = splat8(pos.y());
+  const __m512d zero = _mm512_setzero_pd();
+  for (int k = 0; k < c->groups * kLanes; k += 8) {
+    const __m512d mx = _mm512_load_pd(s.col(SensorLanes::kMx, k));
+    const __m512d my = _mm512_load_pd(s.col(SensorLanes::kMy, k));
+    const __m512d rlx = _mm512_load_pd(s.col(SensorLanes::kRx, k));
+    const __m512d rly = _mm512_load_pd(s.col(SensorLanes::kRy, k));
+    const __m512d llx = _mm512_load_pd(s.col(SensorLanes::kLx, k));
+    const __m512d lly = _mm512_load_pd(s.col(SensorLanes::kLy, k));
+    const __m512d R = _mm512_load_pd(s.col(SensorLanes::kRange, k));
+    const __m512d px = add8(ox, add8(mul8(ux, mx), mul8(vx, my)));
+    const __m512d py = add8(oy, add8(mul8(uy, mx), mul8(vy, my)));
+    const __m512d rx = add8(mul8(ux, rlx), mul8(vx, rly)), ry = add8(mul8(uy, rlx), mul8(vy, rly));
+    const __m512d lx = add8(mul8(ux, llx), mul8(vx, lly)), ly = add8(mul8(uy, llx), mul8(vy, lly));
+    // sector_box, eight at a time.
+    const __m512d trx = add8(px, mul8(rx, R)), tryy = add8(py, mul8(ry, R));
+    const __m512d tlx = add8(px, mul8(lx, R)), tly = add8(py, mul8(ly, R));
+    __m512d x0 = lo8(lo8(px, trx), tlx), x1 = hi8(hi8(px, trx), tlx);
+    __m512d y0 = lo8(lo8(py, tryy), tly), y1 = hi8(hi8(py, tryy), tly);
+    const __m512d ex = _mm512_maskz_mov_pd(le8(ry, zero) & le8(zero, ly), R);  // +x
+    const __m512d ey = _mm512_maskz_mov_pd(le8(zero, rx) & le8(lx, zero), R);  // +y
+    const __m512d wx = _mm512_maskz_mov_pd(le8(zero, ry) & le8(ly, zero), R);  // -x
+    const __m512d wy = _mm512_maskz_mov_pd(le8(rx, zero) & le8(zero, lx), R);  // -y
+    x1 = hi8(x1, add8(px, ex));
+    y1 = hi8(y1, add8(py, ey));
+    x0 = lo8(x0, _mm512_sub_pd(px, wx));
+    y0 = lo8(y0, _mm512_sub_pd(py, wy));
+    _mm512_store_pd(c->px + k, px), _mm512_store_pd(c->py + k, py);
+    _mm512_store_pd(c->rx + k, rx), _mm512_store_pd(c->ry + k, ry);
+    _mm512_store_pd(c->lx + k, lx), _mm512_store_pd(c->ly + k, ly);
+    _mm512_store_pd(c->x0 + k, x0), _mm512_store_pd(c->y0 + k, y0);
+    _mm512_store_pd(c->x1 + k, x1), _mm512_store_pd(c->y1 + k, y1);
+    _mm512_store_pd(c->range2 + k, mul8(R, R));
+  }
 }
 
 // list_avx2 with eight sensors a pass, where the CPU has AVX-512: the same tests in the same
