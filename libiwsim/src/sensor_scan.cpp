@@ -686,8 +686,15 @@ void set_lanes(RobotModel* m, const SensorGeom* geoms) {
     s.at(SensorLanes::kNoReturn, k) = used ? g.no_return : 0;
     s.at(SensorLanes::kAx, k) = used ? g.axis.x() : 0;
     s.at(SensorLanes::kAy, k) = used ? g.axis.y() : 0;
+    s.at(SensorLanes::kMinRange, k) = used ? g.min_range : 0;
+    s.at(SensorLanes::kNoiseSd, k) = used ? g.noise_sd : 0;
+    s.at(SensorLanes::kNoiseRel, k) = used ? g.noise_rel : 0;
+    s.at(SensorLanes::kQuantum, k) = used ? g.quantum : 0;
+    s.at(SensorLanes::kQuantumInverse, k) = used ? g.quantum_inverse : 0;
+    s.at(SensorLanes::kDropout, k) = used ? g.dropout : 0;
     s.id[k] = used ? g.id : 0;
     s.geometry[k] = used ? g.geometry : IWS_GEOMETRY_CONE;
+    s.kind[k] = used ? g.kind : IWS_OUTPUT_DISTANCE;
   }
 }
 

@@ -28,11 +28,14 @@ struct SensorLanes {
     kRange,          // m
     kNoReturn,       // what a sensor that saw nothing reads
     kAx, kAy,        // the cone's axis (unit), for Ciber-Rato's rays
+    // The output model's parameters (iws_proximity_model), for the readings.
+    kMinRange, kNoiseSd, kNoiseRel, kQuantum, kQuantumInverse, kDropout,
     kFields
   };
   alignas(64) double block[IWS_MAX_SENSORS / kBlock][kFields][kBlock];
   int32_t id[IWS_MAX_SENSORS];
   iws_sensor_geometry geometry[IWS_MAX_SENSORS];
+  iws_output_kind kind[IWS_MAX_SENSORS];
 
   // Field f of sensor k; for k a multiple of kLanes, the kLanes values from k on are contiguous.
   const double* col(Field f, int k) const { return &block[k / kBlock][f][k % kBlock]; }

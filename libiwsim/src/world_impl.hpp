@@ -14,13 +14,11 @@
 
 namespace iws {
 
-// A proximity sensor's fixed geometry in the robot frame, precomputed when the robot is added so
-// the step needs one rotation per robot instead of trigonometry per sensor, and the model's fields
-// the step reads, so reading a sensor touches this compact record only, not the 12 KB definition.
-// Line-aligned, with what a reading needs first: a sensor that saw something costs the step one
-// cache line here (one that saw nothing is read from RobotModel::lanes alone).
+// A proximity sensor's fixed geometry in the robot frame and its model's fields, precomputed when
+// the robot is added (no trigonometry per sensor in the step; the 12 KB definition untouched).
+// The step reads the copies in RobotModel::lanes; of this record only a curve's table pointer
+// (and, for the two-pass scan, mount_distance).
 struct alignas(64) SensorGeom {
-  // What reading a sensor that saw something needs, in its first cache line.
   iws_output_kind kind;
   iws_sensor_geometry geometry;
   double min_range, noise_sd, noise_rel, quantum, dropout;
@@ -29,7 +27,6 @@ struct alignas(64) SensorGeom {
   // such a fraction.
   double quantum_inverse;
   const iws_proximity_model* model;  // into iws_world::defs (the curve table lives there)
-  // The rest (the scan reads its copies in RobotModel::lanes).
   Vec axis;      // unit vector of the cone's axis, robot frame (Ciber-Rato's middle ray)
   double mount_distance;  // m, |mount|: how far the apex is from the centre of movement
   Vec mount;     // m, robot frame

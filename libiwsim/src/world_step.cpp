@@ -148,19 +148,20 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
 
 // --- sensors -------------------------------------------------------------------------------
 
-// Rounds to the sensor's step (see SensorGeom::quantum_inverse).
-double quantise(double v, const SensorGeom& g, double q) {
+// Rounds to the sensor's step q (see SensorGeom::quantum_inverse for q_inverse).
+double quantise(double v, double q, double q_inverse) {
   if (!(q > 0)) return v;
-  if (g.quantum_inverse > 0) return std::round(v * g.quantum_inverse) / g.quantum_inverse;
+  if (q_inverse > 0) return std::round(v * q_inverse) / q_inverse;
   return std::round(v / q) * q;
 }
 
-// The output model for a true distance (iws_proximity_model_output, without its call for the
-// common kinds).
-double output(const SensorGeom& g, double d) {
-  if (g.kind == IWS_OUTPUT_DISTANCE) return d;
-  if (g.kind == IWS_OUTPUT_CIBERRATO) return d <= 0.01 ? 100.0 : 1.0 / d;
-  return iws_proximity_model_output(g.model, d);
+// Sensor k's output model for a true distance (iws_proximity_model_output, without its call for
+// the common kinds, whose parameters are all in the lanes).
+double output(const RobotModel& m, int k, double d) {
+  const iws_output_kind kind = m.lanes.kind[k];
+  if (kind == IWS_OUTPUT_DISTANCE) return d;
+  if (kind == IWS_OUTPUT_CIBERRATO) return d <= 0.01 ? 100.0 : 1.0 / d;
+  return iws_proximity_model_output(m.sensors[k].model, d);
 }
 
 // The readings (model output, noise, quantisation, status) for the distances, in sensor order:
@@ -168,7 +169,7 @@ double output(const SensorGeom& g, double d) {
 void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const double* dist2) {
   iws_robot_state& s = rs.pub;
   const bool noise = w.def.noise != 0;
-  const SensorLanes& lanes = m.lanes;  // what a sensor with nothing in range needs, compactly
+  const SensorLanes& lanes = m.lanes;  // everything a reading needs but a curve's table
   // Every sensor first as if it saw nothing, without branches (which ones did is a coin toss to
   // the branch predictor); then the ones that did, in sensor order.
   uint32_t seen = 0;
@@ -184,27 +185,31 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const dou
     dists[k] = dist;
     seen |= (uint32_t)(dist <= lanes.at(SensorLanes::kRange, k)) << k;
   }
+  using L = SensorLanes;
   for (; seen != 0; seen &= seen - 1) {
     const int k = __builtin_ctz(seen);
     const double dist = dists[k];
     iws_proximity_reading& out = s.proximity[k];
-    const SensorGeom& g = m.sensors[k];
     out.distance = dist;
-    if (noise && g.dropout > 0 && rs.rng.uniform() < g.dropout) {
+    const double dropout = lanes.at(L::kDropout, k);
+    if (noise && dropout > 0 && rs.rng.uniform() < dropout) {
       out.status = IWS_PROX_DROPOUT;
-      out.value = g.no_return;
+      out.value = lanes.at(L::kNoReturn, k);
       continue;
     }
-    if (dist < g.min_range) {
+    const double q = lanes.at(L::kQuantum, k), q_inverse = lanes.at(L::kQuantumInverse, k);
+    const double min_range = lanes.at(L::kMinRange, k);
+    if (dist < min_range) {
       out.status = IWS_PROX_TOO_CLOSE;
-      out.value = quantise(output(g, g.min_range), g, g.quantum);
+      out.value = quantise(output(m, k, min_range), q, q_inverse);
       continue;
     }
-    double value = output(g, dist);
-    if (noise && g.noise_sd > 0) value += g.noise_sd * rs.rng.gaussian();
-    if (noise && g.noise_rel > 0) value += value * g.noise_rel * rs.rng.gaussian();
+    double value = output(m, k, dist);
+    const double noise_sd = lanes.at(L::kNoiseSd, k), noise_rel = lanes.at(L::kNoiseRel, k);
+    if (noise && noise_sd > 0) value += noise_sd * rs.rng.gaussian();
+    if (noise && noise_rel > 0) value += value * noise_rel * rs.rng.gaussian();
     out.status = IWS_PROX_OK;
-    out.value = quantise(value, g, g.quantum);
+    out.value = quantise(value, q, q_inverse);
   }
 }
 
