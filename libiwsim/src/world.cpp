@@ -94,8 +94,9 @@ void relink_models(iws_world* w) {
 }
 
 // Sizes the indexes that depend on the robots. The sensing index covers the farthest sensor's
-// reach; the dynamic index's cells are as large, so a sensing query visits at most 3 x 3 cells
-// (and never fewer than the static index's cells). Each robot's indexed box and the storage the
+// reach; the dynamic index's cells are twice that, so a sensing query visits at most 2 x 2 cells
+// (and never fewer than the static index's cells). Cells as large as the reach were measured
+// slower: the query's 3 x 3 cells cost more than the fewer bodies in them save. Each robot's indexed box and the storage the
 // step fills are sized here, never inside a step. Rebuilding only when a robot sees farther than
 // any before keeps adding robots cheap.
 void refit_indexes(iws_world* w, bool reach_grew) {
@@ -104,7 +105,7 @@ void refit_indexes(iws_world* w, bool reach_grew) {
     double reach = 0;
     for (const iws::RobotModel& m : w->models) reach = std::fmax(reach, m.sense_radius);
     w->sensing.build(st, w->width, w->height, reach);
-    double cell = std::fmax(st.shape.cell, reach);
+    double cell = std::fmax(st.shape.cell, 2 * reach);
     iws::GridShape dyn = iws::GridShape::over(w->width, w->height, cell);
     while ((double)dyn.nx * dyn.ny > iws::StaticIndex::kMaxCells)
       dyn = iws::GridShape::over(w->width, w->height, cell *= 2);
