@@ -469,11 +469,13 @@ struct PairBatch {
 // a > b ? a : b and minpd(a, b) is a < b ? a : b, which is what fmax and fmin give for the
 // finite, nonzero-denominator values they are kept for).
 __attribute__((target("avx2"))) void exact4(const PairBatch& b, int from, double out[4]) {
-  const __m256d px = _mm256_load_pd(b.px + from), py = _mm256_load_pd(b.py + from);
-  const __m256d rx = _mm256_load_pd(b.rx + from), ry = _mm256_load_pd(b.ry + from);
-  const __m256d lx = _mm256_load_pd(b.lx + from), ly = _mm256_load_pd(b.ly + from);
-  const __m256d ax = _mm256_load_pd(b.ax + from), ay = _mm256_load_pd(b.ay + from);
-  const __m256d bx = _mm256_load_pd(b.bx + from), by = _mm256_load_pd(b.by + from);
+  // Lanes past the batch's last pair read as zeros (their results are dropped).
+  const __m256i live = _mm256_cmpgt_epi64(_mm256_set1_epi64x(b.n - from), _mm256_setr_epi64x(0, 1, 2, 3));
+  const __m256d px = _mm256_maskload_pd(b.px + from, live), py = _mm256_maskload_pd(b.py + from, live);
+  const __m256d rx = _mm256_maskload_pd(b.rx + from, live), ry = _mm256_maskload_pd(b.ry + from, live);
+  const __m256d lx = _mm256_maskload_pd(b.lx + from, live), ly = _mm256_maskload_pd(b.ly + from, live);
+  const __m256d ax = _mm256_maskload_pd(b.ax + from, live), ay = _mm256_maskload_pd(b.ay + from, live);
+  const __m256d bx = _mm256_maskload_pd(b.bx + from, live), by = _mm256_maskload_pd(b.by + from, live);
   const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
   const __m256d dax = sub(ax, px), day = sub(ay, py), dbx = sub(bx, px), dby = sub(by, py);
   // f1 = cross(r, d) >= 0: left of r; f2 = cross(d, l) >= 0: right of l.
@@ -510,11 +512,13 @@ __attribute__((target("avx2"))) void exact4(const PairBatch& b, int from, double
 // exact4 on eight lanes, where the CPU has AVX-512: the same operations, with mask registers for
 // the selects (_mm512_mask_blend_pd(m, a, b) is b where m is set, as blendv(a, b, m)).
 __attribute__((target("avx512f"))) void exact8(const PairBatch& b, double out[8]) {
-  const __m512d px = _mm512_load_pd(b.px), py = _mm512_load_pd(b.py);
-  const __m512d rx = _mm512_load_pd(b.rx), ry = _mm512_load_pd(b.ry);
-  const __m512d lx = _mm512_load_pd(b.lx), ly = _mm512_load_pd(b.ly);
-  const __m512d ax = _mm512_load_pd(b.ax), ay = _mm512_load_pd(b.ay);
-  const __m512d bx = _mm512_load_pd(b.bx), by = _mm512_load_pd(b.by);
+  // Lanes past the batch's last pair read as zeros (their results are dropped).
+  const __mmask8 live = (__mmask8)((1u << b.n) - 1);
+  const __m512d px = _mm512_maskz_load_pd(live, b.px), py = _mm512_maskz_load_pd(live, b.py);
+  const __m512d rx = _mm512_maskz_load_pd(live, b.rx), ry = _mm512_maskz_load_pd(live, b.ry);
+  const __m512d lx = _mm512_maskz_load_pd(live, b.lx), ly = _mm512_maskz_load_pd(live, b.ly);
+  const __m512d ax = _mm512_maskz_load_pd(live, b.ax), ay = _mm512_maskz_load_pd(live, b.ay);
+  const __m512d bx = _mm512_maskz_load_pd(live, b.bx), by = _mm512_maskz_load_pd(live, b.by);
   const __m512d zero = _mm512_setzero_pd(), one = splat8(1.0);
   const __m512d dax = _mm512_sub_pd(ax, px), day = _mm512_sub_pd(ay, py);
   const __m512d dbx = _mm512_sub_pd(bx, px), dby = _mm512_sub_pd(by, py);
@@ -560,11 +564,6 @@ void cone_segments_wide(const NearSet& ns, const SensorColumns& c, const SensorL
                         const bool* skip, NearSet::Width width, double* best2) {
   PairBatch b;
   auto flush = [&] {
-    for (int lane = b.n; lane < PairBatch::kSize; ++lane) {  // lane 0's pair; results dropped
-      b.px[lane] = b.px[0], b.py[lane] = b.py[0], b.rx[lane] = b.rx[0], b.ry[lane] = b.ry[0];
-      b.lx[lane] = b.lx[0], b.ly[lane] = b.ly[0], b.ax[lane] = b.ax[0], b.ay[lane] = b.ay[0];
-      b.bx[lane] = b.bx[0], b.by[lane] = b.by[0];
-    }
     alignas(64) double out[PairBatch::kSize];
     if (width == NearSet::kWide8) {
       exact8(b, out);
