@@ -18,6 +18,9 @@ add_library(iwsim_objects OBJECT ${IWSIM_SOURCES})
 set_target_properties(iwsim_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(iwsim_objects PRIVATE ${IWSIM_FP_FLAGS})
+# The step is the hot path of every user: -O3 where the build optimises (measured about 2% on
+# crowd-1000; the cross-build test already requires -O3 to give the same hashes).
+target_compile_options(iwsim_objects PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 target_compile_definitions(iwsim_objects PRIVATE IWSIM_BUILDING)
 target_include_directories(iwsim_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
