@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "big_alloc.hpp"
 #include "geometry.hpp"
 #include "iwsim/world.h"
 #include "rng.hpp"
@@ -93,7 +94,7 @@ struct Inbox {
 struct WorldState {
   uint64_t steps = 0;
   iws_world_counters counters{};
-  std::vector<RobotState> robots;  // ascending id, parallel to iws_world::models
+  BigVector<RobotState> robots;  // ascending id, parallel to iws_world::models
   std::vector<Inbox> inboxes;      // parallel to robots
   bool any_inbox = false;          // some inbox is not empty (skips clearing them all)
 };
@@ -125,16 +126,16 @@ struct iws_world {
   iws::StaticIndex statics;
   iws::SenseIndex sensing;              // wall edges per cell within the farthest sensor's reach
   std::vector<iws_robot_def> defs;      // ascending id: the definitions as added
-  std::vector<iws::RobotModel> models;  // parallel to defs: the step's compact copy
-  std::vector<iws::SensorGeom> sensor_geoms;  // every robot's sensors, in the order of models
+  iws::BigVector<iws::RobotModel> models;  // parallel to defs: the step's compact copy
+  iws::BigVector<iws::SensorGeom> sensor_geoms;  // every robot's sensors, in the order of models
   std::vector<int32_t> ids;  // models[i].id, compactly: index_of searches it
   iws::WorldState state;
 
   // Per-step scratch, sized when robots are added (never inside a step).
-  std::vector<iws::RobotScratch> scratch;
+  iws::BigVector<iws::RobotScratch> scratch;
   iws::DynamicIndex bodies;
   // scratch[i].next again, compactly, as the sensor scan reads it (it looks up every nearby body).
-  std::vector<iws::BodyView> views;
+  iws::BigVector<iws::BodyView> views;
   iws::Stamps edge_seen, polygon_seen, robot_seen;
   // scratch[i].next holds each robot's body at its current pose (the last step's result). Any
   // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.
