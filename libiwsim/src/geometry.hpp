@@ -10,6 +10,17 @@ namespace iws {
 
 using Vec = Eigen::Vector2d;
 
+// cos and sin of one angle. glibc's sincos gives exactly its cos and sin, in one call; GCC makes
+// that merge itself at -O2 but not always at -O3, and the step pays for it once per robot.
+inline void cos_sin(double a, double* c, double* s) {
+#if defined(__GLIBC__)
+  ::sincos(a, s, c);
+#else
+  *c = std::cos(a);
+  *s = std::sin(a);
+#endif
+}
+
 inline double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
 inline double dot(const Vec& a, const Vec& b) { return a.x() * b.x() + a.y() * b.y(); }
 
@@ -45,7 +56,9 @@ struct Obb {
   static Obb disc(double x, double y, double dir, double diameter) {
     Obb o;
     const double r = diameter * 0.5;
-    o.u = Vec(std::cos(dir), std::sin(dir));
+    double c, s;
+    cos_sin(dir, &c, &s);
+    o.u = Vec(c, s);
     o.v = Vec(-o.u.y(), o.u.x());
     o.centre = Vec(x, y);
     o.hx = o.hy = r;
@@ -61,7 +74,8 @@ struct Obb {
   // width W along the heading, height H across, centre of movement `com*W` behind the front.
   static Obb at(double x, double y, double dir, double width, double height, double com) {
     Obb o;
-    double c = std::cos(dir), s = std::sin(dir);
+    double c, s;
+    cos_sin(dir, &c, &s);
     o.u = Vec(c, s);
     o.v = Vec(-s, c);
     const double front = com * width, rear = -(1.0 - com) * width, half = height * 0.5;
