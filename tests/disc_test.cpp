@@ -11,27 +11,6 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-iws_robot_def disc(double x, double y, double dir, double diameter = 1.0) {
-  iws_robot_def d = robot(x, y, dir, diameter, diameter, 0.5);
-  d.shape = IWS_BODY_DISC;
-  return d;
-}
-
-// Ciber-Rato's robot: a disc of diameter 1 with its four IR sensors on the rim (0, 60, -60, 180
-// degrees), cone 60, 1/d output, its geometry.
-iws_robot_def ciber_robot(double x, double y, double dir) {
-  iws_robot_def d = disc(x, y, dir);
-  d.sensor_count = 4;
-  const double angles[4] = {0, 60, -60, 180};
-  for (int k = 0; k < 4; ++k) {
-    const double a = deg(angles[k]);
-    d.sensors[k] = iws_proximity_def_preset(k, 0.5 * std::cos(a), 0.5 * std::sin(a), a,
-                                            IWS_PRESET_CIBERRATO_IR);
-    d.sensors[k].geometry = IWS_GEOMETRY_CIBERRATO;
-  }
-  return d;
-}
-
 // The nearest hit of a ray on a circle; +inf when it misses.
 double ray_circle(double ox, double oy, double dx, double dy, double cx, double cy, double r) {
   const double fx = cx - ox, fy = cy - oy;

@@ -77,16 +77,7 @@ void mixed(iwcli::Case* c) {
   for (int n = 0; n < 24; ++n) {
     iws_robot_def d = iws_robot_def_prototype(IWS_PRESET_SRF08);
     if (n % 3 == 1) {
-      d = robot(0, 0, 0, 1.0, 1.0, 0.5);
-      d.shape = IWS_BODY_DISC;
-      d.sensor_count = 4;
-      const double angles[4] = {0, 60, -60, 180};
-      for (int k = 0; k < 4; ++k) {
-        const double a = deg(angles[k]);
-        d.sensors[k] = iws_proximity_def_preset(k, 0.5 * std::cos(a), 0.5 * std::sin(a), a,
-                                                IWS_PRESET_CIBERRATO_IR);
-        d.sensors[k].geometry = IWS_GEOMETRY_CIBERRATO;
-      }
+      d = ciber_robot(0, 0, 0);
     } else if (n % 3 == 2) {
       // 5 sensors (one group of four and one lane), or 11 (more than one block of eight).
       d = robot(0, 0, 0, 0.9, 0.6, 0.7);

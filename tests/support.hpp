@@ -66,6 +66,28 @@ inline iws_robot_def robot(double x, double y, double dir, double width = 1.0,
   return d;
 }
 
+// A disc body of `diameter` (m) with robot()'s one distance sensor.
+inline iws_robot_def disc(double x, double y, double dir, double diameter = 1.0) {
+  iws_robot_def d = robot(x, y, dir, diameter, diameter, 0.5);
+  d.shape = IWS_BODY_DISC;
+  return d;
+}
+
+// Ciber-Rato's robot: a disc of diameter 1 with its four IR sensors on the rim (0, 60, -60, 180
+// degrees), cone 60, 1/d output, its geometry.
+inline iws_robot_def ciber_robot(double x, double y, double dir) {
+  iws_robot_def d = disc(x, y, dir);
+  d.sensor_count = 4;
+  const double angles[4] = {0, 60, -60, 180};
+  for (int k = 0; k < 4; ++k) {
+    const double a = deg(angles[k]);
+    d.sensors[k] = iws_proximity_def_preset(k, 0.5 * std::cos(a), 0.5 * std::sin(a), a,
+                                            IWS_PRESET_CIBERRATO_IR);
+    d.sensors[k].geometry = IWS_GEOMETRY_CIBERRATO;
+  }
+  return d;
+}
+
 inline int add(iws_world* w, const iws_robot_def& d) {
   int id = 0;
   iws_error err;
