@@ -12,6 +12,8 @@ set(IWSIM_SOURCES
   src/world.cpp
   src/world_step.cpp
   src/sensor_scan.cpp
+  src/scan_avx2.cpp
+  src/scan_avx512.cpp
   src/world_state_io.cpp)
 
 add_library(iwsim_objects OBJECT ${IWSIM_SOURCES})
