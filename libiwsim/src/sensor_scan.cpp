@@ -313,7 +313,7 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
     bool all = true;
     for (int k = 0; k < m.sensor_count; ++k) {
       // A nanometre of margin for the rounding of the rotated mount and of the boxes.
-      const double sure = m.near_radius - m.sensors[k].mount_distance - 1e-9;
+      const double sure = m.near_radius - m.lanes.at(SensorLanes::kMountDistance, k) - 1e-9;
       settled[k] = sure > 0 && dist2[k] <= sure * sure;
       all = all && settled[k];
     }
@@ -323,30 +323,35 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
   scan_all(w.near, m, c, u, v, two_pass ? settled : nullptr, dist2);
 }
 
-void set_lanes(RobotModel* m, const SensorGeom* geoms) {
+void set_lanes(RobotModel* m, const iws_robot_def& d) {
   SensorLanes& s = m->lanes;
-  for (int k = 0; k < IWS_MAX_SENSORS; ++k) {
-    const bool used = k < m->sensor_count;
-    const SensorGeom& g = geoms[used ? k : 0];
-    s.at(SensorLanes::kMx, k) = used ? g.mount.x() : 0;
-    s.at(SensorLanes::kMy, k) = used ? g.mount.y() : 0;
-    s.at(SensorLanes::kRx, k) = used ? g.r.x() : 0;
-    s.at(SensorLanes::kRy, k) = used ? g.r.y() : 0;
-    s.at(SensorLanes::kLx, k) = used ? g.l.x() : 0;
-    s.at(SensorLanes::kLy, k) = used ? g.l.y() : 0;
-    s.at(SensorLanes::kRange, k) = used ? g.range : 0;
-    s.at(SensorLanes::kNoReturn, k) = used ? g.no_return : 0;
-    s.at(SensorLanes::kAx, k) = used ? g.axis.x() : 0;
-    s.at(SensorLanes::kAy, k) = used ? g.axis.y() : 0;
-    s.at(SensorLanes::kMinRange, k) = used ? g.min_range : 0;
-    s.at(SensorLanes::kNoiseSd, k) = used ? g.noise_sd : 0;
-    s.at(SensorLanes::kNoiseRel, k) = used ? g.noise_rel : 0;
-    s.at(SensorLanes::kQuantum, k) = used ? g.quantum : 0;
-    s.at(SensorLanes::kQuantumInverse, k) = used ? g.quantum_inverse : 0;
-    s.at(SensorLanes::kDropout, k) = used ? g.dropout : 0;
-    s.id[k] = used ? g.id : 0;
-    s.geometry[k] = used ? g.geometry : IWS_GEOMETRY_CONE;
-    s.kind[k] = used ? g.kind : IWS_OUTPUT_DISTANCE;
+  s = SensorLanes{};
+  using L = SensorLanes;
+  for (int k = 0; k < d.sensor_count; ++k) {
+    const iws_proximity_def& sd = d.sensors[k];
+    const iws_proximity_model& md = sd.model;
+    const double h = sd.cone * 0.5;
+    s.at(L::kMx, k) = sd.x;
+    s.at(L::kMy, k) = sd.y;
+    s.at(L::kRx, k) = std::cos(sd.angle - h);
+    s.at(L::kRy, k) = std::sin(sd.angle - h);
+    s.at(L::kLx, k) = std::cos(sd.angle + h);
+    s.at(L::kLy, k) = std::sin(sd.angle + h);
+    s.at(L::kAx, k) = std::cos(sd.angle);
+    s.at(L::kAy, k) = std::sin(sd.angle);
+    s.at(L::kRange, k) = md.max_range;
+    s.at(L::kNoReturn, k) = md.no_return;
+    s.at(L::kMinRange, k) = md.min_range;
+    s.at(L::kNoiseSd, k) = md.noise_sd;
+    s.at(L::kNoiseRel, k) = md.noise_rel;
+    s.at(L::kQuantum, k) = md.quantum;
+    const double q = md.quantum, inv = q > 0 ? std::round(1.0 / q) : 0.0;
+    s.at(L::kQuantumInverse, k) = q > 0 && q < 1 && std::fabs(1.0 / q - inv) < 1e-9 ? inv : 0.0;
+    s.at(L::kDropout, k) = md.dropout;
+    s.at(L::kMountDistance, k) = std::hypot(sd.x, sd.y);
+    s.id[k] = sd.id;
+    s.geometry[k] = sd.geometry;
+    s.kind[k] = md.kind;
   }
 }
 

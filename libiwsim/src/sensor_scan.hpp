@@ -28,14 +28,19 @@ struct SensorLanes {
     kRange,          // m
     kNoReturn,       // what a sensor that saw nothing reads
     kAx, kAy,        // the cone's axis (unit), for Ciber-Rato's rays
-    // The output model's parameters (iws_proximity_model), for the readings.
+    // The output model's parameters (iws_proximity_model), for the readings. A step like 0.1
+    // or 0.01 rounds by dividing by its integer inverse (10, 100) instead of multiplying by the
+    // step, so 0.2 comes out as the double nearest 0.2: kQuantumInverse, or 0 when the step is
+    // not such a fraction.
     kMinRange, kNoiseSd, kNoiseRel, kQuantum, kQuantumInverse, kDropout,
+    kMountDistance,  // m, |mount|: how far the apex is from the centre of movement
     kFields
   };
   alignas(64) double block[IWS_MAX_SENSORS / kBlock][kFields][kBlock];
   int32_t id[IWS_MAX_SENSORS];
   iws_sensor_geometry geometry[IWS_MAX_SENSORS];
   iws_output_kind kind[IWS_MAX_SENSORS];
+  const iws_proximity_model* model[IWS_MAX_SENSORS];  // into iws_world::defs (a curve's table)
 
   // Field f of sensor k; for k a multiple of kLanes, the kLanes values from k on are contiguous.
   const double* col(Field f, int k) const { return &block[k / kBlock][f][k % kBlock]; }
@@ -74,8 +79,9 @@ struct NearSet {
   void reserve(size_t segments, size_t discs);
 };
 
-// Fills m->lanes from its sensor_count sensors `geoms`.
-void set_lanes(RobotModel* m, const struct SensorGeom* geoms);
+// Fills m->lanes from the definition's sensors (all but the model pointers, which the world sets
+// once the definition sits at its final address).
+void set_lanes(RobotModel* m, const iws_robot_def& d);
 
 // Every sensor's squared exact distance (+inf: nothing in its cone) of robot i, at pose `pos`
 // with unit axes u (heading) and v (left), written to dist2[0 .. sensor_count).

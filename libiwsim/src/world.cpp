@@ -78,18 +78,14 @@ size_t cells_bound(double extent, double cell) {
   return per_axis * per_axis;
 }
 
-// RobotModel::sensors points into sensor_geoms and SensorGeom::model into defs, whose elements
-// move when one is inserted or erased; ids follows models.
+// SensorLanes::model points into defs, whose elements move when one is inserted or erased; ids
+// follows models.
 void relink_models(iws_world* w) {
   w->ids.resize(w->models.size());
-  for (size_t i = 0; i < w->models.size(); ++i) w->ids[i] = w->models[i].id;
-  size_t first = 0;
   for (size_t i = 0; i < w->models.size(); ++i) {
     iws::RobotModel& m = w->models[i];
-    iws::SensorGeom* geoms = w->sensor_geoms.data() + first;
-    for (int k = 0; k < m.sensor_count; ++k) geoms[k].model = &w->defs[i].sensors[k].model;
-    m.sensors = geoms;
-    first += (size_t)m.sensor_count;
+    w->ids[i] = m.id;
+    for (int k = 0; k < m.sensor_count; ++k) m.lanes.model[k] = &w->defs[i].sensors[k].model;
   }
 }
 
@@ -250,35 +246,13 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     m.encoder = d.encoder;
     m.nav = d.nav;
     m.sense_radius = sense_radius(d);
-    iws::SensorGeom geoms[IWS_MAX_SENSORS] = {};
-    for (int k = 0; k < d.sensor_count; ++k) {
-      const iws_proximity_def& sd = d.sensors[k];
-      const double h = sd.cone * 0.5;
-      geoms[k].mount = Vec(sd.x, sd.y);
-      geoms[k].r = Vec(std::cos(sd.angle - h), std::sin(sd.angle - h));
-      geoms[k].l = Vec(std::cos(sd.angle + h), std::sin(sd.angle + h));
-      geoms[k].axis = Vec(std::cos(sd.angle), std::sin(sd.angle));
-      geoms[k].geometry = sd.geometry;
-      geoms[k].range = sd.model.max_range;
-      geoms[k].model = nullptr;  // set once the model sits at its final address
-      geoms[k].kind = sd.model.kind;
-      geoms[k].id = sd.id;
-      geoms[k].min_range = sd.model.min_range;
-      geoms[k].no_return = sd.model.no_return;
-      geoms[k].noise_sd = sd.model.noise_sd;
-      geoms[k].noise_rel = sd.model.noise_rel;
-      geoms[k].quantum = sd.model.quantum;
-      geoms[k].dropout = sd.model.dropout;
-      const double q = sd.model.quantum, inv = q > 0 ? std::round(1.0 / q) : 0.0;
-      geoms[k].quantum_inverse = q > 0 && q < 1 && std::fabs(1.0 / q - inv) < 1e-9 ? inv : 0.0;
-      geoms[k].mount_distance = std::hypot(sd.x, sd.y);
-    }
+    iws::set_lanes(&m, d);
     // Long-range sensors (Ciber-Rato's IR sees 20 m) mostly find something near: a first scan
     // gathers only what lies within 2 m beyond the farthest mount (see RobotModel::near_radius).
     double mount = 0;
-    for (int k = 0; k < d.sensor_count; ++k) mount = std::fmax(mount, geoms[k].mount_distance);
+    for (int k = 0; k < d.sensor_count; ++k)
+      mount = std::fmax(mount, m.lanes.at(iws::SensorLanes::kMountDistance, k));
     m.near_radius = mount + 2.0 < 0.5 * m.sense_radius ? mount + 2.0 : m.sense_radius;
-    iws::set_lanes(&m, geoms);
 
     iws::RobotState s;
     std::memset(&s, 0, sizeof s);
@@ -286,9 +260,6 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     s.rng = iws::Rng::seeded(w->def.seed, (uint64_t)d.id);
     size_t at = 0;
     while (at < w->models.size() && w->models[at].id < d.id) ++at;
-    size_t first = 0;  // the robot's sensors go in sensor_geoms after those of the robots before it
-    for (size_t k = 0; k < at; ++k) first += (size_t)w->models[k].sensor_count;
-    w->sensor_geoms.insert(w->sensor_geoms.begin() + (long)first, geoms, geoms + d.sensor_count);
     w->models.insert(w->models.begin() + (long)at, m);
     w->defs.insert(w->defs.begin() + (long)at, d);
     relink_models(w);
@@ -310,10 +281,6 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
 iws_status iws_world_remove_robot(iws_world* w, int id) {
   int i = w ? w->index_of(id) : -1;
   if (i < 0) return IWS_ERR_ARGUMENT;
-  size_t first = 0;
-  for (int k = 0; k < i; ++k) first += (size_t)w->models[(size_t)k].sensor_count;
-  w->sensor_geoms.erase(w->sensor_geoms.begin() + (long)first,
-                        w->sensor_geoms.begin() + (long)(first + (size_t)w->models[(size_t)i].sensor_count));
   w->models.erase(w->models.begin() + i);
   w->defs.erase(w->defs.begin() + i);
   relink_models(w);

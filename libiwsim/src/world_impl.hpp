@@ -15,28 +15,6 @@
 
 namespace iws {
 
-// A proximity sensor's fixed geometry in the robot frame and its model's fields, precomputed when
-// the robot is added (no trigonometry per sensor in the step; the 12 KB definition untouched).
-// The step reads the copies in RobotModel::lanes; of this record only a curve's table pointer
-// (and, for the two-pass scan, mount_distance).
-struct alignas(64) SensorGeom {
-  iws_output_kind kind;
-  iws_sensor_geometry geometry;
-  double min_range, noise_sd, noise_rel, quantum, dropout;
-  // Steps like 0.1 or 0.01 round by dividing by their integer inverse (10, 100) instead of
-  // multiplying by the step, so 0.2 comes out as the double nearest 0.2. 0 when the step is not
-  // such a fraction.
-  double quantum_inverse;
-  const iws_proximity_model* model;  // into iws_world::defs (the curve table lives there)
-  Vec axis;      // unit vector of the cone's axis, robot frame (Ciber-Rato's middle ray)
-  double mount_distance;  // m, |mount|: how far the apex is from the centre of movement
-  Vec mount;     // m, robot frame
-  Vec r, l;      // unit vectors of the cone's clockwise and counter-clockwise edges, robot frame
-  double range;  // m, max_range
-  double no_return;
-  int32_t id;
-};
-
 // What the step reads of a robot's definition, copied compactly (the full iws_robot_def is 12 KB
 // and lives in iws_world::defs, which the step does not touch).
 struct RobotModel {
@@ -56,10 +34,7 @@ struct RobotModel {
   double near_radius;
   double union_extent;   // m: largest side of the one box indexed around both bodies of a step
   size_t cells_bound;    // most grid cells one indexed box can overlap
-  SensorLanes lanes;  // the sensors' cones and what a silent sensor reads, as columns
-  // sensor_count entries in iws_world::sensor_geoms (kept apart so that the models, which every
-  // pass of the step walks, stay small). Relinked whenever robots are added or removed.
-  const SensorGeom* sensors = nullptr;
+  SensorLanes lanes;  // the sensors: cones and output models, as columns
 };
 
 // A robot's body at a pose, of its shape.
@@ -127,7 +102,6 @@ struct iws_world {
   iws::SenseIndex sensing;              // wall edges per cell within the farthest sensor's reach
   std::vector<iws_robot_def> defs;      // ascending id: the definitions as added
   iws::BigVector<iws::RobotModel> models;  // parallel to defs: the step's compact copy
-  iws::BigVector<iws::SensorGeom> sensor_geoms;  // every robot's sensors, in the order of models
   std::vector<int32_t> ids;  // models[i].id, compactly: index_of searches it
   iws::WorldState state;
 

@@ -148,7 +148,7 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
 
 // --- sensors -------------------------------------------------------------------------------
 
-// Rounds to the sensor's step q (see SensorGeom::quantum_inverse for q_inverse).
+// Rounds to the sensor's step q (see SensorLanes::kQuantumInverse for q_inverse).
 double quantise(double v, double q, double q_inverse) {
   if (!(q > 0)) return v;
   if (q_inverse > 0) return std::round(v * q_inverse) / q_inverse;
@@ -161,7 +161,7 @@ double output(const RobotModel& m, int k, double d) {
   const iws_output_kind kind = m.lanes.kind[k];
   if (kind == IWS_OUTPUT_DISTANCE) return d;
   if (kind == IWS_OUTPUT_CIBERRATO) return d <= 0.01 ? 100.0 : 1.0 / d;
-  return iws_proximity_model_output(m.sensors[k].model, d);
+  return iws_proximity_model_output(m.lanes.model[k], d);
 }
 
 // The readings (model output, noise, quantisation, status) for the distances, in sensor order:
