@@ -15,9 +15,10 @@ namespace iws {
 
 struct RobotModel;
 
-// A robot's sensor cones as columns (robot frame), filled once when the robot is added: the scan
-// places four at a time. The fields of each eight sensors share one contiguous block, so a robot
-// with up to eight sensors reads one run of cache lines. Lanes past the last sensor are zero.
+// A robot's sensors as columns (robot frame): every field of a sensor the step reads, filled once
+// when the robot is added; the scan places four or eight at a time. The fields of each eight
+// sensors share one contiguous block, so a robot with up to eight sensors reads one run of cache
+// lines. Lanes past the last sensor are zero.
 struct SensorLanes {
   static constexpr int kLanes = 4;  // sensors a pass handles at once
   static constexpr int kBlock = 8;  // sensors whose fields share a block
@@ -70,9 +71,10 @@ struct NearSet {
   std::vector<double> cand_bound;
   size_t list_stride = 0;
   size_t list_at(int sensor) const { return (size_t)sensor * list_stride; }
-  // How many sensors the scan handles at once: the widest the CPU offers, chosen when the world
-  // is built. Every width gives the same results (a test compares them); only the speed differs.
-  enum Width { kPlain = 1, kWide4 = 4, kWide8 = 8 };  // kWide8: candidates by AVX-512
+  // How many sensors (or pairs) the scan's passes handle at once: the widest the CPU offers,
+  // chosen when the world is built. Every width gives the same results (tests/scan_test.cpp
+  // compares them); only the speed differs.
+  enum Width { kPlain = 1, kWide4 = 4, kWide8 = 8 };  // one by one, AVX2, AVX-512
   Width width = kPlain;
   static Width widest();
 
