@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The sensor scan's forms (one sensor at a time; four with AVX2; candidates eight at a time with
-// AVX-512) give the same readings bit for bit, every step, in worlds that use every path of the scan: rectangles,
-// discs, Ciber-Rato's geometry, its long-range two-pass scan, more than four sensors, a count that
-// is not a multiple of four.
+// The sensor scan's forms (one sensor at a time; four with AVX2; eight with AVX-512) give the same
+// readings bit for bit, every step, in worlds that use every path of the scan: rectangles, discs,
+// Ciber-Rato's geometry, its long-range two-pass scan, more than eight sensors, counts that are
+// not multiples of four.
 #include <cstring>
 #include <vector>
 
@@ -84,7 +84,8 @@ void mixed(iwcli::Case* c) {
       d.sensor_count = n % 6 == 5 ? 11 : 5;
       const double first = n % 6 == 5 ? -150 : -60;
       for (int k = 0; k < d.sensor_count; ++k)
-        d.sensors[k] = iws_proximity_def_preset(k, 0.3, 0.0, deg(first + 30 * k), IWS_PRESET_DISTANCE);
+        d.sensors[k] =
+            iws_proximity_def_preset(k, 0.3, 0.0, deg(first + 30 * k), IWS_PRESET_DISTANCE);
     }
     d.id = 0;
     // Spots on a lattice over the lab; those that do not fit are left out.
@@ -113,7 +114,7 @@ TEST_CASE("scan: the wide and the plain scans read the crowd alike, bit for bit"
   }
 }
 
-TEST_CASE("scan: the wide and the plain scans agree on discs, Ciber-Rato's rays and odd sensor counts",
+TEST_CASE("scan: the wide and the plain scans agree on discs, Ciber-Rato's rays, odd counts",
           "[scan][disc]") {
   for (iws::NearSet::Width width : widths()) {
     INFO("width " << (int)width);

@@ -120,12 +120,18 @@ __attribute__((target("avx2"))) void list_avx2(NearSet& ns, SensorColumns& c) {
 // finite, nonzero-denominator values they are kept for).
 __attribute__((target("avx2"))) void exact4(const PairBatch& b, int from, double out[4]) {
   // Lanes past the batch's last pair read as zeros (their results are dropped).
-  const __m256i live = _mm256_cmpgt_epi64(_mm256_set1_epi64x(b.n - from), _mm256_setr_epi64x(0, 1, 2, 3));
-  const __m256d px = _mm256_maskload_pd(b.px + from, live), py = _mm256_maskload_pd(b.py + from, live);
-  const __m256d rx = _mm256_maskload_pd(b.rx + from, live), ry = _mm256_maskload_pd(b.ry + from, live);
-  const __m256d lx = _mm256_maskload_pd(b.lx + from, live), ly = _mm256_maskload_pd(b.ly + from, live);
-  const __m256d ax = _mm256_maskload_pd(b.ax + from, live), ay = _mm256_maskload_pd(b.ay + from, live);
-  const __m256d bx = _mm256_maskload_pd(b.bx + from, live), by = _mm256_maskload_pd(b.by + from, live);
+  const __m256i live =
+      _mm256_cmpgt_epi64(_mm256_set1_epi64x(b.n - from), _mm256_setr_epi64x(0, 1, 2, 3));
+  const __m256d px = _mm256_maskload_pd(b.px + from, live);
+  const __m256d py = _mm256_maskload_pd(b.py + from, live);
+  const __m256d rx = _mm256_maskload_pd(b.rx + from, live);
+  const __m256d ry = _mm256_maskload_pd(b.ry + from, live);
+  const __m256d lx = _mm256_maskload_pd(b.lx + from, live);
+  const __m256d ly = _mm256_maskload_pd(b.ly + from, live);
+  const __m256d ax = _mm256_maskload_pd(b.ax + from, live);
+  const __m256d ay = _mm256_maskload_pd(b.ay + from, live);
+  const __m256d bx = _mm256_maskload_pd(b.bx + from, live);
+  const __m256d by = _mm256_maskload_pd(b.by + from, live);
   const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
   const __m256d dax = sub(ax, px), day = sub(ay, py), dbx = sub(bx, px), dby = sub(by, py);
   // f1 = cross(r, d) >= 0: left of r; f2 = cross(d, l) >= 0: right of l.
@@ -147,8 +153,10 @@ __attribute__((target("avx2"))) void exact4(const PairBatch& b, int from, double
   const __m256d Ex = sub(Bx, Ax), Ey = sub(By, Ay);
   const __m256d len2 = add(mul(Ex, Ex), mul(Ey, Ey));
   const __m256d along = add(mul(sub(px, Ax), Ex), mul(sub(py, Ay), Ey));
-  __m256d t = _mm256_blendv_pd(zero, _mm256_div_pd(along, len2), _mm256_cmp_pd(len2, zero, _CMP_GT_OQ));
-  t = _mm256_blendv_pd(_mm256_blendv_pd(t, one, _mm256_cmp_pd(t, one, _CMP_GT_OQ)), zero, lt(t, zero));
+  __m256d t = _mm256_blendv_pd(zero, _mm256_div_pd(along, len2),
+                               _mm256_cmp_pd(len2, zero, _CMP_GT_OQ));
+  t = _mm256_blendv_pd(t, one, _mm256_cmp_pd(t, one, _CMP_GT_OQ));
+  t = _mm256_blendv_pd(t, zero, lt(t, zero));
   const __m256d dx = sub(px, add(Ax, mul(Ex, t))), dy = sub(py, add(Ay, mul(Ey, t)));
   const __m256d d2 = add(mul(dx, dx), mul(dy, dy));
   _mm256_storeu_pd(out, _mm256_blendv_pd(d2, _mm256_set1_pd(INFINITY), _mm256_or_pd(miss, empty)));

@@ -26,8 +26,8 @@ IWS_AVX512 __m512d hi8(__m512d a, __m512d b) { return _mm512_max_pd(b, a); }  //
 IWS_AVX512 __mmask8 le8(__m512d a, __m512d b) { return _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ); }
 #undef IWS_AVX512
 
-__attribute__((target("avx512f"))) void place_avx512(const RobotModel& m, const Vec& pos, const Vec& u,
-                                                    const Vec& v, SensorColumns* c) {
+__attribute__((target("avx512f"))) void place_avx512(const RobotModel& m, const Vec& pos,
+                                                    const Vec& u, const Vec& v, SensorColumns* c) {
   const SensorLanes& s = m.lanes;
   const __m512d ux = splat8(u.x()), uy = splat8(u.y());
   const __m512d vx = splat8(v.x()), vy = splat8(v.y());
@@ -87,8 +87,10 @@ __attribute__((target("avx512f"))) void list_avx512(NearSet& ns, SensorColumns& 
     for (size_t j = 0; j < ns.count; ++j) {
       const __m512d x0 = splat8(ns.x0[j]), x1 = splat8(ns.x1[j]);
       const __m512d y0 = splat8(ns.y0[j]), y1 = splat8(ns.y1[j]);
-      __mmask8 keep = _mm512_cmp_pd_mask(x0, rx1, _CMP_LE_OQ) & _mm512_cmp_pd_mask(rx0, x1, _CMP_LE_OQ) &
-                      _mm512_cmp_pd_mask(y0, ry1, _CMP_LE_OQ) & _mm512_cmp_pd_mask(ry0, y1, _CMP_LE_OQ);
+      __mmask8 keep = _mm512_cmp_pd_mask(x0, rx1, _CMP_LE_OQ) &
+                      _mm512_cmp_pd_mask(rx0, x1, _CMP_LE_OQ) &
+                      _mm512_cmp_pd_mask(y0, ry1, _CMP_LE_OQ) &
+                      _mm512_cmp_pd_mask(ry0, y1, _CMP_LE_OQ);
       if (keep == 0) continue;
       const __m512d ax0 = _mm512_sub_pd(x0, px), ax1 = _mm512_sub_pd(x1, px);
       const __m512d ay0 = _mm512_sub_pd(y0, py), ay1 = _mm512_sub_pd(y1, py);
@@ -146,8 +148,10 @@ __attribute__((target("avx512f"))) void exact8(const PairBatch& b, double out[8]
   t1 = _mm512_mask_blend_pd((__mmask8)(~n2a & n2b), t1, _mm512_min_pd(t1, q2));
   const __mmask8 empty = _mm512_cmp_pd_mask(t0, t1, _CMP_GT_OQ);
   const __m512d ex = _mm512_sub_pd(bx, ax), ey = _mm512_sub_pd(by, ay);
-  const __m512d Ax = _mm512_add_pd(ax, _mm512_mul_pd(ex, t0)), Ay = _mm512_add_pd(ay, _mm512_mul_pd(ey, t0));
-  const __m512d Bx = _mm512_add_pd(ax, _mm512_mul_pd(ex, t1)), By = _mm512_add_pd(ay, _mm512_mul_pd(ey, t1));
+  const __m512d Ax = _mm512_add_pd(ax, _mm512_mul_pd(ex, t0));
+  const __m512d Ay = _mm512_add_pd(ay, _mm512_mul_pd(ey, t0));
+  const __m512d Bx = _mm512_add_pd(ax, _mm512_mul_pd(ex, t1));
+  const __m512d By = _mm512_add_pd(ay, _mm512_mul_pd(ey, t1));
   const __m512d Ex = _mm512_sub_pd(Bx, Ax), Ey = _mm512_sub_pd(By, Ay);
   const __m512d len2 = _mm512_add_pd(_mm512_mul_pd(Ex, Ex), _mm512_mul_pd(Ey, Ey));
   const __m512d along = _mm512_add_pd(_mm512_mul_pd(_mm512_sub_pd(px, Ax), Ex),

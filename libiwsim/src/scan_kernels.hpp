@@ -38,7 +38,9 @@ struct SensorColumns {
   alignas(64) double range2[IWS_MAX_SENSORS];                   // m^2
   int32_t count[IWS_MAX_SENSORS];  // candidates the last filter listed for each sensor
 
-  Wedge wedge(int k) const { return Wedge{Vec(px[k], py[k]), Vec(rx[k], ry[k]), Vec(lx[k], ly[k])}; }
+  Wedge wedge(int k) const {
+    return Wedge{Vec(px[k], py[k]), Vec(rx[k], ry[k]), Vec(lx[k], ly[k])};
+  }
   Aabb reach(int k) const { return Aabb{x0[k], y0[k], x1[k], y1[k]}; }
   void empty_lane(int k) {
     x0[k] = y0[k] = INFINITY;

@@ -109,7 +109,8 @@ Aabb sector_box(const Wedge& wg, double R) {
 // The wide forms compute, lane by lane, exactly what this one writes out (Eigen's u * x + v * y is
 // u.x * x + v.x * y per coordinate, and min2(a, b) is minpd(b, a)), so the wedges handed to the
 // exact distances are the same bits either way.
-void place_plain(const RobotModel& m, const Vec& pos, const Vec& u, const Vec& v, SensorColumns* c) {
+void place_plain(const RobotModel& m, const Vec& pos, const Vec& u, const Vec& v,
+                 SensorColumns* c) {
   const SensorLanes& s = m.lanes;
   auto to_world = [&](double x, double y) { return Vec(u * x + v * y); };
   for (int k = 0; k < m.sensor_count; ++k) {
@@ -224,7 +225,10 @@ void cone_segments_wide(const NearSet& ns, const SensorColumns& c, const SensorL
       exact4(b, 0, out);
       if (b.n > 4) exact4(b, 4, out + 4);
     }
-    for (int lane = 0; lane < b.n; ++lane) best2[b.sensor[lane]] = min2(best2[b.sensor[lane]], out[lane]);
+    for (int lane = 0; lane < b.n; ++lane) {
+      double& best = best2[b.sensor[lane]];
+      best = min2(best, out[lane]);
+    }
     b.n = 0;
   };
   for (int k = 0; k < count; ++k) {

@@ -48,7 +48,8 @@ struct SensorLanes {
   double at(Field f, int k) const { return *col(f, k); }
   double& at(Field f, int k) { return block[k / kBlock][f][k % kBlock]; }
 };
-static_assert(IWS_MAX_SENSORS % SensorLanes::kBlock == 0 && SensorLanes::kBlock % SensorLanes::kLanes == 0,
+static_assert(IWS_MAX_SENSORS % SensorLanes::kBlock == 0 &&
+                  SensorLanes::kBlock % SensorLanes::kLanes == 0,
               "sensor lanes come in fours, within blocks of eight");
 
 // What one robot's sensors might see this step: segments (wall edges, edges of rectangular
