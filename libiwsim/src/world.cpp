@@ -92,9 +92,9 @@ void relink_models(iws_world* w) {
 // Sizes the indexes that depend on the robots. The sensing index covers the farthest sensor's
 // reach; the dynamic index's cells are twice that, so a sensing query visits at most 2 x 2 cells
 // (and never fewer than the static index's cells). Cells as large as the reach were measured
-// slower: the query's 3 x 3 cells cost more than the fewer bodies in them save. Each robot's indexed box and the storage the
-// step fills are sized here, never inside a step. Rebuilding only when a robot sees farther than
-// any before keeps adding robots cheap.
+// slower: the query's 3 x 3 cells cost more than the fewer bodies in them save. Each robot's
+// indexed box and the storage the step fills are sized here, never inside a step. Rebuilding
+// only when a robot sees farther than any before keeps adding robots cheap.
 void refit_indexes(iws_world* w, bool reach_grew) {
   const iws::StaticIndex& st = w->statics;
   if (reach_grew || w->sensing.reach < 0) {
