@@ -152,6 +152,42 @@ TEST_CASE("collision: two chairs meeting head on both stop apart", "[collision]"
   CHECK_THAT(state(w.get(), a).x - 5.0, WithinAbs(12.0 - state(w.get(), b).x, 1e-12));
 }
 
+TEST_CASE("collision: the contact says whether a wall or a body was hit", "[collision]") {
+  MapPtr map = map_with_box(11.5, 2.5, 13.5, 11.5);
+  WorldPtr w = make_world(map.get());
+  const int wall = add(w.get(), robot(9.0, 4.0, 0));
+  const int a = add(w.get(), robot(5.0, 9.5, 0, 1.04, 0.66, 0.81));
+  const int b = add(w.get(), robot(9.0, 9.5, deg(180), 1.04, 0.66, 0.81));
+  CHECK(state(w.get(), wall).contact == 0);
+  REQUIRE(first_collision(w.get(), wall, 0.15, 0.15, 100) > 0);
+  CHECK(state(w.get(), wall).contact == IWS_CONTACT_WALL);
+  iws_world_set_motors(w.get(), a, 0.15, 0.15);
+  iws_world_set_motors(w.get(), b, 0.15, 0.15);
+  for (int n = 0; n < 100 && !state(w.get(), a).collision; ++n) iws_world_step(w.get());
+  REQUIRE(state(w.get(), a).collision == 1);
+  CHECK(state(w.get(), a).contact == IWS_CONTACT_BODY);
+  CHECK(state(w.get(), b).contact == IWS_CONTACT_BODY);
+  // Backing off clears it.
+  iws_world_set_motors(w.get(), wall, -0.15, -0.15);
+  for (int n = 0; n < 10; ++n) iws_world_step(w.get());
+  CHECK(state(w.get(), wall).collision == 0);
+  CHECK(state(w.get(), wall).contact == 0);
+}
+
+TEST_CASE("collision: a body pushed against a wall and a robot at once has both bits", "[collision]") {
+  MapPtr map = map_with_box(11.5, 2.5, 13.5, 11.5);
+  WorldPtr w = make_world(map.get());
+  // A Real robot placed overlapping both the box's face and a parked chair.
+  const int parked = add(w.get(), robot(10.6, 7.0, 0));
+  iws_robot_def d = robot(5, 5, 0);
+  d.type = IWS_ROBOT_REAL;
+  const int real = add(w.get(), d);
+  iws_world_set_pose(w.get(), real, 11.2, 7.4, 0);
+  iws_world_step(w.get());
+  CHECK(state(w.get(), real).contact == (IWS_CONTACT_WALL | IWS_CONTACT_BODY));
+  (void)parked;
+}
+
 TEST_CASE("collision: counting contacts counts rising edges", "[collision]") {
   MapPtr map = empty_map(10, 10);
   WorldPtr w = make_world(map.get());

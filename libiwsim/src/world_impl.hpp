@@ -87,7 +87,7 @@ struct RobotScratch {
   Obb cur, next;
   double nx, ny, ndir;   // next pose
   double wheel_v[2];     // m/s, left/right wheel speeds of a driven robot this step
-  int touch;
+  int touch;  // IWS_CONTACT_* bits of the next body; 0: free
 };
 
 }  // namespace iws

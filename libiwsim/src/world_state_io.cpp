@@ -12,14 +12,14 @@ namespace iws {
 namespace {
 
 constexpr uint32_t kMagic = 0x53535749u;  // "IWSS"
-constexpr uint32_t kFormat = 1;           // bump when the visited fields change
+constexpr uint32_t kFormat = 2;           // bump when the visited fields change
 
 template <class V>
 void visit_robot(V& v, RobotState& r) {
   iws_robot_state& s = r.pub;
   v(s.id); v(s.x); v(s.y); v(s.dir); v(s.v); v(s.omega);
   v(s.motor_in[0]); v(s.motor_in[1]); v(s.motor_out[0]); v(s.motor_out[1]);
-  v(s.collision); v(s.collisions); v(s.path_length);
+  v(s.collision); v(s.contact); v(s.collisions); v(s.path_length);
   v(s.encoder_ticks[0]); v(s.encoder_ticks[1]);
   v(s.compass); v(s.gps_x); v(s.gps_y); v(s.gps_dir);
   v(s.beacon_count);

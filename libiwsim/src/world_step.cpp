@@ -103,7 +103,8 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
   const bool turns_only = sc.touch && !real && m.shape == IWS_BODY_DISC;
   const bool moves = real || !sc.touch || turns_only;
   const int was = s.collision;
-  s.collision = sc.touch;
+  s.collision = sc.touch != 0;
+  s.contact = sc.touch;
   if (s.collision && !was) ++s.collisions;
   if (sc.touch) {
     if (real) ++w.state.counters.real_contacts;
@@ -316,9 +317,11 @@ extern "C" void iws_world_step(iws_world* w) {
   // the same whatever order robots were added in.
   for (size_t i = 0; i < n; ++i) {
     RobotScratch& sc = w->scratch[i];
-    sc.touch = touches_limits(w->width, w->height, sc.next) ||
-               touches_walls(w->statics, sc.next, &w->edge_seen, &w->polygon_seen) ||
-               touches_bodies(*w, (int)i, sc.next);
+    // Both kinds are looked for, so a referee knows what was hit. Before, a robot touching a wall
+    // skipped the bodies' test; that case is rare, so asking both costs next to nothing.
+    const bool wall = touches_limits(w->width, w->height, sc.next) ||
+                      touches_walls(w->statics, sc.next, &w->edge_seen, &w->polygon_seen);
+    sc.touch = (wall ? IWS_CONTACT_WALL : 0) | (touches_bodies(*w, (int)i, sc.next) ? IWS_CONTACT_BODY : 0);
   }
   for (size_t i = 0; i < n; ++i) {
     commit(*w, w->models[i], w->state.robots[i], w->scratch[i]);

@@ -90,6 +90,12 @@ typedef struct iws_proximity_reading {
                                   within max_range (ground truth, no noise) */
 } iws_proximity_reading;
 
+/* Bits of iws_robot_state::contact. A Ciber-Rato referee charges a wall and a robot differently. */
+enum {
+  IWS_CONTACT_WALL = 1, /* a wall or the lab's outer limits */
+  IWS_CONTACT_BODY = 2  /* another robot's body (a door leaf, a Real chair, a placed box) */
+};
+
 typedef struct iws_robot_state {
   int id;
   iws_robot_type type;
@@ -98,6 +104,7 @@ typedef struct iws_robot_state {
   double motor_in[2];          /* power commanded, left/right, in [-0.15, 0.15] */
   double motor_out[2];         /* power output after the acceleration curve, left/right */
   int collision;               /* 1 when the last step's move touched something */
+  int contact;                 /* what it touched: IWS_CONTACT_* bits, 0 when collision is 0 */
   uint32_t collisions;         /* contacts so far (rising edges of `collision`) */
   double path_length;          /* m travelled by the centre of movement */
   int64_t encoder_ticks[2];    /* left/right, cumulative */
