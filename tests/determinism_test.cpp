@@ -11,8 +11,8 @@ using namespace iwtest;
 namespace {
 
 // The golden values: change them only on purpose, with the reason in the commit.
-constexpr uint64_t kGoldenLiacc = 0x31bb4ca8cbd86448ull;
-constexpr uint64_t kGoldenCrowd = 0x3ebf3a038506a734ull;
+constexpr uint64_t kGoldenLiacc = 0xb342c90b521dacc8ull;
+constexpr uint64_t kGoldenCrowd = 0x1c58c6a896c7f404ull;
 
 uint64_t run_case(const char* name, uint64_t seed, int steps) {
   iwcli::Case c;

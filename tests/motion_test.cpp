@@ -188,3 +188,36 @@ TEST_CASE("motion: encoder slip noise has the stated spread and is off with nois
   CHECK_THAT(std::sqrt(sum2 / runs - (sum / runs) * (sum / runs)), WithinRel(sigma, 0.2));
   CHECK(std::fabs(sum / runs) < 4 * sigma / std::sqrt(runs) + 1);
 }
+
+TEST_CASE("motion: a held robot keeps its pose while its motors filter on", "[motion][hold]") {
+  MapPtr map = empty_map(28, 14);
+  WorldPtr w = make_world(map.get());
+  iws_robot_def d = robot(5, 7, 0);
+  d.acceleration_curve = 0.5;
+  const int id = add(w.get(), d);
+  iws_robot_def r = robot(10, 7, 0);
+  r.type = IWS_ROBOT_REAL;
+  const int real = add(w.get(), r);
+  iws_world_set_motors(w.get(), id, 0.15, 0.1);
+  for (int n = 0; n < 5; ++n) iws_world_step(w.get());
+  const iws_robot_state before = state(w.get(), id);
+  REQUIRE(before.x > 5.0);
+  REQUIRE(iws_world_hold(w.get(), id, 1) == IWS_OK);
+  REQUIRE(iws_world_hold(w.get(), real, 1) == IWS_OK);
+  iws_world_set_pose(w.get(), real, 12, 8, 1);
+  for (int n = 0; n < 5; ++n) iws_world_step(w.get());
+  const iws_robot_state& held = state(w.get(), id);
+  CHECK(held.x == before.x);
+  CHECK(held.y == before.y);
+  CHECK(held.dir == before.dir);
+  CHECK(held.v == 0);
+  CHECK(held.encoder_ticks[0] == before.encoder_ticks[0]);
+  CHECK(held.motor_out[0] > before.motor_out[0]);  // still filtering towards 0.15
+  CHECK(state(w.get(), real).x == 10.0);
+  const uint64_t h_held = iws_world_hash(w.get());
+  REQUIRE(iws_world_hold(w.get(), id, 0) == IWS_OK);
+  CHECK(iws_world_hash(w.get()) != h_held);  // the hold is part of the state
+  iws_world_step(w.get());
+  CHECK(state(w.get(), id).x > before.x);
+  CHECK(iws_world_hold(w.get(), 99, 1) == IWS_ERR_ARGUMENT);
+}

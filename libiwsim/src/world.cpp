@@ -334,6 +334,13 @@ iws_status iws_world_set_pose(iws_world* w, int id, double x, double y, double d
   return IWS_OK;
 }
 
+iws_status iws_world_hold(iws_world* w, int id, int hold) {
+  int i = w ? w->index_of(id) : -1;
+  if (i < 0) return IWS_ERR_ARGUMENT;
+  w->state.robots[(size_t)i].held = hold != 0;
+  return IWS_OK;
+}
+
 iws_status iws_world_place(iws_world* w, int id, double x, double y, double dir) {
   int i = w ? w->index_of(id) : -1;
   if (i < 0 || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(dir))

@@ -54,6 +54,7 @@ struct RobotState {
   double wheel_travel[2];       // m, cumulative, left/right (encoders count this)
   double cmd_x, cmd_y, cmd_dir; // pose set for a Real robot
   int32_t has_cmd;
+  int32_t held;                 // iws_world_hold: the body keeps its pose
   uint32_t say_length;          // bytes waiting to be said in the next step
   char say[IWS_MESSAGE_MAX_SEND];
 };

@@ -35,7 +35,7 @@ void visit_robot(V& v, RobotState& r) {
   for (uint64_t& x : r.rng.s) v(x);
   v(r.rng.spare); v(r.rng.has_spare);
   v(r.wheel_travel[0]); v(r.wheel_travel[1]);
-  v(r.cmd_x); v(r.cmd_y); v(r.cmd_dir); v(r.has_cmd);
+  v(r.cmd_x); v(r.cmd_y); v(r.cmd_dir); v(r.has_cmd); v(r.held);
   v(r.say_length);
   v.bytes(r.say, sizeof r.say);
 }

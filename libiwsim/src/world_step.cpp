@@ -20,9 +20,10 @@ void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScr
   iws_robot_state& s = rs.pub;
   const double dt = w.def.dt;
   if (m.type == IWS_ROBOT_REAL) {
-    sc.nx = rs.has_cmd ? rs.cmd_x : s.x;
-    sc.ny = rs.has_cmd ? rs.cmd_y : s.y;
-    sc.ndir = rs.has_cmd ? rs.cmd_dir : s.dir;
+    const bool moved = rs.has_cmd && !rs.held;
+    sc.nx = moved ? rs.cmd_x : s.x;
+    sc.ny = moved ? rs.cmd_y : s.y;
+    sc.ndir = moved ? rs.cmd_dir : s.dir;
     s.v = std::hypot(sc.nx - s.x, sc.ny - s.y) / dt;
     s.omega = normalize_angle(sc.ndir - s.dir) / dt;
     return;
@@ -40,6 +41,12 @@ void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScr
   s.v = ms * (s.motor_out[0] + s.motor_out[1]) / (2.0 * IWS_MOTOR_MAX_POWER);
   s.omega = (sc.wheel_v[1] - sc.wheel_v[0]) / m.height;
   // sc.cur.u is exactly (cos dir, sin dir): the body already paid for the trigonometry.
+  if (rs.held) {  // the motors follow their commands; the body stays (iws_world_hold)
+    sc.wheel_v[0] = sc.wheel_v[1] = 0;
+    s.v = s.omega = 0;
+    sc.nx = s.x, sc.ny = s.y, sc.ndir = s.dir;
+    return;
+  }
   sc.nx = s.x + s.v * sc.cur.u.x() * dt;
   sc.ny = s.y + s.v * sc.cur.u.y() * dt;
   sc.ndir = normalize_angle(s.dir + s.omega * dt);

@@ -65,6 +65,11 @@ IWS_API const iws_robot_def* iws_world_robot_def(const iws_world* world, int id)
 IWS_API iws_status iws_world_set_motors(iws_world* world, int id, double left, double right);
 /** The pose a Real robot takes at the next step: m, m, rad. */
 IWS_API iws_status iws_world_set_pose(iws_world* world, int id, double x, double y, double dir);
+/** hold 1: the robot keeps its pose from the next step on, until released with 0. Its motors go
+ *  on following their commands (their outputs still filter), its sensors still read, and it is
+ *  still an obstacle; a Real robot's given pose is ignored while held. Ciber-Rato's referee
+ *  freezes a robot so when it has finished. */
+IWS_API iws_status iws_world_hold(iws_world* world, int id, int hold);
 /** Places any robot at a pose now (a teleport outside the step, e.g. for tests and scenarios);
  *  resets its motor outputs. */
 IWS_API iws_status iws_world_place(iws_world* world, int id, double x, double y, double dir);
