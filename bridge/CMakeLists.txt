@@ -48,9 +48,15 @@ set_target_properties(iwbridge_bench PROPERTIES OUTPUT_NAME iwbridge-bench)
 target_link_libraries(iwbridge_bench PRIVATE iwproto)
 
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
+# Ciber-Rato's referee (states, score, the way back): a library of its own so its tests link it.
+add_library(iwsimd_referee STATIC server/referee.cpp server/path_graph.cpp)
+target_compile_options(iwsimd_referee PRIVATE ${IWSIM_FP_FLAGS})
+target_include_directories(iwsimd_referee PUBLIC server)
+target_link_libraries(iwsimd_referee PUBLIC iwsim_static)
+
 add_executable(iwsimd server/iwsimd.cpp server/messages.cpp server/server_register.cpp server/server_lcm.cpp
   server/server_traffic.cpp server/server_cycle.cpp server/server_legacy.cpp src/lcm_out.cpp src/world_link.cpp)
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd PRIVATE src)
-target_link_libraries(iwsimd PRIVATE iwsim_internal pugixml::static iwfw_registry iwboard iwsim_lcmtypes)
+target_link_libraries(iwsimd PRIVATE iwsimd_referee iwsim_internal pugixml::static iwfw_registry iwboard iwsim_lcmtypes)
 install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

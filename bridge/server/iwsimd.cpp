@@ -6,7 +6,7 @@
 //          [--bind 127.0.0.1] [--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N]
 //          [--no-noise] [--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--max-agents 256]
 //          [--vanish-ms N [--keep-vanished]] [--lcm URL] [--json] [--realtime | --speed K]
-//          [--status-every N] [--log FILE]
+//          [--status-every N] [--log FILE] [--sim-time N]
 //
 // This file holds the command line, the set-up and the main loop; the server itself is
 // server.hpp (agents, counters) and the server_*.cpp files. With --lcm, every body's pose goes out
@@ -16,6 +16,11 @@
 // a robot; an agent may send --max-per-cycle datagrams a cycle; an agent silent for --vanish-ms is
 // dropped (its robot removed, or kept as an obstacle with --keep-vanished); all counted. A taken
 // port is refused (no SO_REUSEADDR).
+//
+// SimTime (--sim-time N, else the parameters' SimTime for a --lab world; a --scenario world is
+// untimed unless asked): after that many cycles the simulation is Finished, as Ciber-Rato's:
+// nothing moves any more, Measures and status go on, Start is ignored. With --cycles the server
+// then exits. Ciber-Rato's referee (referee.hpp) keeps every robot's state and score.
 //
 // Time: real time runs a cycle every --cycle-ms / --speed; --lockstep steps as soon as every robot
 // agent has answered the last Measures (or, counted, after --agent-timeout-ms), so a run does not
@@ -53,7 +58,8 @@ int usage() {
                "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
                "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--max-agents 256] "
                "[--vanish-ms N [--keep-vanished]] "
-               "[--lcm URL] [--json] [--realtime | --speed K] [--status-every N] [--log FILE]\n");
+               "[--lcm URL] [--json] [--realtime | --speed K] [--status-every N] [--log FILE] "
+               "[--sim-time N]\n");
   return 2;
 }
 
@@ -66,6 +72,7 @@ int main(int argc, char** argv) {
   int port = 6000, cycle_ms = 0;
   long max_cycles = -1, agent_timeout_ms = 1000;
   int min_agents = 1;
+  long sim_time = -1;  // -1: the parameters' (a --lab world) or none (a --scenario world)
   bool started = false;  // lockstep: the first exact step has been taken
   bool lockstep = false, json = false, seed_given = false, speed_given = false;
   iws_world_def wd = iws_world_def_default();
@@ -92,6 +99,7 @@ int main(int argc, char** argv) {
     else if (a == "--realtime") speed = 1, speed_given = true;
     else if (a == "--status-every" && more) sv.status_every = std::atoi(argv[++i]);
     else if (a == "--log" && more) log_path = argv[++i];
+    else if (a == "--sim-time" && more) sim_time = std::atol(argv[++i]);
     else if (a == "--no-noise") wd.noise = 0;
     else if (a == "--lockstep") lockstep = true;
     else if (a == "--autostart") sv.running = true;
@@ -102,7 +110,7 @@ int main(int argc, char** argv) {
       sv.max_agents < 1 ||
       agent_timeout_ms <= 0 || min_agents < 1 || !(speed >= 0) || sv.status_every < 0 ||
       (!lockstep && speed == 0) ||
-      sv.max_per_cycle < 1 || sv.vanish_us < 0)
+      sv.max_per_cycle < 1 || sv.vanish_us < 0 || sim_time < -1 || sim_time > 1000000000)
     return usage();
   iws_error err;
   sv.params = iws_params_default();
@@ -144,6 +152,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  sv.sim_time = (int)(sim_time >= 0 ? sim_time : (sv.sc ? 0 : sv.params.sim_time));
+  sv.referee = std::make_unique<iwsd::Referee>(sv.map, sv.params);
   std::string lerr;
   if (!sv.out.open(lcm_url, "", 0, &lerr)) {
     std::fprintf(stderr, "iwsimd: %s\n", lerr.c_str());
@@ -180,7 +190,8 @@ int main(int argc, char** argv) {
   const int64_t period_us = (int64_t)std::llround(cycle_ms * 1000 / (speed > 0 ? speed : 1));
   const int64_t pace_us = speed > 0 ? period_us : 0;
   int64_t next = now_us() + period_us, not_before = 0;
-  while (!g_stop && (max_cycles < 0 || sv.time < max_cycles)) {
+  // Once Finished, nothing more happens in a run of --cycles N: it ends.
+  while (!g_stop && (max_cycles < 0 || (sv.time < max_cycles && !sv.finished))) {
     const int64_t now = now_us();
     // Lockstep, running: a step as soon as every robot agent has answered. Otherwise (real time,
     // or stopped) a cycle every period; a lockstep agent silent past the timeout is counted.
@@ -190,7 +201,8 @@ int main(int argc, char** argv) {
     started = started || exact;
     if (exact && sv.all_answered() && now >= not_before) {
       sv.cycle(true);
-      next = now + agent_timeout_ms * 1000;
+      // Finished at SimTime: the Measures go on at the cycle's period, as while stopped.
+      next = now + (sv.finished ? period_us : agent_timeout_ms * 1000);
       not_before = now + pace_us;
       continue;
     }

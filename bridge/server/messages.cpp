@@ -201,10 +201,13 @@ std::string measures(const MeasureInput& m) {
   } else if (ciber_params && p->gps) {  // Ciber-Rato's: position only, to 0.1 (no offset added)
     out += "\t\t<GPS X=\"" + g(std::round(s.gps_x * 10) / 10) + "\" Y=\"" + g(std::round(s.gps_y * 10) / 10) + "\" />\n";
   }
-  if (ciber_params && p->score_sensor && m.progress)  // the score itself is not modelled: 0
-    out += "\t\t<Score Score=\"0\" ArrivalTime=\"" + std::to_string(m.progress->arrival) +
-           "\" ReturningTime=\"0\" Collisions=\"" + std::to_string(s.collisions) + "\" Collision=\"" +
-           (s.collision ? "True" : "False") + "\" VisitedMask=\"" + m.progress->visited + "\" />\n";
+  if (ciber_params && p->score_sensor && m.standing) {
+    const Standing& st = *m.standing;
+    out += "\t\t<Score Score=\"" + std::to_string(st.score) + "\" ArrivalTime=\"" +
+           std::to_string(st.arrival_time) + "\" ReturningTime=\"" + std::to_string(st.returning_time) +
+           "\" Collisions=\"" + std::to_string(st.collisions) + "\" Collision=\"" +
+           (s.collision ? "True" : "False") + "\" VisitedMask=\"" + st.visited + "\" />\n";
+  }
   for (const auto& h : m.heard)
     out += "\t\t<Message From=\"" + std::to_string(h.first) + "\"><![CDATA[" + h.second + "]]></Message>\n";
   out += "\t</Sensors>\n\t<Leds EndLed=\"";
@@ -221,16 +224,16 @@ std::string measures(const MeasureInput& m) {
   return out;
 }
 
-std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, const char* state,
-                         const Progress& progress) {
+std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
+                         const Standing& st) {
   const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
   std::string out = "<Robot Name=\"" + std::string(d.name) + "\" Id=\"" + std::to_string(s.id) +
                     "\" Height=\"" + g(d.height) + "\" Width=\"" + g(d.width) +
                     "\" CenterOfMovement=\"" + g(d.com) + "\" Type=\"" + type + "\" Time=\"" +
-                    std::to_string(time) + "\" Score=\"0\" ArrivalTime=\"" + std::to_string(progress.arrival) +
-                    "\" ReturningTime=\"0\" VisitedMask=\"" + progress.visited +
-                    "\" Collisions=\"" + std::to_string(s.collisions) +
-                    "\" Collision=\"" + (s.collision ? "True" : "False") + "\" State=\"" + state + "\">\n";
+                    std::to_string(time) + "\" Score=\"" + std::to_string(st.score) + "\" ArrivalTime=\"" +
+                    std::to_string(st.arrival_time) + "\" ReturningTime=\"" + std::to_string(st.returning_time) +
+                    "\" VisitedMask=\"" + st.visited + "\" Collisions=\"" + std::to_string(st.collisions) +
+                    "\" Collision=\"" + (s.collision ? "True" : "False") + "\" State=\"" + phase_name(st.phase) + "\">\n";
   out += "\t<Position X=\"" + g(s.x) + "\" Y=\"" + g(s.y) + "\" Dir=\"" + g(s.dir * kDeg) + "\"/>\n</Robot>\n";
   return out;
 }

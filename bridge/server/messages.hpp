@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "iwsim/iwsim.h"
+#include "referee.hpp"
 
 namespace iwsd {
 
@@ -40,14 +41,6 @@ std::string reply_ok(const iws_params& p, const std::string& lab, const std::str
 std::string reply_refused(const std::string& why);
 std::string body_refused(const std::string& why);  // to a viewer whose <AddBody> failed
 
-// A robot's progress in Ciber-Rato's terms: a '0'/'1' per lab target (visited: its centre was in
-// the target's disc), and the cycle of its first arrival at one (0: none yet). The score itself
-// is not modelled (0).
-struct Progress {
-  std::string visited;
-  int arrival = 0;
-};
-
 struct MeasureInput {
   int time;                       // cycle number
   const iws_robot_state* s;
@@ -66,12 +59,13 @@ struct MeasureInput {
   // this Measures answers: names as SensorRequests spell them (IRSensor0, Compass, Beacon1, ...).
   const iws_params* params = nullptr;
   const std::vector<std::string>* requested = nullptr;
-  const Progress* progress = nullptr;  // for the Score sensor
+  const Standing* standing = nullptr;  // the referee's, for the Score sensor
 };
 std::string measures(const MeasureInput& m);
 
+// A viewer's <Robot> status: the seed's Fig 6.3 fields and Ciber-Rato's (score, times, state).
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
-                         const char* state, const Progress& progress);
+                         const Standing& standing);
 std::string lab_xml(const iws_map* map);
 std::string grid_xml(const iws_grid& g);
 

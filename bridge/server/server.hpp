@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "iwsim/iwsim.h"
 #include "lcm_out.hpp"
 #include "messages.hpp"
+#include "referee.hpp"
 #include "world_link.hpp"
 
 namespace iwsd {
@@ -44,6 +46,7 @@ struct Agent {
   bool answered = false;
   int budget = 0;       // datagrams it may still send this cycle (a flood beyond is dropped)
   int leds = 0;
+  int leds_heard = 0;   // the LEDs this cycle's Actions named (the referee's "received" flags)
   int64_t last_heard_us = 0;
   int64_t asked_us = 0;  // when the first Measures it has not answered went out
   // Ciber-Rato's latencies: the robot's states of the last cycles (a ring, newest at
@@ -97,7 +100,9 @@ struct Server {
   } batch;
   bool lockstep = false;
   int cycle_ms = 0;
-  std::map<int, Progress> progress;  // per robot id: targets visited, first arrival
+  std::unique_ptr<Referee> referee;  // Ciber-Rato's states and scores (referee.hpp)
+  int sim_time = 0;       // cycles; 0: untimed. At sim_time the simulation is Finished
+  bool finished = false;  // SimTime reached: no more steps, Start is ignored, Measures go on
   // --- registrations (server_register.cpp) ---
 
   void send_to(int fd, const sockaddr_in& to, const std::string& xml);
@@ -163,8 +168,9 @@ struct Server {
   std::string status_json();
   int robot_agents() const;
   bool all_answered() const;
-  // Ciber-Rato's progress fields of the viewer's status: targets visited, first arrival.
-  void track_progress();
+  // The referee's part of a cycle: `scoring` after the step (robots' scores), otherwise after
+  // the Measures went out (their states).
+  void referee_pass(bool scoring);
   // One cycle: the world steps (if asked), then every agent hears of it.
   void cycle(bool step);
 };

@@ -41,17 +41,17 @@ void Server::delay(Agent& a, const iws_robot_state& s, iwsd::MeasureInput* m) {
   m->compass = ago(lat[3]), m->collision = ago(lat[4]);
 }
 
-void Server::track_progress() {
+void Server::referee_pass(bool scoring) {
   int ids[IWS_MAX_GRID_POSITIONS];
   const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
-  const size_t targets = (size_t)iws_map_target_count(map);
+  int leds[IWS_MAX_GRID_POSITIONS] = {}, heard[IWS_MAX_GRID_POSITIONS] = {};
+  for (const Agent& a : agents) {
+    const int* at = std::lower_bound(ids, ids + k, a.robot);
+    if (a.robot && at != ids + k && *at == a.robot) leds[at - ids] = a.leds, heard[at - ids] = a.leds_heard;
+  }
   for (int i = 0; i < k; ++i) {
-    Progress& p = progress[ids[i]];
-    if (p.visited.size() != targets) p.visited.assign(targets, '0');
-    const int g = iws_world_robot_state(world, ids[i])->ground;
-    if (g < 0 || (size_t)g >= targets) continue;
-    if (p.arrival == 0 && time > 0) p.arrival = time;
-    p.visited[(size_t)g] = '1';
+    if (scoring) referee->score(world, ids[i], leds[i], heard[i] & kReturningLed, time, sim_time);
+    else referee->update_phase(world, ids[i], leds[i], running || finished);
   }
 }
 
@@ -66,13 +66,13 @@ std::string Server::status_json() {
   auto u = [](uint64_t v) { return (unsigned long long)v; };
   std::snprintf(
       buf, sizeof buf,
-      "{\"cycles\":%d,\"robots\":%d,\"agents\":%zu,\"registrations\":%llu,\"refused\":%llu,"
+      "{\"cycles\":%d,\"finished\":%s,\"robots\":%d,\"agents\":%zu,\"registrations\":%llu,\"refused\":%llu,"
       "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
       "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
       "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
       "\"stray_drives\":%llu,\"bodies_added\":%llu,\"requests_refused\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
       "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld,\"hash\":\"%016llx\"}",
-      time, iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
+      time, finished ? "true" : "false", iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
       u(c.malformed), u(c.unknown_root), u(c.oversize), u(c.spoofed), u(c.flooded), u(c.actions),
       u(c.lockstep_timeouts), u(c.vanished), u(c.lcm_registrations), u(c.lcm_drives),
       u(c.lcm_resends), u(c.stray_drives), u(c.bodies_added), u(c.requests_refused), (long long)cpu_us, u(robot_cycles), p50, p99,
@@ -103,6 +103,7 @@ void Server::cycle(bool step) {
     std::fprintf(stderr, "iwsimd: status %s\n", s.c_str());
     if (log) std::fprintf(log, "status %s\n", s.c_str()), std::fflush(log);
   }
+  referee->sync(world);  // robots that came or went since the last cycle
   if (step && sim) {  // the scenario's firmware (doors) runs in the server
     iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
     iwh_sim_run(sim, 1);
@@ -111,7 +112,7 @@ void Server::cycle(bool step) {
     iws_world_step(world);
     ++time;
   }
-  track_progress();
+  if (step) referee_pass(true);
   if (out.active()) {
     int ids[IWS_MAX_GRID_POSITIONS];
     const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
@@ -133,7 +134,7 @@ void Server::cycle(bool step) {
       iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
       m.params = &params;
       m.requested = &a.requests;
-      m.progress = &progress[a.robot];
+      m.standing = referee->standing(a.robot);
       delay(a, *s, &m);
       iws_message msgs[8];
       const int k = iws_world_messages(world, a.robot, msgs, 8);
@@ -145,12 +146,15 @@ void Server::cycle(bool step) {
       int ids[IWS_MAX_GRID_POSITIONS];
       const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
       for (int i = 0; i < k; ++i)
-        send_to(a.fd, a.addr,
-                iwsd::robot_status(*iws_world_robot_state(world, ids[i]),
-                                   *iws_world_robot_def(world, ids[i]), time,
-                                   running ? "Running" : "Stopped", progress[ids[i]]));
+        if (const Standing* st = referee->standing(ids[i]))
+          send_to(a.fd, a.addr,
+                  iwsd::robot_status(*iws_world_robot_state(world, ids[i]),
+                                     *iws_world_robot_def(world, ids[i]), time, *st));
     }
   }
+  referee_pass(false);
+  for (Agent& a : agents) a.leds_heard = 0;
+  if (step && sim_time > 0 && time >= sim_time) finished = true, running = false;
 }
 
 }  // namespace iwsd

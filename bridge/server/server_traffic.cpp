@@ -36,6 +36,7 @@ void Server::on_robot_agent(Agent& a, const char* data, size_t n) {
     else ++c.requests_refused;
   }
   if (act.leds >= 0) a.leds = (a.leds & ~act.led_mask) | act.leds;
+  a.leds_heard |= act.led_mask;
 }
 
 void Server::add_body(const Agent& viewer, const char* data, size_t n) {
@@ -66,7 +67,7 @@ void Server::on_viewer(Agent& a, const char* data, size_t n) {
   }
   if (root == "LabReq") send_to(a.fd, a.addr, iwsd::lab_xml(map));
   else if (root == "GridReq") send_to(a.fd, a.addr, iwsd::grid_xml(grid));
-  else if (root == "Start") running = true;
+  else if (root == "Start") running = !finished;  // after SimTime, as Ciber-Rato: no restart
   else if (root == "Stop") running = false;
   else if (root == "AddBody") add_body(a, data, n);
   else if (const int id = iwsd::parse_removal(data, n)) iws_world_remove_robot(world, id);

@@ -174,24 +174,64 @@ def test_the_legacy_binary_robot_registers_senses_and_drives(root):
     assert result["registrations"] == 2 and result["actions"] >= 39 and result["malformed"] == 1
 
 
-def test_the_viewer_status_carries_ciber_ratos_progress_fields(root):
-    """<Robot> status lines carry ArrivalTime, ReturningTime and VisitedMask (a digit per lab
-    target) besides the seed's fields: a robot placed on the first target has visited it from its
-    first cycle; one on the grid has visited none."""
-    sv = Server(root, "--autostart", "--cycle-ms", 10, "--no-noise")
-    on_target = iwclient.Agent.robot(sv.addr, '<Robot Name="t" Id="2" Width="0.6" Height="0.6" '
-                                              'X="7.5" Y="12" DIR="0"/>')
-    iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+REAL = ('<Robot Name="r" Id="2" Type="Real" Shape="Disc" Width="0.6" Height="0.6" '
+        'X="3.7" Y="12.5" DIR="-90"/>')
+
+
+def test_the_referee_scores_states_and_simtime_over_the_wire(root):
+    """Ciber-Rato's competitive referee as agents and viewers see it (referee.hpp). A Ciber-Rato
+    robot backs into the top wall: its Score sensor goes from 300 (two targets) to 302, one
+    collision. A Real robot visits both targets with its visiting LED (VisitedMask 10, then 11),
+    starts its return at the second (100 off), comes back to its start (the way-back term falls to
+    0) and finishes with the end LED; from then it is held where it is. At --sim-time 30 the
+    simulation is Finished: Time stays 30, nothing moves, the run says so."""
+    sv = Server(root, "--lockstep", "--autostart", "--no-noise", "--agents", 2, "--sim-time", 30,
+                "--agent-timeout-ms", 20000, "--param", root / "tests/data/server/sensors_param.xml")
+    c = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    r = iwclient.Agent.robot(sv.addr, REAL)
     v = iwclient.Agent.viewer(sv.addr)
-    seen = {}
-    while len(seen) < 2 or int(seen["2"].get("Time")) < 3:
-        r = v.receive_root("Robot")
-        seen[r.get("Id")] = r
-    assert on_target.id == 2
-    assert seen["2"].get("VisitedMask") == "10" and int(seen["2"].get("ArrivalTime")) >= 1
-    assert seen["1"].get("VisitedMask") == "00" and seen["1"].get("ArrivalTime") == "0"
-    assert seen["1"].get("ReturningTime") == "0" and seen["1"].get("Score") == "0"
-    sv.finish(stop=True)
+    start = (3.7, 12.5)
+    plan = {2: (7.5, 12, ' VisitingLed="On"'), 3: (18.1, 5.9, ""), 4: (18.1, 5.9, ' VisitingLed="Off" ReturningLed="On"'),
+            5: (3.2, 12.0, ""), 6: start + ("",), 7: start + (' EndLed="On"',), 9: (10.0, 3.0, "")}
+    pose = start + ("",)
+    scores, times = [], []
+    for n in range(36):
+        mc, mr = c.measures(), r.measures()
+        scores.append(mc.find("Sensors/Score"))
+        times.append(int(mc.get("Time")))
+        c.send('<Actions LeftMotor="-0.15" RightMotor="-0.15"/>')
+        x, y, leds = pose = plan.get(n, pose[:2] + ("",))
+        r.send('<Actions X="%r" Y="%r" DIR="-90"%s/>' % (x, y, leds))
+    statuses = []
+    v.sock.setblocking(False)
+    try:
+        while True:
+            data, _ = v.sock.recvfrom(65536)
+            statuses.append(iwclient.ET.fromstring(data.rstrip(b"\0").decode()))
+    except BlockingIOError:
+        pass
+    result = sv.finish(stop=True)
+    # The Ciber-Rato robot: 300 at first, 302 after its one contact with the wall.
+    assert scores[0].get("Score") == "300" and scores[0].get("VisitedMask") == "00"
+    assert scores[-1].get("Score") == "302" and scores[-1].get("Collisions") == "1"
+    assert scores[-1].get("Collision") == "True"  # still pushing against it
+    # SimTime: the time stops at 30 and the Measures go on.
+    assert max(times) == 30 and times[-1] == 30 and times.count(30) > 2
+    assert result["finished"] is True and result["cycles"] == 30
+    # The Real robot as the viewer sees it, cycle by cycle.
+    seen = [(int(s.get("Time")), s.get("Score"), s.get("State"), s.get("VisitedMask"),
+             float(s.find("Position").get("X"))) for s in statuses if s.tag == "Robot" and s.get("Id") == "2"]
+    by_score = [(sc, st, vm) for _, sc, st, vm, _ in seen]
+    assert ("300", "Running", "10") in by_score  # visited the first: 100 off, shown as 100 + 200
+    assert ("200", "Running", "11") in by_score  # and the second
+    # The return began: 100 off, the way back whole. The state changes after the cycle's status
+    # went out (Ciber-Rato's UpdateState comes after UpdateViews): Returning from the next one.
+    at = by_score.index(("100", "Running", "11"))
+    assert by_score[at + 1][1] == "Returning"
+    way_back = [int(sc) for sc, st, _ in by_score if st == "Returning"]
+    assert 0 < min(w for w in way_back if w > 0) < 100  # nearer the start: less of the way back
+    assert seen[-1][1:4] == ("0", "Finished", "11")  # home, the way back is 0
+    assert seen[-1][4] == start[0]  # held: the poses sent after the end LED did not move it
 
 
 @pytest.mark.parametrize("switched", [False, True])

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: MIT
+// The visibility graph of path_graph.hpp and Dijkstra's shortest lengths over it.
+#include "path_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+
+namespace iwsd {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Links keep 0.999 of the clearance (Ciber-Rato's corridor test), so a segment along a face at
+// exactly the clearance counts as free; nodes sit 0.1% further out than the offset corner.
+constexpr double kSlack = 0.999, kPushOut = 1.001;
+
+double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
+Point sub(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
+double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
+double length(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double point_segment(Point p, Point a, Point b) {
+  const Point ab = sub(b, a);
+  const double l2 = dot(ab, ab);
+  double t = l2 > 0 ? dot(sub(p, a), ab) / l2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return length(p, {a.x + t * ab.x, a.y + t * ab.y});
+}
+
+// Segments that cross properly are at distance 0; touching and collinear ones are caught by the
+// point-to-segment distances, which are 0 there.
+double segment_segment(Point p, Point q, Point a, Point b) {
+  const double o1 = cross(sub(q, p), sub(a, p)), o2 = cross(sub(q, p), sub(b, p));
+  const double o3 = cross(sub(b, a), sub(p, a)), o4 = cross(sub(b, a), sub(q, a));
+  if (((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0)) && ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0))) return 0;
+  return std::min(std::min(point_segment(p, a, b), point_segment(q, a, b)),
+                  std::min(point_segment(a, p, q), point_segment(b, p, q)));
+}
+
+bool in_polygon(Point p, const std::vector<Point>& poly) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Point a = poly[i], b = poly[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+PathGraph::PathGraph(const iws_map* map, double clearance)
+    : r_(clearance), width_(iws_map_width(map)), height_(iws_map_height(map)) {
+  auto add_edge = [this](Point a, Point b) {
+    edges_.push_back({a, b, std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)});
+  };
+  const Point corners[4] = {{0, 0}, {width_, 0}, {width_, height_}, {0, height_}};
+  for (int k = 0; k < 4; ++k) add_edge(corners[k], corners[(k + 1) % 4]);
+  std::vector<iws_vec2> pts;
+  for (int i = 0; i < iws_map_wall_count(map); ++i) {
+    double h = 0;
+    const int n = iws_map_wall(map, i, &h, nullptr, 0);
+    if (n < 2) continue;
+    pts.resize((size_t)n);
+    iws_map_wall(map, i, &h, pts.data(), n);
+    std::vector<Point> poly;
+    for (const iws_vec2& v : pts) poly.push_back({v.x, v.y});
+    for (size_t k = 0; k < poly.size(); ++k) add_edge(poly[k], poly[(k + 1) % poly.size()]);
+    polygons_.push_back(poly);
+  }
+  // Nodes: each corner pushed out along its bisector to the offset faces' meeting point. A
+  // reflex corner's bisector points into its wall, and a node too near another wall is no use:
+  // both fail the free test and are dropped.
+  for (const std::vector<Point>& poly : polygons_) {
+    if (poly.size() < 3) continue;
+    for (size_t k = 0; k < poly.size(); ++k) {
+      const Point c = poly[k], a = poly[(k + poly.size() - 1) % poly.size()], b = poly[(k + 1) % poly.size()];
+      const double la = length(c, a), lb = length(c, b);
+      if (la <= 0 || lb <= 0) continue;
+      const Point bis{(c.x - a.x) / la + (c.x - b.x) / lb, (c.y - a.y) / la + (c.y - b.y) / lb};
+      const double lbis = std::hypot(bis.x, bis.y);  // 2 cos(half the corner's angle)
+      if (lbis < 1e-9) continue;                      // a straight run: no corner
+      const double half_sin = std::sqrt(std::max(0.0, 1.0 - lbis * lbis / 4.0));
+      const double out = std::min(r_ / std::max(half_sin, 1e-9), 4.0 * r_) * kPushOut;
+      const Point node{c.x + bis.x / lbis * out, c.y + bis.y / lbis * out};
+      if (node.x <= 0 || node.y <= 0 || node.x >= width_ || node.y >= height_) continue;
+      if (inside_wall(node) || wall_distance(node) < r_ * kSlack) continue;
+      nodes_.push_back(node);
+    }
+  }
+  links_.assign(nodes_.size(), {});
+  for (size_t i = 0; i < nodes_.size(); ++i)
+    for (size_t j = i + 1; j < nodes_.size(); ++j)
+      if (clear(nodes_[i], nodes_[j], r_ * kSlack)) {
+        const double l = length(nodes_[i], nodes_[j]);
+        links_[i].push_back({(int)j, l});
+        links_[j].push_back({(int)i, l});
+      }
+}
+
+bool PathGraph::clear(Point p, Point q, double margin) const {
+  const double x0 = std::min(p.x, q.x) - margin, x1 = std::max(p.x, q.x) + margin;
+  const double y0 = std::min(p.y, q.y) - margin, y1 = std::max(p.y, q.y) + margin;
+  for (const Edge& e : edges_) {
+    if (e.x1 < x0 || e.x0 > x1 || e.y1 < y0 || e.y0 > y1) continue;  // farther than margin
+    if (segment_segment(p, q, e.a, e.b) < margin) return false;
+  }
+  return true;
+}
+
+double PathGraph::wall_distance(Point p) const {
+  double d = kInf;
+  for (const Edge& e : edges_) d = std::min(d, point_segment(p, e.a, e.b));
+  return d;
+}
+
+bool PathGraph::inside_wall(Point p) const {
+  if (p.x < 0 || p.y < 0 || p.x > width_ || p.y > height_) return true;
+  for (const std::vector<Point>& poly : polygons_)
+    if (poly.size() >= 3 && in_polygon(p, poly)) return true;
+  return false;
+}
+
+double PathGraph::margin_at(Point p) const {
+  return std::min(r_ * kSlack, wall_distance(p) * kSlack);
+}
+
+PathGraph::Field PathGraph::field_to(Point goal) const {
+  Field f;
+  f.goal = goal;
+  f.node.assign(nodes_.size(), kInf);
+  if (inside_wall(goal)) return f;
+  f.goal_margin = margin_at(goal);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  for (size_t i = 0; i < nodes_.size(); ++i)
+    if (clear(goal, nodes_[i], f.goal_margin)) {
+      f.node[i] = length(goal, nodes_[i]);
+      open.push({f.node[i], (int)i});
+    }
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > f.node[(size_t)i]) continue;
+    for (const auto& [j, l] : links_[(size_t)i])
+      if (d + l < f.node[(size_t)j]) {
+        f.node[(size_t)j] = d + l;
+        open.push({d + l, j});
+      }
+  }
+  return f;
+}
+
+double PathGraph::distance(const Field& f, Point p) const {
+  if (inside_wall(p) || f.node.size() != nodes_.size()) return kInf;
+  const double m = std::min(margin_at(p), f.goal_margin > 0 ? f.goal_margin : r_ * kSlack);
+  if (f.goal_margin > 0 && clear(p, f.goal, m)) return length(p, f.goal);
+  const double mp = margin_at(p);
+  double best = kInf;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    if (!(f.node[i] < kInf)) continue;
+    const double via = length(p, nodes_[i]) + f.node[i];
+    if (via < best && clear(p, nodes_[i], mp)) best = via;
+  }
+  return best;
+}
+
+}  // namespace iwsd

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// How far a robot is from a point of the lab along the way it could drive: the length of the
+// shortest path a disc of radius `clearance` can follow without touching a wall. Ciber-Rato's
+// competitive score charges a returning robot by this distance back to its start (its cbGraph).
+//
+// The graph: every convex wall corner gives one node, pushed out along the corner's bisector to
+// where the two faces' offset lines (at the clearance) meet; two nodes are linked when the
+// straight segment between them keeps the clearance from every wall edge and the lab's limits.
+// Around a right-angled corner this path turns at the offset square's corner, so it is longer
+// than the exact rounded path by at most (2 - pi/2) * clearance per corner passed (0.21 m for
+// Ciber-Rato's disc); Ciber-Rato's own graph uses tangent points on circles of that radius.
+//
+// Units are the map's (m). Building is O(corners^2 * edges), a query O(corners * edges); both run
+// only when a referee asks (a robot returning), never in the world's step.
+#pragma once
+#include <vector>
+
+#include "iwsim/iwsim.h"
+
+namespace iwsd {
+
+struct Point {
+  double x, y;
+};
+
+class PathGraph {
+ public:
+  // The map is read here and not kept.
+  PathGraph(const iws_map* map, double clearance);
+
+  // The shortest lengths from every node to one goal (a robot's start), for distance().
+  struct Field {
+    Point goal{};
+    double goal_margin = 0;   // the clearance segments from the goal keep
+    std::vector<double> node;  // +inf: no way to the goal
+  };
+  Field field_to(Point goal) const;
+
+  // The length of the shortest way from p to the field's goal; +inf when there is none (p inside
+  // a wall, or walled off). A point nearer a wall than the clearance (a robot pressed against
+  // it) keeps what clearance it has on the first leg.
+  double distance(const Field& f, Point p) const;
+
+  size_t nodes() const { return nodes_.size(); }
+  double clearance() const { return r_; }
+
+ private:
+  struct Edge {
+    Point a, b;
+    double x0, y0, x1, y1;  // its box, for a cheap first test
+  };
+  bool clear(Point p, Point q, double margin) const;  // the segment keeps margin from every edge
+  double wall_distance(Point p) const;
+  bool inside_wall(Point p) const;
+  double margin_at(Point p) const;
+
+  double r_;
+  double width_, height_;
+  std::vector<Edge> edges_;
+  std::vector<std::vector<Point>> polygons_;
+  std::vector<Point> nodes_;
+  std::vector<std::vector<std::pair<int, double>>> links_;  // per node: (node, length)
+};
+
+}  // namespace iwsd

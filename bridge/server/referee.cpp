@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: MIT
+// Ciber-Rato's competitive referee (referee.hpp): states, score, times, visited targets.
+#include "referee.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace iwsd {
+namespace {
+
+constexpr int kVisitReward = 100, kReturnReward = 100, kWayBackScale = 100;
+constexpr int kWrongVisitPenalty = 5, kNotFinishedPenalty = 15;
+
+// The robot's extent around its pose: a disc's radius, or the farthest corner of a rectangle
+// (the centre of movement lies com * width behind the front edge).
+double extent(const iws_robot_def& d) {
+  if (d.shape == IWS_BODY_DISC) return d.width / 2;
+  const double along = std::max(d.com, 1 - d.com) * d.width;
+  return std::hypot(along, d.height / 2);
+}
+
+int visited_count(const Standing& s) { return (int)std::count(s.visited.begin(), s.visited.end(), '1'); }
+
+}  // namespace
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::Stopped: return "Stopped";
+    case Phase::Running: return "Running";
+    case Phase::Returning: return "Returning";
+    case Phase::Finished: return "Finished";
+    case Phase::Removed: return "Removed";
+  }
+  return "Stopped";
+}
+
+void Referee::sync(const iws_world* world) {
+  int ids[IWS_MAX_GRID_POSITIONS];
+  const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+  for (auto it = robots_.begin(); it != robots_.end();) {
+    if (std::find(ids, ids + k, it->first) == ids + k) {
+      fields_.erase(it->first);
+      it = robots_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  const int targets = iws_map_target_count(map_);
+  for (int i = 0; i < k; ++i) {
+    if (robots_.count(ids[i])) continue;
+    const iws_robot_state* st = iws_world_robot_state(world, ids[i]);
+    Standing s;
+    s.start = {st->x, st->y};
+    s.radius = extent(*iws_world_robot_def(world, ids[i]));
+    s.visited.assign((size_t)targets, '0');
+    s.penalties = kVisitReward * targets + kReturnReward;
+    s.score = s.penalties;
+    s.collided = st->collision != 0;
+    robots_[ids[i]] = s;
+  }
+}
+
+const Standing* Referee::standing(int id) const {
+  auto it = robots_.find(id);
+  return it == robots_.end() ? nullptr : &it->second;
+}
+
+int Referee::target_at(const Standing& s, double x, double y) const {
+  for (int t = 0; t < iws_map_target_count(map_); ++t) {
+    const iws_target g = iws_map_target(map_, t);
+    if (std::hypot(x - g.x, y - g.y) <= g.radius - s.radius) return t;
+  }
+  return -1;
+}
+
+bool Referee::all_visited(const Standing& s) const {
+  return visited_count(s) == (int)s.visited.size();
+}
+
+double Referee::way_back(int id, Standing& s, double x, double y) {
+  std::unique_ptr<PathGraph>& g = graphs_[s.radius];
+  if (!g) g = std::make_unique<PathGraph>(map_, s.radius);
+  auto f = fields_.find(id);
+  if (f == fields_.end()) f = fields_.emplace(id, g->field_to(s.start)).first;
+  return g->distance(f->second, {x, y});
+}
+
+void Referee::score(const iws_world* world, int id, int leds, bool returning_heard, int time, int sim_time) {
+  auto it = robots_.find(id);
+  const iws_robot_state* st = iws_world_robot_state(world, id);
+  if (it == robots_.end() || !st) return;
+  Standing& s = it->second;
+  // The simulation runs again: Ciber-Rato resumes its robots before the step.
+  if (s.phase == Phase::Stopped) s.phase = s.resume;
+  if (s.phase != Phase::Running && s.phase != Phase::Returning) return;
+  // Ciber-Rato blames a robot for meeting another only when it was moving; the world flags both
+  // bodies of a contact, so one that did not try to move (v = 0) is not charged.
+  const bool wall = st->contact & IWS_CONTACT_WALL, body = (st->contact & IWS_CONTACT_BODY) && st->v != 0;
+  if ((wall || body) && !s.collided) {
+    s.penalties += (wall ? params_.collision_wall_penalty : 0) + (body ? params_.collision_robot_penalty : 0);
+    ++s.collisions;
+  }
+  s.collided = wall || body;
+  const int t = target_at(s, st->x, st->y);
+  auto visit = [&] {
+    if (t < 0) {
+      s.penalties += kWrongVisitPenalty;
+    } else if (s.visited[(size_t)t] == '0') {
+      s.visited[(size_t)t] = '1';
+      s.penalties -= kVisitReward;
+    }
+  };
+  // 100 * (the way back now) / (the way back when the return began), in whole points. A way
+  // back that cannot be measured (no path, or the return began at the start) counts 0.
+  auto way_back_term = [&]() -> int {
+    const double w = s.way_back_at_start;
+    if (!(w > 0) || !std::isfinite(w)) return 0;
+    const double now = way_back(id, s, st->x, st->y);
+    return std::isfinite(now) ? (int)(kWayBackScale * now / w) : kWayBackScale;
+  };
+  auto begin_return = [&] {
+    s.way_back_at_start = way_back(id, s, st->x, st->y);
+    s.return_start = time;
+    s.returning_time = 0;
+  };
+  if (s.phase == Phase::Running) {
+    s.score = s.penalties;
+    if ((leds & kEndLed) && t >= 0 && all_visited(s)) {  // finishing at the target
+      begin_return();
+      s.arrival_time = time;
+      s.score = s.penalties + way_back_term();
+    } else if ((leds & kReturningLed) && t >= 0 && all_visited(s)) {  // the return begins
+      begin_return();
+      s.penalties -= kReturnReward;
+      s.score = s.penalties + way_back_term();
+    } else if (leds & kVisitingLed) {
+      visit();
+      s.score = kVisitReward + s.penalties;
+    }
+    if (visited_count(s) == 0) s.arrival_time = time;
+    return;
+  }
+  // Returning.
+  if (sim_time > 0 && time == sim_time && !(leds & kEndLed)) s.penalties += kNotFinishedPenalty;
+  s.returning_time = time - s.return_start;
+  if ((leds & kReturningLed) && returning_heard && t >= 0 && all_visited(s)) begin_return();  // again
+  else if (leds & kVisitingLed) visit();
+  s.score = s.penalties + way_back_term();
+}
+
+void Referee::update_phase(iws_world* world, int id, int leds, bool sim_running) {
+  auto it = robots_.find(id);
+  const iws_robot_state* st = iws_world_robot_state(world, id);
+  if (it == robots_.end() || !st) return;
+  Standing& s = it->second;
+  if (!sim_running) {
+    if (s.phase == Phase::Running || s.phase == Phase::Returning) s.resume = s.phase, s.phase = Phase::Stopped;
+    return;
+  }
+  if (s.phase == Phase::Stopped) {
+    s.phase = s.resume;
+    return;
+  }
+  const Phase was = s.phase;
+  if (s.phase == Phase::Running) {
+    if (leds & kEndLed) s.phase = Phase::Finished;
+    else if (leds & kReturningLed)
+      s.phase = target_at(s, st->x, st->y) >= 0 && all_visited(s) ? Phase::Returning : Phase::Finished;
+  } else if (s.phase == Phase::Returning && (leds & kEndLed)) {
+    s.phase = Phase::Finished;
+  }
+  if (s.phase == Phase::Finished && was != Phase::Finished) iws_world_hold(world, id, 1);
+}
+
+}  // namespace iwsd
