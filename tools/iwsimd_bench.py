@@ -51,7 +51,7 @@ def one_run(iwsimd, n, cycle_ms, seconds, directory):
     p = subprocess.Popen([iwsimd, "--lab", str(LAB), "--grid", str(grid_file(n, directory)),
                           "--port", str(port), "--cycle-ms", str(cycle_ms), "--autostart",
                           "--cycles", str(cycles), "--status-every", str(warm), "--json",
-                          "--no-noise"],
+                          "--no-noise", "--sim-time", "0"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert "listening" in p.stderr.readline()
     # All registrations at once: the server takes them at its next cycle (as Ciber-Rato does).

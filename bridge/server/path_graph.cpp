@@ -69,6 +69,7 @@ PathGraph::PathGraph(const iws_map* map, double clearance)
     for (size_t k = 0; k < poly.size(); ++k) add_edge(poly[k], poly[(k + 1) % poly.size()]);
     polygons_.push_back(poly);
   }
+  index_edges();
   // Nodes: each corner pushed out along its bisector to the offset faces' meeting point. A
   // reflex corner's bisector points into its wall, and a node too near another wall is no use:
   // both fail the free test and are dropped.
@@ -99,12 +100,46 @@ PathGraph::PathGraph(const iws_map* map, double clearance)
       }
 }
 
+void PathGraph::index_edges() {
+  // About 64 cells along the longer side, none under 1 m.
+  cell_ = std::max(1.0, std::max(width_, height_) / 64);
+  nx_ = std::max(1, (int)std::ceil(width_ / cell_));
+  ny_ = std::max(1, (int)std::ceil(height_ / cell_));
+  cells_.assign((size_t)nx_ * (size_t)ny_, {});
+  auto cx = [this](double x) { return std::clamp((int)std::floor(x / cell_), 0, nx_ - 1); };
+  auto cy = [this](double y) { return std::clamp((int)std::floor(y / cell_), 0, ny_ - 1); };
+  for (size_t i = 0; i < edges_.size(); ++i) {
+    const Edge& e = edges_[i];
+    for (int iy = cy(e.y0); iy <= cy(e.y1); ++iy)
+      for (int ix = cx(e.x0); ix <= cx(e.x1); ++ix) cells_[(size_t)iy * (size_t)nx_ + (size_t)ix].push_back((int)i);
+  }
+  stamp_.assign(edges_.size(), 0);
+}
+
 bool PathGraph::clear(Point p, Point q, double margin) const {
   const double x0 = std::min(p.x, q.x) - margin, x1 = std::max(p.x, q.x) + margin;
   const double y0 = std::min(p.y, q.y) - margin, y1 = std::max(p.y, q.y) + margin;
-  for (const Edge& e : edges_) {
-    if (e.x1 < x0 || e.x0 > x1 || e.y1 < y0 || e.y0 > y1) continue;  // farther than margin
-    if (segment_segment(p, q, e.a, e.b) < margin) return false;
+  if (++visit_ == 0) std::fill(stamp_.begin(), stamp_.end(), 0), visit_ = 1;  // wrapped
+  // Walk from p to q in half-cell steps, looking at the cells around each step's point, so the
+  // walls nearest p, which block most segments, are tested first. A point of the segment is
+  // within a quarter cell of a step's point, so an edge within the margin of it lies within
+  // margin + cell / 4 of that point: k cells around it cover that.
+  const double step = cell_ / 2, len = length(p, q);
+  const int steps = std::max(1, (int)std::ceil(len / step));
+  const int k = (int)std::floor((margin + step / 2) / cell_) + 1;
+  auto cell_of = [this](double v, int n) { return std::clamp((int)std::floor(v / cell_), 0, n - 1); };
+  for (int t = 0; t <= steps; ++t) {
+    const double f = (double)t / steps;
+    const int cx = cell_of(p.x + f * (q.x - p.x), nx_), cy = cell_of(p.y + f * (q.y - p.y), ny_);
+    for (int iy = std::max(0, cy - k); iy <= std::min(ny_ - 1, cy + k); ++iy)
+      for (int ix = std::max(0, cx - k); ix <= std::min(nx_ - 1, cx + k); ++ix)
+        for (int i : cells_[(size_t)iy * (size_t)nx_ + (size_t)ix]) {
+          if (stamp_[(size_t)i] == visit_) continue;
+          stamp_[(size_t)i] = visit_;
+          const Edge& e = edges_[(size_t)i];
+          if (e.x1 < x0 || e.x0 > x1 || e.y1 < y0 || e.y0 > y1) continue;  // farther than margin
+          if (segment_segment(p, q, e.a, e.b) < margin) return false;
+        }
   }
   return true;
 }

@@ -10,9 +10,13 @@
 // than the exact rounded path by at most (2 - pi/2) * clearance per corner passed (0.21 m for
 // Ciber-Rato's disc); Ciber-Rato's own graph uses tangent points on circles of that radius.
 //
-// Units are the map's (m). Building is O(corners^2 * edges), a query O(corners * edges); both run
-// only when a referee asks (a robot returning), never in the world's step.
+// Units are the map's (m). The clearance tests walk a uniform grid of the wall edges from one end
+// of the segment, so a blocked segment stops at the first wall near it. A graph is built when a
+// referee first needs one: 3 ms for Ciber-Rato's largest lab (158 corners; a way-back query then
+// costs 10-30 us), but 0.9 s for the 394-wall generated crowd world (1,593 nodes, every pair
+// tested; a query 0.8 ms). Never in the world's step.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "iwsim/iwsim.h"
@@ -54,9 +58,18 @@ class PathGraph {
   bool inside_wall(Point p) const;
   double margin_at(Point p) const;
 
+  void index_edges();
+
   double r_;
   double width_, height_;
   std::vector<Edge> edges_;
+  // The edge grid: cell (ix, iy) lists the edges whose boxes overlap it. A test marks the edges
+  // it has looked at (stamp_) so an edge in several cells is tested once.
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<int>> cells_;
+  mutable std::vector<uint32_t> stamp_;
+  mutable uint32_t visit_ = 0;
   std::vector<std::vector<Point>> polygons_;
   std::vector<Point> nodes_;
   std::vector<std::vector<std::pair<int, double>>> links_;  // per node: (node, length)

@@ -38,8 +38,8 @@ const char* phase_name(Phase p) {
 void Referee::sync(const iws_world* world) {
   int ids[IWS_MAX_GRID_POSITIONS];
   const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
-  for (auto it = robots_.begin(); it != robots_.end();) {
-    if (std::find(ids, ids + k, it->first) == ids + k) {
+  for (auto it = robots_.begin(); it != robots_.end();) {  // both in ascending id order
+    if (!std::binary_search(ids, ids + k, it->first)) {
       fields_.erase(it->first);
       it = robots_.erase(it);
     } else {
