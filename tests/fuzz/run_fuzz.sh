@@ -15,7 +15,8 @@ clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
   -I "$src/libiwsim/include" -I "$src/libiwsim/src" -I "$src/bridge/protocol/include" \
   -I "$src/bridge/server" -isystem /usr/include/eigen3 "$src/tests/fuzz/fuzz_parsers.cpp" \
   "$src/bridge/protocol/src/protocol.c" "$src/bridge/protocol/src/merge.c" \
-  "$src/bridge/server/messages.cpp" "$scratch/build/lib/libiwsim.a" \
+  "$src/bridge/server/messages.cpp" "$src/bridge/server/referee.cpp" "$src/bridge/server/path_graph.cpp" \
+  "$scratch/build/lib/libiwsim.a" \
   -lpugixml -o "$scratch/fuzz_parsers"
 find "$src/tests/data" "$src/maps" -name '*.xml' -size -64k -exec cp -t "$scratch/corpus" {} +
 "$scratch/fuzz_parsers" -seed=1 -artifact_prefix="$scratch/" -runs="$runs" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
