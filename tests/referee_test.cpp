@@ -30,6 +30,21 @@ double around_block(double r) {
   return 2 * std::hypot(4 - a, 3 + a) + 2 + 2 * a;
 }
 
+// Ciber-Rato's parameters with a wall and a robot charged differently, so a test tells them apart.
+iws_params distinct_penalties() {
+  iws_params p = iws_params_default();
+  p.collision_wall_penalty = 5;
+  p.collision_robot_penalty = 7;
+  return p;
+}
+
+// A Real disc of diameter 0.6 (its agent gives its pose).
+iws_robot_def real_disc(double x, double y) {
+  iws_robot_def d = disc(x, y, 0, 0.6);
+  d.type = IWS_ROBOT_REAL;
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("path graph: straight where the way is open, round the corners where it is not", "[referee][path]") {
@@ -77,13 +92,8 @@ TEST_CASE("path graph: the 2008 lab's ways are symmetric and obey the triangle i
 TEST_CASE("referee: Ciber-Rato's competitive score, times, visits and states", "[referee]") {
   MapPtr map = block_lab();
   WorldPtr w = make_world(map.get());
-  iws_params params = iws_params_default();
-  params.collision_wall_penalty = 5;
-  params.collision_robot_penalty = 7;
-  iws_robot_def rd = disc(5, 3, 0, 0.6);
-  rd.type = IWS_ROBOT_REAL;
-  const int real = add(w.get(), rd);
-  iwsd::Referee ref(map.get(), params);
+  const int real = add(w.get(), real_disc(5, 3));
+  iwsd::Referee ref(map.get(), distinct_penalties());
   ref.sync(w.get());
   const iwsd::Standing& s = *ref.standing(real);
   CHECK(s.phase == Phase::Stopped);
@@ -135,12 +145,9 @@ TEST_CASE("referee: Ciber-Rato's competitive score, times, visits and states", "
 TEST_CASE("referee: collisions cost the wall's or the robot's penalty once per contact", "[referee]") {
   MapPtr map = block_lab();
   WorldPtr w = make_world(map.get());
-  iws_params params = iws_params_default();
-  params.collision_wall_penalty = 5;
-  params.collision_robot_penalty = 7;
   const int chair = add(w.get(), disc(7.9, 3, 0, 1.0));  // 0.6 m from the block's face
   const int other = add(w.get(), disc(5.0, 8.0, 0, 1.0));
-  iwsd::Referee ref(map.get(), params);
+  iwsd::Referee ref(map.get(), distinct_penalties());
   int time = 0;
   auto run = [&](int cycles) {
     for (int n = 0; n < cycles; ++n) {
@@ -184,11 +191,8 @@ TEST_CASE("referee: the returning LED away from a target finishes; returning at 
           "[referee]") {
   MapPtr map = block_lab();
   WorldPtr w = make_world(map.get());
-  iws_robot_def rd = disc(5, 3, 0, 0.6);
-  rd.type = IWS_ROBOT_REAL;
-  const int a = add(w.get(), rd);
-  rd.y = 8;
-  const int b = add(w.get(), rd);
+  const int a = add(w.get(), real_disc(5, 3));
+  const int b = add(w.get(), real_disc(5, 8));
   iwsd::Referee ref(map.get(), iws_params_default());
   int time = 0;
   auto cycle = [&](int id, double x, double y, int leds, int sim_time = 0) {
