@@ -30,7 +30,6 @@ const char* phase_name(Phase p) {
     case Phase::Running: return "Running";
     case Phase::Returning: return "Returning";
     case Phase::Finished: return "Finished";
-    case Phase::Removed: return "Removed";
   }
   return "Stopped";
 }

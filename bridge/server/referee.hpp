@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Ciber-Rato's competitive referee: each robot's state (Stopped, Running, Returning, Finished,
-// Removed), its score, arrival and returning times, collision count and visited targets, as the
+// Ciber-Rato's competitive referee: each robot's state (Stopped, Running, Returning, Finished),
+// its score, arrival and returning times, collision count and visited targets, as the
 // Ciber-Rato server computes them for its Score sensor and its viewers (CIBERRATO-PROTOCOL.md
 // sections 4.4 and 6.5, and the score rules below, read from the simulator's competitive scorer).
 //
@@ -18,7 +18,7 @@
 //     is frozen at 100; returning, at what it is then. A robot still returning when the time runs
 //     out gets 15 more.
 // The score, the times and the visited targets change only while the simulation runs; a finished
-// or removed robot's stay as they were.
+// robot's stay as they were. A robot that leaves the world is forgotten.
 //
 // State: Running until the end LED (Finished) or the returning LED (Returning when inside a
 // target with every target visited, otherwise Finished); Returning until the end LED. Every robot
@@ -34,7 +34,7 @@
 
 namespace iwsd {
 
-enum class Phase { Stopped, Running, Returning, Finished, Removed };
+enum class Phase { Stopped, Running, Returning, Finished };
 const char* phase_name(Phase p);  // as Ciber-Rato spells it in the viewer's <Robot State="...">
 
 // LED bits, as Actions carry them (messages.hpp).
