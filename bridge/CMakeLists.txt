@@ -52,7 +52,7 @@ target_link_libraries(iwbridge_bench PRIVATE iwproto)
 add_library(iwsimd_referee STATIC server/referee.cpp server/path_graph.cpp)
 target_compile_options(iwsimd_referee PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd_referee PUBLIC server)
-target_link_libraries(iwsimd_referee PUBLIC iwsim_static)
+target_link_libraries(iwsimd_referee PUBLIC iwsim_internal)  # libiwsim's plane geometry
 
 add_executable(iwsimd server/iwsimd.cpp server/messages.cpp server/server_register.cpp server/server_lcm.cpp
   server/server_traffic.cpp server/server_cycle.cpp server/server_legacy.cpp src/lcm_out.cpp src/world_link.cpp)

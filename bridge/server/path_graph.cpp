@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <utility>
 
 namespace iwsd {
 namespace {
@@ -16,36 +17,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // exactly the clearance counts as free; nodes sit 0.1% further out than the offset corner.
 constexpr double kSlack = 0.999, kPushOut = 1.001;
 
-double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
-Point sub(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
-double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
 double length(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+iws::Vec vec(Point p) { return iws::Vec(p.x, p.y); }
 
-double point_segment(Point p, Point a, Point b) {
-  const Point ab = sub(b, a);
-  const double l2 = dot(ab, ab);
-  double t = l2 > 0 ? dot(sub(p, a), ab) / l2 : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  return length(p, {a.x + t * ab.x, a.y + t * ab.y});
-}
+// The world's own geometry (libiwsim's geometry.hpp), on this file's points.
+double point_segment(Point p, Point a, Point b) { return iws::point_segment_distance(vec(p), vec(a), vec(b)); }
 
-// Segments that cross properly are at distance 0; touching and collinear ones are caught by the
-// point-to-segment distances, which are 0 there.
 double segment_segment(Point p, Point q, Point a, Point b) {
-  const double o1 = cross(sub(q, p), sub(a, p)), o2 = cross(sub(q, p), sub(b, p));
-  const double o3 = cross(sub(b, a), sub(p, a)), o4 = cross(sub(b, a), sub(q, a));
-  if (((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0)) && ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0))) return 0;
+  if (iws::segments_touch(vec(p), vec(q), vec(a), vec(b))) return 0;
   return std::min(std::min(point_segment(p, a, b), point_segment(q, a, b)),
                   std::min(point_segment(a, p, q), point_segment(b, p, q)));
-}
-
-bool in_polygon(Point p, const std::vector<Point>& poly) {
-  bool in = false;
-  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Point a = poly[i], b = poly[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
-  }
-  return in;
 }
 
 }  // namespace
@@ -67,16 +48,20 @@ PathGraph::PathGraph(const iws_map* map, double clearance)
     std::vector<Point> poly;
     for (const iws_vec2& v : pts) poly.push_back({v.x, v.y});
     for (size_t k = 0; k < poly.size(); ++k) add_edge(poly[k], poly[(k + 1) % poly.size()]);
-    polygons_.push_back(poly);
+    std::vector<iws::Vec> ring;
+    for (Point c : poly) ring.push_back(vec(c));
+    polygons_.push_back(std::move(ring));
   }
   index_edges();
   // Nodes: each corner pushed out along its bisector to the offset faces' meeting point. A
   // reflex corner's bisector points into its wall, and a node too near another wall is no use:
   // both fail the free test and are dropped.
-  for (const std::vector<Point>& poly : polygons_) {
-    if (poly.size() < 3) continue;
-    for (size_t k = 0; k < poly.size(); ++k) {
-      const Point c = poly[k], a = poly[(k + poly.size() - 1) % poly.size()], b = poly[(k + 1) % poly.size()];
+  for (const std::vector<iws::Vec>& ring : polygons_) {
+    if (ring.size() < 3) continue;
+    const size_t n = ring.size();
+    for (size_t k = 0; k < n; ++k) {
+      auto at = [&](size_t i) { return Point{ring[i].x(), ring[i].y()}; };
+      const Point c = at(k), a = at((k + n - 1) % n), b = at((k + 1) % n);
       const double la = length(c, a), lb = length(c, b);
       if (la <= 0 || lb <= 0) continue;
       const Point bis{(c.x - a.x) / la + (c.x - b.x) / lb, (c.y - a.y) / la + (c.y - b.y) / lb};
@@ -152,8 +137,8 @@ double PathGraph::wall_distance(Point p) const {
 
 bool PathGraph::inside_wall(Point p) const {
   if (p.x < 0 || p.y < 0 || p.x > width_ || p.y > height_) return true;
-  for (const std::vector<Point>& poly : polygons_)
-    if (poly.size() >= 3 && in_polygon(p, poly)) return true;
+  for (const std::vector<iws::Vec>& ring : polygons_)
+    if (ring.size() >= 3 && iws::point_in_polygon(vec(p), ring.data(), (int)ring.size())) return true;
   return false;
 }
 

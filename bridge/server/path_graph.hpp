@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geometry.hpp"  // libiwsim's internal plane geometry
 #include "iwsim/iwsim.h"
 
 namespace iwsd {
@@ -70,7 +71,7 @@ class PathGraph {
   std::vector<std::vector<int>> cells_;
   mutable std::vector<uint32_t> stamp_;
   mutable uint32_t visit_ = 0;
-  std::vector<std::vector<Point>> polygons_;
+  std::vector<std::vector<iws::Vec>> polygons_;
   std::vector<Point> nodes_;
   std::vector<std::vector<std::pair<int, double>>> links_;  // per node: (node, length)
 };
