@@ -19,6 +19,13 @@ target_link_libraries(iwsim_tests PRIVATE iwsimd_referee iwsim_cases iwfw_regist
   util Catch2::Catch2WithMain)
 catch_discover_tests(iwsim_tests)
 
+# The world link over real LCM multicast, so only inside a private network namespace.
+add_executable(iwsim_lcm_link_test lcm_link_test.cpp ${PROJECT_SOURCE_DIR}/bridge/src/lcm_out.cpp
+  ${PROJECT_SOURCE_DIR}/bridge/src/world_link.cpp)
+target_include_directories(iwsim_lcm_link_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
+target_link_libraries(iwsim_lcm_link_test PRIVATE iwsim_lcmtypes iwproto iwsim_static Catch2::Catch2WithMain)
+add_test(NAME lcm_link COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh $<TARGET_FILE:iwsim_lcm_link_test>)
+
 # Its own executable: it replaces malloc for the whole process.
 add_executable(iwsim_alloc_test alloc_test.cpp)
 target_compile_definitions(iwsim_alloc_test PRIVATE ${IWSIM_TEST_DEFS})

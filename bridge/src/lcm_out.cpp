@@ -41,6 +41,12 @@ void LcmOut::emit(const std::string& ch, int64_t utime, const std::vector<uint8_
   write_event(ch, utime, data.data(), data.size());
 }
 
+lcm_subscription_t* LcmOut::subscribe(const std::string& pattern, lcm_msg_handler_t handler, void* user) {
+  lcm_subscription_t* s = lcm_ ? lcm_subscribe(lcm_, pattern.c_str(), handler, user) : nullptr;
+  if (s) lcm_subscription_set_queue_capacity(s, 0);
+  return s;
+}
+
 void LcmOut::record(const std::string& ch, int64_t utime, const void* data, size_t n) {
   write_event(ch, utime, data, n);
 }

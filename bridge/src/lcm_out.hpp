@@ -40,6 +40,11 @@ class LcmOut {
   void emit(const std::string& channel, int64_t utime, const std::vector<uint8_t>& data);
   // Captures a message that came in over LCM (it is not published again).
   void record(const std::string& channel, int64_t utime, const void* data, size_t n);
+  // Subscribes `handler` to a channel pattern (a regular expression) with no per-subscription
+  // queue limit. LCM's udpm receive thread drops a message when 30 already wait for their
+  // subscription (the default capacity), so a burst from 30+ bridges, or a late handle, would lose
+  // messages without a word. Memory stays bounded by LCM's own receive ring buffer.
+  lcm_subscription_t* subscribe(const std::string& pattern, lcm_msg_handler_t handler, void* user);
   lcm_t* lcm() const { return lcm_; }  // null without a URL; owned here
   const std::string& url() const { return url_; }
   static std::string channel(const char* what, int robot);

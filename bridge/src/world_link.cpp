@@ -42,8 +42,8 @@ bool WorldClient::open(LcmOut* out, int robot, std::string* err) {
     *err = "--server needs --lcm URL, the world server's bus (udpm:// or memq://, not a file)";
     return false;
   }
-  subs_[0] = lcm_subscribe(out->lcm(), LcmOut::channel("WORLD", robot).c_str(), on_world, this);
-  subs_[1] = lcm_subscribe(out->lcm(), LcmOut::channel("REGISTERED", robot).c_str(), on_registered, this);
+  subs_[0] = out->subscribe(LcmOut::channel("WORLD", robot), on_world, this);
+  subs_[1] = out->subscribe(LcmOut::channel("REGISTERED", robot), on_registered, this);
   return true;
 }
 
@@ -141,7 +141,7 @@ bool WorldHost::open(LcmOut* out, OnRegister on_register, OnDrive on_drive) {
   on_drive_ = std::move(on_drive);
   // A file:// log being written has nothing to receive (and no file descriptor).
   if (out->lcm() && out->url().rfind("file://", 0) != 0)
-    sub_ = lcm_subscribe(out->lcm(), "IWSIM/[0-9]+/(REGISTER|DRIVE)", on_message, this);
+    sub_ = out->subscribe("IWSIM/[0-9]+/(REGISTER|DRIVE)", on_message, this);
   return true;
 }
 

@@ -216,7 +216,10 @@ import lcm
 from iwsim import pose_t
 lc = lcm.LCM({url + "&recv_buf_size=2097152"!r})  # room for every channel's burst on a busy machine
 got = []
-lc.subscribe("IWSIM/1/POSE", lambda ch, data: got.append(pose_t.decode(data)))
+poses = lc.subscribe("IWSIM/1/POSE", lambda ch, data: got.append(pose_t.decode(data)))
+# LCM's receive thread drops a message when 30 wait for their subscription (the default): on a
+# busy machine this thread can be away for the whole burst of 31.
+poses.set_queue_capacity(0)
 # Ready only once a message of its own has come back: the receive path is up, nothing is missed.
 warm = []
 lc.subscribe("WARMUP", lambda ch, data: warm.append(1))
@@ -243,18 +246,10 @@ for i in $(seq 100); do [ -e {link} ] && break; sleep 0.05; done
 wait $B
 wait $SUB
 """
-    # Two tries: on a loaded machine (4 busy loops on 2 cores) about 1 run in 15 loses the last
-    # pose somewhere between the bridge's publish and the subscriber (cause not found yet; UDP
-    # promises nothing). Each try is held to every pose; a transport that does not work fails both.
-    for attempt in range(2):
-        for f in ("ready", "sub.out", "bridge.out", "boards"):
-            (tmp_path / f).unlink(missing_ok=True)
-        p = subprocess.run(["unshare", "-n", "sh", "-c", script], capture_output=True, text=True,
-                           timeout=60)
-        assert p.returncode == 0, p.stderr
-        count, last, *utimes = (tmp_path / "sub.out").read_text().split()
-        if int(count) == 31 and int(last) == 3000000 or attempt == 1:
-            break
+    p = subprocess.run(["unshare", "-n", "sh", "-c", script], capture_output=True, text=True,
+                       timeout=60)
+    assert p.returncode == 0, p.stderr
+    count, last, *utimes = (tmp_path / "sub.out").read_text().split()
     # every pose, the last at 3 s simulated
     assert int(count) == 31 and int(last) == 3000000, (utimes, (tmp_path / "bridge.out").read_text())
 
