@@ -54,9 +54,15 @@ target_compile_options(iwsimd_referee PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd_referee PUBLIC server)
 target_link_libraries(iwsimd_referee PUBLIC iwsim_internal)  # libiwsim's plane geometry
 
-add_executable(iwsimd server/iwsimd.cpp server/messages.cpp server/server_register.cpp server/server_lcm.cpp
+# Its messages (parsing what agents send, writing what the server sends): a library so tests link it.
+add_library(iwsimd_messages STATIC server/messages.cpp server/text_out.cpp)
+target_compile_options(iwsimd_messages PRIVATE ${IWSIM_FP_FLAGS})
+target_include_directories(iwsimd_messages PUBLIC server)
+target_link_libraries(iwsimd_messages PUBLIC iwsimd_referee iwsim_internal pugixml::static)
+
+add_executable(iwsimd server/iwsimd.cpp server/server_register.cpp server/server_lcm.cpp
   server/server_traffic.cpp server/server_cycle.cpp server/server_legacy.cpp src/lcm_out.cpp src/world_link.cpp)
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd PRIVATE src)
-target_link_libraries(iwsimd PRIVATE iwsimd_referee iwsim_internal pugixml::static iwfw_registry iwboard iwsim_lcmtypes)
+target_link_libraries(iwsimd PRIVATE iwsimd_messages iwsimd_referee iwsim_internal pugixml::static iwfw_registry iwboard iwsim_lcmtypes)
 install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -115,8 +115,8 @@ def main():
             # CPU per cycle = fixed + per_robot * N, by least squares over this cycle's runs: the
             # fixed part is the cycle's own wake-up and bookkeeping, the slope what a robot adds.
             mine = [r for r in rows if r["cycle_ms"] == cycle_ms]
-            if len(mine) >= 2:
-                xs = [r["agents"] for r in mine]
+            xs = [r["agents"] for r in mine]
+            if len(set(xs)) >= 2:  # a line needs two agent counts
                 ys = [r["cpu_us_per_robot_cycle"] * r["agents"] for r in mine]
                 mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
                 slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)

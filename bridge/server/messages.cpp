@@ -3,6 +3,7 @@
 
 #include <pugixml.hpp>
 
+#include "text_out.hpp"
 #include "xml_doc.hpp"
 
 #include <cmath>
@@ -32,12 +33,10 @@ bool number(const iws::XmlDoc& doc, pugi::xml_node node, const char* name, doubl
   return node.attribute(name) && doc.number(node, name, true, out, &err);
 }
 
-// printf's %g (6 significant digits), which std::to_chars's general format with precision 6 is
-// defined to equal, without printf's locale and format parsing.
+// printf's %g (text_out.hpp).
 std::string g(double v) {
-  char buf[32];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  return std::string(buf, r.ptr);
+  char buf[kGChars];
+  return std::string(buf, format_g(v, buf));
 }
 
 }  // namespace
@@ -148,80 +147,85 @@ std::string body_refused(const std::string& why) {
   return "<BodyRefused Reason=\"" + attribute_text(why) + "\"/>\n";
 }
 
-std::string measures(const MeasureInput& m) {
+void measures(const MeasureInput& m, TextOut* out) {
   const iws_robot_state& s = *m.s;
+  TextOut& o = *out;
+  o.clear();
   // Which reading each class shows (its latency), and whether a part goes out (its requests).
   auto source = [&](const iws_robot_state* delayed) { return m.delayed ? delayed : &s; };
-  auto sent = [&](int requestable, const std::string& name) {
+  // A requestable class's name (as SensorRequests spells it: a prefix and, for IR sensors and
+  // beacons, a number) is only made when the class is requestable.
+  auto sent = [&](int requestable, const char* name, int number) {
     if (!m.params || !requestable) return true;
-    return m.requested && std::find(m.requested->begin(), m.requested->end(), name) != m.requested->end();
+    if (!m.requested) return false;
+    const std::string full = number < 0 ? std::string(name) : name + std::to_string(number);
+    return std::find(m.requested->begin(), m.requested->end(), full) != m.requested->end();
   };
   const iws_params* p = m.params;
-  std::string out = "<Measures Time=\"" + std::to_string(m.time) + "\">\n\t<Sensors";
-  if (sent(p ? p->collision_requestable : 0, "Collision")) {
+  o.put("<Measures Time=\"").put_int(m.time).put("\">\n\t<Sensors");
+  if (sent(p ? p->collision_requestable : 0, "Collision", -1)) {
     const iws_robot_state* c = source(m.collision);
-    out += std::string(" Collision=\"") + (c && c->collision ? "Yes" : "No") + "\"";
+    o.put(c && c->collision ? " Collision=\"Yes\"" : " Collision=\"No\"");
   }
   // A Ciber-Rato robot carries the sensors the parameters switch on (CompassSensor, BeaconSensor,
   // GPS, ScoreSensor); an Intellwheels one carries them all.
   const bool ciber_params = m.ciber && p;
-  if ((!ciber_params || p->compass_sensor) && sent(p ? p->compass_requestable : 0, "Compass")) {
+  if ((!ciber_params || p->compass_sensor) && sent(p ? p->compass_requestable : 0, "Compass", -1)) {
     const iws_robot_state* c = source(m.compass);
-    out += " Compass=\"" + g(c ? std::round(c->compass * kDeg) : 0.0) + "\"";
+    o.put(" Compass=\"").put_g(c ? std::round(c->compass * kDeg) : 0.0).put("\"");
   }
-  if (sent(p ? p->ground_requestable : 0, "Ground")) {
+  if (sent(p ? p->ground_requestable : 0, "Ground", -1)) {
     const iws_robot_state* c = source(m.ground);
-    out += " Ground=\"" + std::to_string(c ? c->ground : -1) + "\"";
+    o.put(" Ground=\"").put_int(c ? c->ground : -1).put("\"");
   }
-  out += ">\n";
+  o.put(">\n");
   const iws_robot_state* ir = source(m.obstacle);
   for (int k = 0; k < s.proximity_count; ++k) {
-    if (!sent(p ? p->obstacle_requestable : 0, "IRSensor" + std::to_string(s.proximity[k].id))) continue;
+    if (!sent(p ? p->obstacle_requestable : 0, "IRSensor", s.proximity[k].id)) continue;
     if (!ir) {  // no reading old enough yet
-      out += "\t\t<IRSensor Id=\"" + std::to_string(s.proximity[k].id) + "\" Value=\"0\"/>\n";
+      o.put("\t\t<IRSensor Id=\"").put_int(s.proximity[k].id).put("\" Value=\"0\"/>\n");
       continue;
     }
     const iws_proximity_reading& r = ir->proximity[k];
+    o.put("\t\t<IRSensor Id=\"").put_int(r.id).put("\" Value=\"").put_g(r.value).put("\"");
     // Status only when the reading is not a plain one (Ciber-Rato clients ignore the attribute).
     static const char* const kStatus[] = {"", "NoEcho", "TooClose", "Dropout"};
-    const std::string status = r.status > IWS_PROX_OK && r.status <= IWS_PROX_DROPOUT
-                                   ? std::string(" Status=\"") + kStatus[r.status] + "\""
-                                   : std::string();
-    out += "\t\t<IRSensor Id=\"" + std::to_string(r.id) + "\" Value=\"" + g(r.value) + "\"" + status + "/>\n";
+    if (r.status > IWS_PROX_OK && r.status <= IWS_PROX_DROPOUT) o.put(" Status=\"").put(kStatus[r.status]).put("\"");
+    o.put("/>\n");
   }
   const iws_robot_state* bs = source(m.beacon);
-  for (int b = 0; b < (!ciber_params || p->beacon_sensor ? s.beacon_count : 0); ++b)
-    if (sent(p ? p->beacon_requestable : 0, "Beacon" + std::to_string(b)))
-      out += "\t\t<BeaconSensor Id=\"" + std::to_string(b) + "\" Value=\"" +
-             (bs && bs->beacon_visible[b] ? g(std::round(bs->beacon_angle[b] * kDeg)) : std::string("NotVisible")) + "\"/>\n";
+  for (int b = 0; b < (!ciber_params || p->beacon_sensor ? s.beacon_count : 0); ++b) {
+    if (!sent(p ? p->beacon_requestable : 0, "Beacon", b)) continue;
+    o.put("\t\t<BeaconSensor Id=\"").put_int(b).put("\" Value=\"");
+    if (bs && bs->beacon_visible[b]) o.put_g(std::round(bs->beacon_angle[b] * kDeg));
+    else o.put("NotVisible");
+    o.put("\"/>\n");
+  }
   if (!m.ciber) {  // Intellwheels extensions: encoders, GPS with heading
-    out += "\t\t<Encoders Left=\"" + std::to_string(s.encoder_ticks[0]) + "\" Right=\"" +
-           std::to_string(s.encoder_ticks[1]) + "\"/>\n";
-    out += "\t\t<GPS X=\"" + g(s.gps_x) + "\" Y=\"" + g(s.gps_y) + "\" Dir=\"" + g(s.gps_dir * kDeg) + "\" />\n";
+    o.put("\t\t<Encoders Left=\"").put_int(s.encoder_ticks[0]).put("\" Right=\"").put_int(s.encoder_ticks[1]).put("\"/>\n");
+    o.put("\t\t<GPS X=\"").put_g(s.gps_x).put("\" Y=\"").put_g(s.gps_y).put("\" Dir=\"").put_g(s.gps_dir * kDeg).put("\" />\n");
   } else if (ciber_params && p->gps) {  // Ciber-Rato's: position only, to 0.1 (no offset added)
-    out += "\t\t<GPS X=\"" + g(std::round(s.gps_x * 10) / 10) + "\" Y=\"" + g(std::round(s.gps_y * 10) / 10) + "\" />\n";
+    o.put("\t\t<GPS X=\"").put_g(std::round(s.gps_x * 10) / 10).put("\" Y=\"").put_g(std::round(s.gps_y * 10) / 10).put("\" />\n");
   }
   if (ciber_params && p->score_sensor && m.standing) {
     const Standing& st = *m.standing;
-    out += "\t\t<Score Score=\"" + std::to_string(st.score) + "\" ArrivalTime=\"" +
-           std::to_string(st.arrival_time) + "\" ReturningTime=\"" + std::to_string(st.returning_time) +
-           "\" Collisions=\"" + std::to_string(st.collisions) + "\" Collision=\"" +
-           (s.collision ? "True" : "False") + "\" VisitedMask=\"" + st.visited + "\" />\n";
+    o.put("\t\t<Score Score=\"").put_int(st.score).put("\" ArrivalTime=\"").put_int(st.arrival_time);
+    o.put("\" ReturningTime=\"").put_int(st.returning_time).put("\" Collisions=\"").put_int(st.collisions);
+    o.put("\" Collision=\"").put(s.collision ? "True" : "False").put("\" VisitedMask=\"").put(st.visited).put("\" />\n");
   }
   for (const auto& h : m.heard)
-    out += "\t\t<Message From=\"" + std::to_string(h.first) + "\"><![CDATA[" + h.second + "]]></Message>\n";
-  out += "\t</Sensors>\n\t<Leds EndLed=\"";
-  out += (m.leds & 1) ? "On" : "Off";
-  out += "\" ReturningLed=\"";
-  out += (m.leds & 2) ? "On" : "Off";
-  out += "\" VisitingLed=\"";
-  out += (m.leds & 4) ? "On" : "Off";
-  out += "\"/>\n\t<Buttons Start=\"";
-  out += m.running ? "On" : "Off";
-  out += "\" Stop=\"";
-  out += m.running ? "Off" : "On";
-  out += "\"/>\n</Measures>\n";
-  return out;
+    o.put("\t\t<Message From=\"").put_int(h.first).put("\"><![CDATA[").put(h.second).put("]]></Message>\n");
+  o.put("\t</Sensors>\n\t<Leds EndLed=\"").put((m.leds & 1) ? "On" : "Off");
+  o.put("\" ReturningLed=\"").put((m.leds & 2) ? "On" : "Off");
+  o.put("\" VisitingLed=\"").put((m.leds & 4) ? "On" : "Off");
+  o.put("\"/>\n\t<Buttons Start=\"").put(m.running ? "On" : "Off");
+  o.put("\" Stop=\"").put(m.running ? "Off" : "On").put("\"/>\n</Measures>\n");
+}
+
+std::string measures(const MeasureInput& m) {
+  TextOut out;
+  measures(m, &out);
+  return out.str();
 }
 
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,

@@ -8,6 +8,7 @@
 
 #include "iwsim/iwsim.h"
 #include "referee.hpp"
+#include "text_out.hpp"
 
 namespace iwsd {
 
@@ -61,6 +62,8 @@ struct MeasureInput {
   const std::vector<std::string>* requested = nullptr;
   const Standing* standing = nullptr;  // the referee's, for the Score sensor
 };
+// Writes the Measures into *out (cleared first; its buffer is kept for the next one).
+void measures(const MeasureInput& m, TextOut* out);
 std::string measures(const MeasureInput& m);
 
 // A viewer's <Robot> status: the seed's Fig 6.3 fields and Ciber-Rato's (score, times, state).

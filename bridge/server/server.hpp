@@ -90,6 +90,7 @@ struct Server {
   uint64_t robot_cycles = 0;
   std::vector<int64_t> period_error_us;
   std::vector<pollfd> pollfds;
+  iwsd::TextOut measures_text;  // each agent's Measures in turn, its buffer kept
   // recvmmsg's buffers, set up once.
   struct Batch {
     static constexpr int kSize = 16;

@@ -140,7 +140,8 @@ void Server::cycle(bool step) {
       const int k = iws_world_messages(world, a.robot, msgs, 8);
       for (int i = 0; i < k && i < 8; ++i)
         m.heard.emplace_back(msgs[i].from, std::string(msgs[i].text, msgs[i].length));
-      send_to(a.fd, a.addr, iwsd::measures(m));
+      iwsd::measures(m, &measures_text);
+      send_to(a.fd, a.addr, measures_text.str());
       a.requests.clear();  // requests last one cycle
     } else if (!a.panel) {
       int ids[IWS_MAX_GRID_POSITIONS];

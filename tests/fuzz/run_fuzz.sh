@@ -15,7 +15,7 @@ clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
   -I "$src/libiwsim/include" -I "$src/libiwsim/src" -I "$src/bridge/protocol/include" \
   -I "$src/bridge/server" -isystem /usr/include/eigen3 "$src/tests/fuzz/fuzz_parsers.cpp" \
   "$src/bridge/protocol/src/protocol.c" "$src/bridge/protocol/src/merge.c" \
-  "$src/bridge/server/messages.cpp" "$src/bridge/server/referee.cpp" "$src/bridge/server/path_graph.cpp" \
+  "$src/bridge/server/messages.cpp" "$src/bridge/server/text_out.cpp" "$src/bridge/server/referee.cpp" "$src/bridge/server/path_graph.cpp" \
   "$scratch/build/lib/libiwsim.a" \
   -lpugixml -o "$scratch/fuzz_parsers"
 find "$src/tests/data" "$src/maps" -name '*.xml' -size -64k -exec cp -t "$scratch/corpus" {} +
