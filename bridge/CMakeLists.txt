@@ -47,6 +47,10 @@ add_executable(iwbridge_bench bench/bench_bridge.cpp)
 set_target_properties(iwbridge_bench PROPERTIES OUTPUT_NAME iwbridge-bench)
 target_link_libraries(iwbridge_bench PRIVATE iwproto)
 
+# iwsimd's benchmark baseline: the same sockets, wake-ups and datagram sizes without a world.
+add_executable(iwsimd_floor bench/udp_floor.cpp)
+set_target_properties(iwsimd_floor PROPERTIES OUTPUT_NAME iwsimd-floor)
+
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
 # Ciber-Rato's referee (states, score, the way back): a library of its own so its tests link it.
 add_library(iwsimd_referee STATIC server/referee.cpp server/path_graph.cpp)

@@ -2,18 +2,25 @@
 # SPDX-License-Identifier: MIT
 """The world server's benchmark (not a test): CPU per robot per cycle and how late cycles start.
 
-    tools/iwsimd_bench.py [--iwsimd build/bin/iwsimd] [--agents 1,5,20,100] [--cycles-ms 50,10]
-                          [--seconds 3] [--json]
+    tools/iwsimd_bench.py [--iwsimd build/bin/iwsimd] [--floor build/bin/iwsimd-floor]
+                          [--agents 1,5,20,100] [--cycles-ms 50,10] [--seconds 3] [--json]
 
 For each agent count N and cycle, iwsimd runs in real time on 127.0.0.1 (loopback only) in the
 Ciber-Rato 2008 final lab, with N Ciber-Rato-form robot agents (four IR sensors each) served by this
 one process: every Measures is answered by an Actions. The server's own figures (its status line
 after a warm-up, and its summary at exit) give CPU time per robot-cycle over the measured part, and
-the p50 / p99 of how late each cycle started against its due time. The real Ciber-Rato server spends
-about 40-130 us per robot per cycle on this kind of machine (../shared/CIBERRATO-PROTOCOL.md); the
-target is at least ten times less: 4-13 us. A line per cycle time splits the cost into a fixed part
-per cycle (the wake-up: on a VM a context switch alone costs tens of microseconds) and the slope
-per robot, fitted over the agent counts.
+the p50 / p99 of how late each cycle started against its due time.
+
+Right after, in the same run, the same agents drive the floor (bridge/bench/udp_floor.cpp): a
+server with iwsimd's sockets, wake-ups, poll, reads and datagram sizes but no world and no XML.
+What it costs is the machine's part (the kernel's UDP work and waking up on time); iwsimd's minus
+the floor's is iwsimd's own. On a shared VM both move by tens of percent from run to run, which is
+why they are measured side by side.
+
+The real Ciber-Rato server spends about 40-130 us per robot per cycle on this kind of machine
+(../shared/CIBERRATO-PROTOCOL.md); the target is at least ten times less: 4-13 us. A line per
+cycle time splits the cost into a fixed part per cycle and the slope per robot, fitted over the
+agent counts, for iwsimd and for the floor.
 """
 import argparse
 import json
@@ -44,15 +51,11 @@ def grid_file(n, directory):
     return path
 
 
-def one_run(iwsimd, n, cycle_ms, seconds, directory):
-    cycles = max(20, int(seconds * 1000 / cycle_ms))
-    warm = max(5, cycles // 10)
+def drive(cmd, n, directory, status_prefix):
+    """Runs a server command with N agents answering every Measures; its figures over the part
+    after its first status line, and the mean size of the Measures it sent."""
     port = free_port()
-    p = subprocess.Popen([iwsimd, "--lab", str(LAB), "--grid", str(grid_file(n, directory)),
-                          "--port", str(port), "--cycle-ms", str(cycle_ms), "--autostart",
-                          "--cycles", str(cycles), "--status-every", str(warm), "--json",
-                          "--no-noise", "--sim-time", "0"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(cmd(port), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert "listening" in p.stderr.readline()
     # All registrations at once: the server takes them at its next cycle (as Ciber-Rato does).
     socks, peers = [], {}
@@ -66,7 +69,7 @@ def one_run(iwsimd, n, cycle_ms, seconds, directory):
         assert b'Status="Ok"' in data, data
         s.setblocking(False)
         peers[s.fileno()] = (s, peer)
-    answers = 0
+    answers, measures_bytes = 0, 0
     while p.poll() is None:
         ready = select.select(socks, [], [], 0.2)[0]
         for s in ready:
@@ -76,23 +79,53 @@ def one_run(iwsimd, n, cycle_ms, seconds, directory):
                     if data.startswith(b"<Measures"):
                         s.sendto(b'<Actions LeftMotor="0.05" RightMotor="0.04"/>', peers[s.fileno()][1])
                         answers += 1
+                        measures_bytes += len(data)
             except BlockingIOError:
                 pass
     out, err = p.communicate()
     end = json.loads(out)
-    start = [json.loads(line.split("status ", 1)[1]) for line in err.splitlines() if "status {" in line][0]
+    start = [json.loads(line.split("status ", 1)[1]) for line in err.splitlines()
+             if status_prefix + "status {" in line][0]
     robot_cycles = end["robot_cycles"] - start["robot_cycles"]
     for s in socks:
         s.close()
-    return {"agents": n, "cycle_ms": cycle_ms, "cycles": end["cycles"],
-            "cpu_us_per_robot_cycle": (end["cpu_us"] - start["cpu_us"]) / max(1, robot_cycles),
+    return {"cpu_us_per_robot_cycle": (end["cpu_us"] - start["cpu_us"]) / max(1, robot_cycles),
             "late_p50_us": end["period_error_p50_us"], "late_p99_us": end["period_error_p99_us"],
-            "answers": answers}
+            "answers": answers, "measures_bytes": measures_bytes // max(1, answers)}
+
+
+def one_run(iwsimd, floor, n, cycle_ms, seconds, directory):
+    """iwsimd with N agents, then the floor with the same agents, cycle and datagram size."""
+    cycles = max(20, int(seconds * 1000 / cycle_ms))
+    warm = max(5, cycles // 10)
+    grid = grid_file(n, directory)
+    server = drive(lambda port: [iwsimd, "--lab", str(LAB), "--grid", str(grid), "--port", str(port),
+                                 "--cycle-ms", str(cycle_ms), "--autostart", "--cycles", str(cycles),
+                                 "--status-every", str(warm), "--json", "--no-noise", "--sim-time", "0"],
+                   n, directory, "iwsimd: ")
+    base = drive(lambda port: [floor, "--port", str(port), "--cycle-ms", str(cycle_ms), "--cycles",
+                               str(cycles), "--status-every", str(warm), "--bytes",
+                               str(server["measures_bytes"])],
+                 n, directory, "iwsimd-floor: ")
+    return {"agents": n, "cycle_ms": cycle_ms, "cycles": cycles,
+            "cpu_us_per_robot_cycle": server["cpu_us_per_robot_cycle"],
+            "floor_us_per_robot_cycle": base["cpu_us_per_robot_cycle"],
+            "late_p50_us": server["late_p50_us"], "late_p99_us": server["late_p99_us"],
+            "floor_late_p50_us": base["late_p50_us"], "floor_late_p99_us": base["late_p99_us"],
+            "measures_bytes": server["measures_bytes"], "answers": server["answers"]}
+
+
+def line(xs, ys):
+    """Least squares y = a + b x: (a, b)."""
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+    return my - b * mx, b
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--iwsimd", default=str(ROOT / "build/bin/iwsimd"))
+    ap.add_argument("--floor", default=str(ROOT / "build/bin/iwsimd-floor"))
     ap.add_argument("--agents", default="1,5,20,100")
     ap.add_argument("--cycles-ms", default="50,10")
     ap.add_argument("--seconds", type=float, default=3.0)
@@ -102,29 +135,37 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         for cycle_ms in [int(x) for x in a.cycles_ms.split(",")]:
             for n in [int(x) for x in a.agents.split(",")]:
-                r = one_run(a.iwsimd, n, cycle_ms, a.seconds, d)
+                r = one_run(a.iwsimd, a.floor, n, cycle_ms, a.seconds, d)
                 rows.append(r)
                 if a.json:
                     print(json.dumps(r))
                 else:
                     print("%4d agents  %3d ms cycle  %5d cycles  %7.2f us CPU per robot per cycle"
-                          "  (target 4-13)  late p50 %6d us  p99 %6d us"
-                          % (n, cycle_ms, r["cycles"], r["cpu_us_per_robot_cycle"], r["late_p50_us"],
-                             r["late_p99_us"]))
+                          " (floor %6.2f, iwsimd's own %6.2f)  late p50 %5d us  p99 %5d us"
+                          " (floor %5d, %5d)"
+                          % (n, cycle_ms, r["cycles"], r["cpu_us_per_robot_cycle"],
+                             r["floor_us_per_robot_cycle"],
+                             r["cpu_us_per_robot_cycle"] - r["floor_us_per_robot_cycle"],
+                             r["late_p50_us"], r["late_p99_us"], r["floor_late_p50_us"],
+                             r["floor_late_p99_us"]))
                 sys.stdout.flush()
             # CPU per cycle = fixed + per_robot * N, by least squares over this cycle's runs: the
             # fixed part is the cycle's own wake-up and bookkeeping, the slope what a robot adds.
             mine = [r for r in rows if r["cycle_ms"] == cycle_ms]
             xs = [r["agents"] for r in mine]
             if len(set(xs)) >= 2:  # a line needs two agent counts
-                ys = [r["cpu_us_per_robot_cycle"] * r["agents"] for r in mine]
-                mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-                slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
-                fit = {"cycle_ms": cycle_ms, "fixed_us_per_cycle": my - slope * mx,
-                       "us_per_robot_per_cycle": slope}
+                fit = {"cycle_ms": cycle_ms}
+                for key in ("cpu_us_per_robot_cycle", "floor_us_per_robot_cycle"):
+                    fixed, slope = line([r["agents"] for r in mine], [r[key] * r["agents"] for r in mine])
+                    name = "iwsimd" if key.startswith("cpu") else "floor"
+                    fit[name + "_fixed_us_per_cycle"], fit[name + "_us_per_robot_per_cycle"] = fixed, slope
                 print(json.dumps(fit) if a.json else
-                      "     %3d ms cycle: %.1f us fixed per cycle + %.2f us per robot per cycle"
-                      % (cycle_ms, fit["fixed_us_per_cycle"], slope))
+                      "     %3d ms cycle: iwsimd %.1f us fixed per cycle + %.2f us per robot per cycle;"
+                      " floor %.1f + %.2f; iwsimd's own %.1f + %.2f"
+                      % (cycle_ms, fit["iwsimd_fixed_us_per_cycle"], fit["iwsimd_us_per_robot_per_cycle"],
+                         fit["floor_fixed_us_per_cycle"], fit["floor_us_per_robot_per_cycle"],
+                         fit["iwsimd_fixed_us_per_cycle"] - fit["floor_fixed_us_per_cycle"],
+                         fit["iwsimd_us_per_robot_per_cycle"] - fit["floor_us_per_robot_per_cycle"]))
     return 0
 
 

@@ -363,3 +363,21 @@ def test_a_viewer_adds_a_body_that_sensors_see_and_removes_it(root):
     assert "needs its pose" in v.receive_root("BodyRefused").get("Reason")
     s = sv.finish(stop=True)
     assert s["bodies_added"] == 1 and s["robots"] == 1 and s["refused"] == 1
+
+
+def test_the_benchmark_runs_iwsimd_and_its_floor_side_by_side(root):
+    """tools/iwsimd_bench.py, briefly (its figures are not judged here: a benchmark, not a test)."""
+    floor = os.path.join(os.path.dirname(os.environ["IWSIMD"]), "iwsimd-floor")
+    p = subprocess.run([sys.executable, str(root / "tools/iwsimd_bench.py"), "--iwsimd", os.environ["IWSIMD"],
+                        "--floor", floor, "--agents", "1,3", "--cycles-ms", "10", "--seconds", "0.3",
+                        "--json"], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    rows = [json.loads(line) for line in p.stdout.splitlines()]
+    runs, fit = rows[:2], rows[2]
+    assert [r["agents"] for r in runs] == [1, 3]
+    for r in runs:
+        # Both servers ran and were answered; the floor's datagrams had the Measures' size.
+        assert r["cpu_us_per_robot_cycle"] > 0 and r["floor_us_per_robot_cycle"] > 0
+        assert r["answers"] >= r["agents"] * 20 and 200 < r["measures_bytes"] < 1000
+    assert set(fit) >= {"iwsimd_fixed_us_per_cycle", "iwsimd_us_per_robot_per_cycle",
+                        "floor_fixed_us_per_cycle", "floor_us_per_robot_per_cycle"}

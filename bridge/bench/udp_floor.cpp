@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+// iwsimd-floor: the machine's floor under iwsimd's benchmark (a baseline, not a server).
+//
+//   iwsimd-floor --port P --cycle-ms N --cycles C --bytes B [--status-every K]
+//
+// It does what a real-time iwsimd cycle costs the kernel and nothing else: the same wake-up to
+// the cycle's due time (clock_nanosleep, absolute), the same poll over the reception socket and
+// one socket per agent, the same recvmmsg reads, and one datagram of B bytes (the size of the
+// Measures iwsimd sent in the same run) to each agent from its own socket. No world, no XML.
+// Agents register by sending anything to the port: the answer (`<Reply Status="Ok"/>`) comes
+// from the agent's new socket, as with iwsimd, so tools/iwsimd_bench.py drives both alike.
+// Its status lines and summary carry iwsimd's field names for what it measures (cpu_us,
+// robot_cycles, period_error_p50_us, period_error_p99_us), so the bench reads both the same way.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+int64_t now_us() {
+  timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (int64_t)t.tv_sec * 1000000 + t.tv_nsec / 1000;
+}
+
+void sleep_until_us(int64_t t) {
+  timespec ts{(time_t)(t / 1000000), (long)(t % 1000000) * 1000};
+  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+}
+
+int64_t cpu_us() {
+  rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return (int64_t)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1000000 + ru.ru_utime.tv_usec +
+         ru.ru_stime.tv_usec;
+}
+
+int64_t percentile(std::vector<int64_t> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[(size_t)std::llround(p / 100.0 * (double)(v.size() - 1))];
+}
+
+struct Agent {
+  int fd;
+  sockaddr_in addr;
+};
+
+// Reads and drops what is waiting on fd, as iwsimd's drain does: recvmmsg in batches of 16.
+void drain(int fd) {
+  constexpr int kBatch = 16;
+  static char buf[kBatch][8192];
+  mmsghdr msgs[kBatch];
+  iovec iov[kBatch];
+  sockaddr_in from[kBatch];
+  for (;;) {
+    for (int k = 0; k < kBatch; ++k) {
+      iov[k] = iovec{buf[k], sizeof buf[k]};
+      msgs[k].msg_hdr = msghdr{};
+      msgs[k].msg_hdr.msg_name = &from[k];
+      msgs[k].msg_hdr.msg_namelen = sizeof from[k];
+      msgs[k].msg_hdr.msg_iov = &iov[k];
+      msgs[k].msg_hdr.msg_iovlen = 1;
+    }
+    const int got = recvmmsg(fd, msgs, kBatch, MSG_DONTWAIT, nullptr);
+    if (got < kBatch) return;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int port = 0, cycle_ms = 50, bytes = 300, status_every = 0;
+  long cycles = 100;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool more = i + 1 < argc;
+    if (a == "--port" && more) port = std::atoi(argv[++i]);
+    else if (a == "--cycle-ms" && more) cycle_ms = std::atoi(argv[++i]);
+    else if (a == "--cycles" && more) cycles = std::atol(argv[++i]);
+    else if (a == "--bytes" && more) bytes = std::atoi(argv[++i]);
+    else if (a == "--status-every" && more) status_every = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: iwsimd-floor --port P --cycle-ms N --cycles C --bytes B [--status-every K]\n");
+      return 2;
+    }
+  }
+  if (port <= 0 || cycle_ms <= 0 || cycles <= 0 || bytes < 10 || bytes > 8000) {
+    std::fprintf(stderr, "iwsimd-floor: bad arguments\n");
+    return 2;
+  }
+  sockaddr_in local{};
+  local.sin_family = AF_INET;
+  local.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // loopback only
+  auto bound = [&](uint16_t p) {
+    const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    sockaddr_in a = local;
+    a.sin_port = htons(p);
+    if (fd < 0 || bind(fd, (const sockaddr*)&a, sizeof a) != 0) {
+      std::perror("iwsimd-floor: bind");
+      std::exit(1);
+    }
+    return fd;
+  };
+  const int reception = bound((uint16_t)port);
+  std::fprintf(stderr, "iwsimd-floor: listening on 127.0.0.1:%d\n", port);
+  // A Measures-shaped datagram of the given size: the bench's agents answer what starts so.
+  std::string measures = "<Measures Time=\"0\">";
+  measures.resize((size_t)bytes - 1, ' ');
+  std::vector<Agent> agents;
+  std::vector<pollfd> fds;
+  std::vector<int64_t> late;
+  uint64_t robot_cycles = 0;
+  const int64_t period = (int64_t)cycle_ms * 1000;
+  int64_t next = now_us() + period;
+  long cycle = 0;
+  auto report = [&](FILE* to, const char* prefix) {
+    std::fprintf(to,
+                 "%s{\"cycles\":%ld,\"agents\":%zu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
+                 "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld}\n",
+                 prefix, cycle, agents.size(), (long long)cpu_us(), (unsigned long long)robot_cycles,
+                 (long long)percentile(late, 50), (long long)percentile(late, 99));
+  };
+  for (; cycle < cycles; ++cycle) {
+    sleep_until_us(next);
+    const int64_t now = now_us();
+    late.push_back(now - next);
+    next += period;
+    if (next < now) next = now + period;
+    fds.clear();
+    fds.push_back({reception, POLLIN, 0});
+    for (const Agent& a : agents) fds.push_back({a.fd, POLLIN, 0});
+    if (poll(fds.data(), fds.size(), 0) > 0) {
+      for (size_t i = 0; i < agents.size(); ++i)
+        if (fds[i + 1].revents & POLLIN) drain(agents[i].fd);
+      // Registrations: a new agent per datagram on the port.
+      char buf[2048];
+      sockaddr_in from{};
+      socklen_t len = sizeof from;
+      while ((fds[0].revents & POLLIN) &&
+             recvfrom(reception, buf, sizeof buf, MSG_DONTWAIT, (sockaddr*)&from, &len) >= 0) {
+        Agent a{bound(0), from};
+        static const char kOk[] = "<Reply Status=\"Ok\"/>";
+        sendto(a.fd, kOk, sizeof kOk, 0, (const sockaddr*)&a.addr, sizeof a.addr);
+        agents.push_back(a);
+        len = sizeof from;
+      }
+    }
+    if (status_every > 0 && cycle > 0 && cycle % status_every == 0) report(stderr, "iwsimd-floor: status ");
+    for (const Agent& a : agents)
+      sendto(a.fd, measures.c_str(), measures.size() + 1, 0, (const sockaddr*)&a.addr, sizeof a.addr);
+    robot_cycles += agents.size();
+  }
+  report(stdout, "");
+  for (const Agent& a : agents) close(a.fd);
+  close(reception);
+  return 0;
+}
