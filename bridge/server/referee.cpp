@@ -36,18 +36,17 @@ const char* phase_name(Phase p) {
 
 void Referee::sync(const iws_world* world) {
   int ids[IWS_MAX_GRID_POSITIONS];
-  const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
-  for (auto it = robots_.begin(); it != robots_.end();) {  // both in ascending id order
-    if (!std::binary_search(ids, ids + k, it->first)) {
-      fields_.erase(it->first);
-      it = robots_.erase(it);
-    } else {
-      ++it;
-    }
-  }
+  const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);  // ascending
+  if ((size_t)k == ids_.size() && std::equal(ids, ids + k, ids_.begin())) return;  // the usual cycle
+  std::vector<int> next_ids(ids, ids + k);
+  std::vector<Standing> next;
+  next.reserve((size_t)k);
   const int targets = iws_map_target_count(map_);
   for (int i = 0; i < k; ++i) {
-    if (robots_.count(ids[i])) continue;
+    if (Standing* kept = find(ids[i])) {
+      next.push_back(std::move(*kept));
+      continue;
+    }
     const iws_robot_state* st = iws_world_robot_state(world, ids[i]);
     Standing s;
     s.start = {st->x, st->y};
@@ -56,14 +55,20 @@ void Referee::sync(const iws_world* world) {
     s.penalties = kVisitReward * targets + kReturnReward;
     s.score = s.penalties;
     s.collided = st->collision != 0;
-    robots_[ids[i]] = s;
+    next.push_back(std::move(s));
   }
+  for (int id : ids_)
+    if (!std::binary_search(ids, ids + k, id)) fields_.erase(id);  // a robot that left is forgotten
+  ids_ = std::move(next_ids);
+  standings_ = std::move(next);
 }
 
 const Standing* Referee::standing(int id) const {
-  auto it = robots_.find(id);
-  return it == robots_.end() ? nullptr : &it->second;
+  auto it = std::lower_bound(ids_.begin(), ids_.end(), id);
+  return it != ids_.end() && *it == id ? &standings_[(size_t)(it - ids_.begin())] : nullptr;
 }
+
+Standing* Referee::find(int id) { return const_cast<Standing*>(standing(id)); }
 
 int Referee::target_at(const Standing& s, double x, double y) const {
   for (int t = 0; t < iws_map_target_count(map_); ++t) {
@@ -86,10 +91,10 @@ double Referee::way_back(int id, Standing& s, double x, double y) {
 }
 
 void Referee::score(const iws_world* world, int id, int leds, bool returning_heard, int time, int sim_time) {
-  auto it = robots_.find(id);
+  Standing* found = find(id);
   const iws_robot_state* st = iws_world_robot_state(world, id);
-  if (it == robots_.end() || !st) return;
-  Standing& s = it->second;
+  if (!found || !st) return;
+  Standing& s = *found;
   // The simulation runs again: Ciber-Rato resumes its robots before the step.
   if (s.phase == Phase::Stopped) s.phase = s.resume;
   if (s.phase != Phase::Running && s.phase != Phase::Returning) return;
@@ -149,10 +154,10 @@ void Referee::score(const iws_world* world, int id, int leds, bool returning_hea
 }
 
 void Referee::update_phase(iws_world* world, int id, int leds, bool sim_running) {
-  auto it = robots_.find(id);
+  Standing* found = find(id);
   const iws_robot_state* st = iws_world_robot_state(world, id);
-  if (it == robots_.end() || !st) return;
-  Standing& s = it->second;
+  if (!found || !st) return;
+  Standing& s = *found;
   if (!sim_running) {
     if (s.phase == Phase::Running || s.phase == Phase::Returning) s.resume = s.phase, s.phase = Phase::Stopped;
     return;

@@ -28,6 +28,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "iwsim/iwsim.h"
 #include "path_graph.hpp"
@@ -73,6 +74,7 @@ class Referee {
   // whether the simulation runs. Holds a robot that has just finished.
   void update_phase(iws_world* world, int id, int leds, bool sim_running);
 
+  // The robot's standing, or null; valid until the next sync.
   const Standing* standing(int id) const;
 
  private:
@@ -80,9 +82,14 @@ class Referee {
   bool all_visited(const Standing& s) const;
   double way_back(int id, Standing& s, double x, double y);
 
+  Standing* find(int id);
+
   const iws_map* map_;
   iws_params params_;
-  std::map<int, Standing> robots_;
+  // The robots in ascending id order, and their standings in the same order: flat, since every
+  // robot's is looked up several times a cycle.
+  std::vector<int> ids_;
+  std::vector<Standing> standings_;
   std::map<int, PathGraph::Field> fields_;               // per robot: the way back to its start
   std::map<double, std::unique_ptr<PathGraph>> graphs_;  // per clearance, built when first needed
 };
