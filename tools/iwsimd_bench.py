@@ -3,7 +3,8 @@
 """The world server's benchmark (not a test): CPU per robot per cycle and how late cycles start.
 
     tools/iwsimd_bench.py [--iwsimd build/bin/iwsimd] [--floor build/bin/iwsimd-floor]
-                          [--agents 1,5,20,100] [--cycles-ms 50,10] [--seconds 3] [--json]
+                          [--agents 1,5,20,100] [--cycles-ms 50,10] [--seconds 3] [--repeat 1]
+                          [--json]
 
 For each agent count N and cycle, iwsimd runs in real time on 127.0.0.1 (loopback only) in the
 Ciber-Rato 2008 final lab, with N Ciber-Rato-form robot agents (four IR sensors each) served by this
@@ -15,7 +16,7 @@ Right after, in the same run, the same agents drive the floor (bridge/bench/udp_
 server with iwsimd's sockets, wake-ups, poll, reads and datagram sizes but no world and no XML.
 What it costs is the machine's part (the kernel's UDP work and waking up on time); iwsimd's minus
 the floor's is iwsimd's own. On a shared VM both move by tens of percent from run to run, which is
-why they are measured side by side.
+why they are measured side by side, and why --repeat R runs each case R times (medians shown).
 
 The real Ciber-Rato server spends about 40-130 us per robot per cycle on this kind of machine
 (../shared/CIBERRATO-PROTOCOL.md); the target is at least ten times less: 4-13 us. A line per
@@ -27,6 +28,7 @@ import json
 import pathlib
 import select
 import socket
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -115,6 +117,15 @@ def one_run(iwsimd, floor, n, cycle_ms, seconds, directory):
             "measures_bytes": server["measures_bytes"], "answers": server["answers"]}
 
 
+def medians(runs):
+    """One row of the runs' medians (each figure on its own: a noisy machine's runs)."""
+    row = dict(runs[0], repeats=len(runs))
+    for key, value in runs[0].items():
+        if isinstance(value, (int, float)) and key not in ("agents", "cycle_ms", "cycles"):
+            row[key] = statistics.median(r[key] for r in runs)
+    return row
+
+
 def line(xs, ys):
     """Least squares y = a + b x: (a, b)."""
     mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
@@ -129,13 +140,16 @@ def main():
     ap.add_argument("--agents", default="1,5,20,100")
     ap.add_argument("--cycles-ms", default="50,10")
     ap.add_argument("--seconds", type=float, default=3.0)
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="pairs (iwsimd, floor) per case; the figures are their medians")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as d:
         for cycle_ms in [int(x) for x in a.cycles_ms.split(",")]:
             for n in [int(x) for x in a.agents.split(",")]:
-                r = one_run(a.iwsimd, a.floor, n, cycle_ms, a.seconds, d)
+                r = medians([one_run(a.iwsimd, a.floor, n, cycle_ms, a.seconds, d)
+                             for _ in range(max(1, a.repeat))])
                 rows.append(r)
                 if a.json:
                     print(json.dumps(r))
