@@ -6,6 +6,7 @@
 #include "text_out.hpp"
 #include "xml_doc.hpp"
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
@@ -155,26 +156,27 @@ void measures(const MeasureInput& m, TextOut* out) {
   auto source = [&](const iws_robot_state* delayed) { return m.delayed ? delayed : &s; };
   // A requestable class's name (as SensorRequests spells it: a prefix and, for IR sensors and
   // beacons, a number) is only made when the class is requestable.
+  constexpr int kUnnumbered = INT_MIN;
   auto sent = [&](int requestable, const char* name, int number) {
     if (!m.params || !requestable) return true;
     if (!m.requested) return false;
-    const std::string full = number < 0 ? std::string(name) : name + std::to_string(number);
+    const std::string full = number == kUnnumbered ? std::string(name) : name + std::to_string(number);
     return std::find(m.requested->begin(), m.requested->end(), full) != m.requested->end();
   };
   const iws_params* p = m.params;
   o.put("<Measures Time=\"").put_int(m.time).put("\">\n\t<Sensors");
-  if (sent(p ? p->collision_requestable : 0, "Collision", -1)) {
+  if (sent(p ? p->collision_requestable : 0, "Collision", kUnnumbered)) {
     const iws_robot_state* c = source(m.collision);
     o.put(c && c->collision ? " Collision=\"Yes\"" : " Collision=\"No\"");
   }
   // A Ciber-Rato robot carries the sensors the parameters switch on (CompassSensor, BeaconSensor,
   // GPS, ScoreSensor); an Intellwheels one carries them all.
   const bool ciber_params = m.ciber && p;
-  if ((!ciber_params || p->compass_sensor) && sent(p ? p->compass_requestable : 0, "Compass", -1)) {
+  if ((!ciber_params || p->compass_sensor) && sent(p ? p->compass_requestable : 0, "Compass", kUnnumbered)) {
     const iws_robot_state* c = source(m.compass);
     o.put(" Compass=\"").put_g(c ? std::round(c->compass * kDeg) : 0.0).put("\"");
   }
-  if (sent(p ? p->ground_requestable : 0, "Ground", -1)) {
+  if (sent(p ? p->ground_requestable : 0, "Ground", kUnnumbered)) {
     const iws_robot_state* c = source(m.ground);
     o.put(" Ground=\"").put_int(c ? c->ground : -1).put("\"");
   }
