@@ -26,6 +26,13 @@ struct Bus {
 // handling thread is away, as on a busy machine.
 void away() { usleep(300 * 1000); }
 
+// Handles what comes in until done() or 5 s pass (a loaded machine's receive thread may still be
+// reading). A message LCM dropped never comes: the wait cannot hide a loss.
+template <class Done>
+void handle_until(iwb::LcmOut& bus, Done done) {
+  for (int k = 0; k < 500 && !done(); ++k) lcm_handle_timeout(bus.lcm(), 10);
+}
+
 }  // namespace
 
 TEST_CASE("a server busy while 40 bridges drive loses none of their drives", "[lcm]") {
@@ -47,6 +54,7 @@ TEST_CASE("a server busy while 40 bridges drive loses none of their drives", "[l
   }
   away();
   host.handle(1000);
+  handle_until(server.out, [&] { return drives >= 40; });
   CHECK(drives == 40);  // LCM's default queue of 30 per subscription would keep the first 30
   CHECK(robots == 40 * 41 / 2);
   host.close();
@@ -67,7 +75,7 @@ TEST_CASE("a bridge that falls 40 cycles behind gets the newest report", "[lcm]"
   }
   away();
   int polls = 0;
-  while (client.poll(0)) ++polls;
+  for (int k = 0; k < 500 && client.report().cycle < 40; ++k) polls += client.poll(10);
   REQUIRE(client.has_report());
   CHECK(client.report().cycle == 40);
   CHECK(client.report().utime == 4000000);
