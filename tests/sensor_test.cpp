@@ -319,3 +319,39 @@ TEST_CASE("sensor: ground reports the target whose disc holds the centre", "[sen
   CHECK(state(w.get(), b).ground == 1);
   CHECK(state(w.get(), c).ground == -1);
 }
+
+TEST_CASE("sensor: the whole-body ground rule wants the body inside the target", "[sensor][ground]") {
+  iws_error err;
+  MapPtr map = empty_map(30, 14);
+  REQUIRE(iws_map_add_target(map.get(), iws_target{5, 7, 1.0}, &err) == IWS_OK);
+  REQUIRE(iws_map_add_target(map.get(), iws_target{20, 7, 2.0}, &err) == IWS_OK);
+  WorldPtr w = make_world(map.get());
+  auto whole = [](iws_robot_def d) {
+    d.nav.ground_rule = IWS_GROUND_WHOLE_BODY;
+    return d;
+  };
+  // A disc of radius 0.5 (Ciber-Rato's robot): inside while its centre is within 1 - 0.5 = 0.5.
+  const int disc_in = add(w.get(), whole(disc(5.49, 7, 0)));
+  const int disc_out = add(w.get(), whole(disc(5, 7.51, 0)));       // the centre is in, the rim out
+  const int disc_centre = add(w.get(), disc(5.2, 6.51, 0));  // 0.529 off: in by the seed's rule only
+  // A 1.0 x 0.6 rectangle 1.45 m from the 2 m target's centre: turned 45 degrees, a corner is out.
+  const int rect_in = add(w.get(), whole(robot(21.45, 7, 0, 1.0, 0.6)));  // farthest corner 1.973
+  const int rect_out = add(w.get(), whole(robot(21.45, 7, deg(45), 1.0, 0.6)));  // 2.021: out
+  iws_world_step(w.get());
+  CHECK(state(w.get(), disc_in).ground == 0);
+  CHECK(state(w.get(), disc_out).ground == -1);
+  CHECK(state(w.get(), disc_centre).ground == 0);
+  CHECK(state(w.get(), rect_in).ground == 1);
+  CHECK(state(w.get(), rect_out).ground == -1);
+  // The rule is part of the robot's definition: checked, and parsed from a registration.
+  iws_robot_def d = disc(1, 1, 0);
+  d.nav.ground_rule = (iws_ground_rule)7;
+  CHECK(iws_robot_def_check(&d, &err) == IWS_ERR_VALUE);
+  CHECK(std::string(err.message) == "ground rule 7 is neither centre nor whole body");
+  const std::string xml = "<Robot Name=\"c\" Ground=\"WholeBody\"/>";
+  REQUIRE(iws_robot_def_parse(xml.data(), xml.size(), "g.xml", &d, nullptr, &err) == IWS_OK);
+  CHECK(d.nav.ground_rule == IWS_GROUND_WHOLE_BODY);
+  const std::string bad = "<Robot Name=\"c\"\n  Ground=\"Inside\"/>";
+  CHECK(iws_robot_def_parse(bad.data(), bad.size(), "g.xml", &d, nullptr, &err) == IWS_ERR_VALUE);
+  CHECK(std::string(err.message) == "g.xml:2:3: Ground=\"Inside\" is neither Centre nor WholeBody");
+}

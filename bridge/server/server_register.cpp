@@ -97,6 +97,7 @@ int Server::add_robot(const char* data, size_t n, int forced_id, bool* ciber_for
     d.max_speed = IWS_MOTOR_MAX_POWER / iws_world_get_def(world)->dt;
     d.acceleration_curve = 0.5;
     d.nav.motor_noise = params.motors_noise / 100.0;
+    d.nav.ground_rule = IWS_GROUND_WHOLE_BODY;  // Ground: the target that holds the whole robot
     for (int k = 0; k < d.sensor_count; ++k) {
       iws_proximity_def& s = d.sensors[k];
       s.x = 0.5 * std::cos(s.angle);

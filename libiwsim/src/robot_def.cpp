@@ -141,6 +141,9 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
   for (double v : nav)
     if (!(v >= 0) || !std::isfinite(v))
       return fail(err, IWS_ERR_VALUE, "a navigation noise (%g) must be finite and >= 0", v);
+  if (d->nav.ground_rule != IWS_GROUND_CENTRE && d->nav.ground_rule != IWS_GROUND_WHOLE_BODY)
+    return fail(err, IWS_ERR_VALUE, "ground rule %d is neither centre nor whole body",
+                (int)d->nav.ground_rule);
   if (d->nav.sensors & ~IWS_SENSE_ALL)
     return fail(err, IWS_ERR_VALUE, "unknown sensor bits 0x%x", d->nav.sensors & ~IWS_SENSE_ALL);
   if (!(d->nav.beacon_aperture >= 0 && d->nav.beacon_aperture <= kPi))
@@ -239,6 +242,13 @@ iws_status parse_robot_element(const XmlDoc& doc, pugi::xml_node r, iws_robot_de
     else
       return doc.fail_at(err, IWS_ERR_VALUE, r, "Shape", "Shape=\"%s\" is neither Rectangle nor Disc",
                          sh.value());
+  }
+  if (pugi::xml_attribute gr = r.attribute("Ground")) {
+    if (!std::strcmp(gr.value(), "Centre")) d.nav.ground_rule = IWS_GROUND_CENTRE;
+    else if (!std::strcmp(gr.value(), "WholeBody")) d.nav.ground_rule = IWS_GROUND_WHOLE_BODY;
+    else
+      return doc.fail_at(err, IWS_ERR_VALUE, r, "Ground",
+                         "Ground=\"%s\" is neither Centre nor WholeBody", gr.value());
   }
   if (!read_alias(doc, r, "Width\0", &d.width, false, err) ||
       !read_alias(doc, r, "Height\0Heigth\0", &d.height, false, err) ||

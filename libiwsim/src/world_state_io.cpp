@@ -125,6 +125,10 @@ uint64_t fingerprint(const iws_robot_def& d) {
     int32_t shape = (int32_t)d.shape;
     h(shape);
   }
+  if (d.nav.ground_rule != IWS_GROUND_CENTRE) {  // the same
+    int32_t rule = (int32_t)d.nav.ground_rule;
+    h(rule);
+  }
   for (int k = 0; k < d.sensor_count; ++k) {
     const iws_proximity_def& s = d.sensors[k];
     double geo[] = {s.x, s.y, s.angle, s.cone, s.model.min_range, s.model.max_range,

@@ -221,7 +221,18 @@ void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const dou
   }
 }
 
-void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs) {
+// Whether the target's disc holds the whole body: a disc's far rim (the test Ciber-Rato and the
+// referee make), or all four corners of a rectangle (a disc is convex).
+bool body_within(const Obb& body, const iws_target& tg) {
+  if (body.radius > 0)
+    return std::hypot(body.centre.x() - tg.x, body.centre.y() - tg.y) <= tg.radius - body.radius;
+  for (const Vec& c : body.corner)
+    if (!(std::hypot(c.x() - tg.x, c.y() - tg.y) <= tg.radius)) return false;
+  return true;
+}
+
+// `body`: the robot's body at its final pose (the whole-body ground rule reads it).
+void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs, const Obb& body) {
   iws_robot_state& s = rs.pub;
   const iws_nav_def& nav = m.nav;
   const bool noise = w.def.noise != 0;
@@ -259,9 +270,11 @@ void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs) {
   }
   s.ground = -1;
   if (!(nav.sensors & IWS_SENSE_GROUND)) return;
+  const bool whole = nav.ground_rule == IWS_GROUND_WHOLE_BODY;
   for (size_t t = 0; t < w.targets.size(); ++t) {
     const iws_target& tg = w.targets[t];
-    if (std::hypot(s.x - tg.x, s.y - tg.y) <= tg.radius) s.ground = (int)t;
+    if (whole ? body_within(body, tg) : std::hypot(s.x - tg.x, s.y - tg.y) <= tg.radius)
+      s.ground = (int)t;
   }
 }
 
@@ -351,7 +364,7 @@ extern "C" void iws_world_step(iws_world* w) {
       sensor_distances(*w, i, m, pos, u, v, dist2);
       read_proximity(*w, m, rs, dist2);
     }
-    read_navigation(*w, m, rs);
+    read_navigation(*w, m, rs, w->scratch[i].next);
   }
   deliver_messages(*w);
   w->bodies_valid = true;

@@ -78,6 +78,31 @@ def test_ciber_rato_robots_are_discs_with_ciber_ratos_ir_values(root, tmp_path):
     p.communicate(timeout=20)
 
 
+def test_a_ciber_rato_robots_ground_is_the_target_that_holds_all_of_it(root, tmp_path):
+    """Ciber-Rato's Ground (CIBERRATO-PROTOCOL.md 6.4): the target that fully contains the robot,
+    not the one its centre is over (the seed's rule, which Intellwheels robots keep)."""
+    lab, grid = tmp_path / "lab.xml", tmp_path / "grid.xml"
+    lab.write_text('<Lab Name="targets" Width="20" Height="14">\n'
+                   '<Target X="5" Y="7" Radius="1"/>\n<Target X="15" Y="7" Radius="1.5"/>\n</Lab>\n')
+    # 0.45 m off the first target's centre: all of it inside. 1.2 m off the second's: its centre
+    # is in, its rim out. 0.8 m off the second's: inside.
+    grid.write_text('<Grid><Position X="5.45" Y="7" Dir="0"/><Position X="15" Y="8.2" Dir="0"/>'
+                    '<Position X="14.2" Y="7" Dir="0"/></Grid>\n')
+    port = free_port()
+    p = spawn([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port",
+               str(port), "--lockstep", "--agents", "3", "--autostart", "--no-noise",
+               "--cycles", "2", "--agent-timeout-ms", "20000", "--json"])
+    assert "listening" in p.stderr.readline()
+    agents = [iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=k)) for k in (1, 2, 3)]
+    grounds = []
+    for _ in range(2):
+        grounds = [a.measures().find("Sensors").get("Ground") for a in agents]
+        for a in agents:
+            a.actions(0, 0)
+    assert grounds == ["0", "-1", "1"]
+    p.communicate(timeout=20)
+
+
 def test_ciber_rato_robots_move_as_ciber_ratos_do(root, tmp_path):
     """Ciber-Rato's kinematics (CIBERRATO-PROTOCOL.md 6.1-6.2): from rest at power 0.1 on both
     wheels, the filtered output after k cycles is 0.1 (1 - 0.5^k) and the robot moves that many

@@ -29,7 +29,8 @@ typedef struct iws_beacon {
 
 typedef struct iws_target {
   double x, y;   /* m, world frame */
-  double radius; /* m; the ground sensor reports a target when the robot's centre is within it */
+  double radius; /* m; the ground sensor reports a target when the robot's centre (or its whole
+                    body, by the robot's ground rule) is within it */
 } iws_target;
 
 /** An empty map of the given size (m, both > 0) with only its outer limits. NULL on bad sizes or

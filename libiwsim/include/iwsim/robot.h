@@ -64,6 +64,12 @@ typedef struct iws_encoder_def {
 #define IWS_SENSE_GROUND 8u
 #define IWS_SENSE_ALL 15u
 
+/** Which targets the ground sensor reports. */
+typedef enum iws_ground_rule {
+  IWS_GROUND_CENTRE = 0,     /* the seed's: the target's disc holds the centre of movement */
+  IWS_GROUND_WHOLE_BODY = 1  /* Ciber-Rato's: the target's disc holds the whole body */
+} iws_ground_rule;
+
 typedef struct iws_nav_def {
   unsigned sensors;      /* IWS_SENSE_* bits. Default IWS_SENSE_ALL. Encoders are always on */
   double compass_noise;  /* rad, sigma. Default 2 deg (seed Table 3.1) */
@@ -74,6 +80,7 @@ typedef struct iws_nav_def {
                              Default pi */
   double motor_noise;    /* fraction, sigma of a multiplicative factor on each motor output
                             (Ciber-Rato MotorsNoise / 100). Default 0 */
+  iws_ground_rule ground_rule; /* Default IWS_GROUND_CENTRE */
 } iws_nav_def;
 
 typedef struct iws_robot_def {
@@ -113,8 +120,8 @@ IWS_API iws_status iws_robot_def_check(const iws_robot_def* def, iws_error* err)
  *  AccelerationCurve>` with `<IRSensor Id X Y Angle Cone [Model] [Noise]/>` children, in degrees
  *  and metres as in the seed. Accepts the seed's aliases (Heigth, COMass, CenterOfMovement,
  *  AccerelationCurve). Missing attributes keep their defaults; `has_pose` (optional) tells whether X
- *  and Y were given. iwsim's extensions: `Shape="Rectangle|Disc"` on the robot and
- *  `Geometry="cone|ciberrato"` on a sensor. The result has passed iws_robot_def_check. */
+ *  and Y were given. iwsim's extensions: `Shape="Rectangle|Disc"` and
+ *  `Ground="Centre|WholeBody"` on the robot, `Geometry="cone|ciberrato"` on a sensor. The result has passed iws_robot_def_check. */
 IWS_API iws_status iws_robot_def_parse(const char* data, size_t len, const char* source,
                                        iws_robot_def* out, int* has_pose, iws_error* err);
 IWS_API iws_status iws_robot_def_load(const char* path, iws_robot_def* out, int* has_pose,

@@ -118,7 +118,8 @@ typedef struct iws_robot_state {
   int beacon_count;            /* how many entries of beacon_visible/beacon_angle are used (<= 8) */
   int beacon_visible[8];       /* 1 when beacon i is in sight */
   double beacon_angle[8];      /* rad, relative to the heading, with noise (when visible) */
-  int ground;                  /* index of the last target whose disc holds the centre, or -1 */
+  int ground;                  /* index of the last target whose disc holds the robot (its
+                                  centre, or its whole body: iws_nav_def.ground_rule), or -1 */
   int proximity_count;
   iws_proximity_reading proximity[IWS_MAX_SENSORS];
 } iws_robot_state;
