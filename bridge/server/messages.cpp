@@ -40,6 +40,12 @@ std::string g(double v) {
   return std::string(buf, format_g(v, buf));
 }
 
+// The collision a robot's agent is told of: Ciber-Rato's flag for a Ciber-Rato robot (a robot
+// standing still is not flagged for another's running into it), the world's for the others.
+bool collided(const MeasureInput& m, const iws_robot_state& s) {
+  return m.ciber ? ciber_contact(s).any() : s.collision != 0;
+}
+
 }  // namespace
 
 size_t datagram_length(const char* data, size_t n) {
@@ -167,7 +173,7 @@ void measures(const MeasureInput& m, TextOut* out) {
   o.put("<Measures Time=\"").put_int(m.time).put("\">\n\t<Sensors");
   if (sent(p ? p->collision_requestable : 0, "Collision", kUnnumbered)) {
     const iws_robot_state* c = source(m.collision);
-    o.put(c && c->collision ? " Collision=\"Yes\"" : " Collision=\"No\"");
+    o.put(c && collided(m, *c) ? " Collision=\"Yes\"" : " Collision=\"No\"");
   }
   // A Ciber-Rato robot carries the sensors the parameters switch on (CompassSensor, BeaconSensor,
   // GPS, ScoreSensor); an Intellwheels one carries them all.
@@ -213,7 +219,7 @@ void measures(const MeasureInput& m, TextOut* out) {
     const Standing& st = *m.standing;
     o.put("\t\t<Score Score=\"").put_int(st.score).put("\" ArrivalTime=\"").put_int(st.arrival_time);
     o.put("\" ReturningTime=\"").put_int(st.returning_time).put("\" Collisions=\"").put_int(st.collisions);
-    o.put("\" Collision=\"").put(s.collision ? "True" : "False").put("\" VisitedMask=\"").put(st.visited).put("\" />\n");
+    o.put("\" Collision=\"").put(collided(m, s) ? "True" : "False").put("\" VisitedMask=\"").put(st.visited).put("\" />\n");
   }
   for (const auto& h : m.heard)
     o.put("\t\t<Message From=\"").put_int(h.first).put("\"><![CDATA[").put(h.second).put("]]></Message>\n");

@@ -24,6 +24,13 @@ int visited_count(const Standing& s) { return (int)std::count(s.visited.begin(),
 
 }  // namespace
 
+CiberContact ciber_contact(const iws_robot_state& s) {
+  CiberContact c;
+  c.wall = (s.contact & IWS_CONTACT_WALL) != 0;
+  c.body = (s.contact & IWS_CONTACT_BODY) != 0 && s.v != 0;
+  return c;
+}
+
 const char* phase_name(Phase p) {
   switch (p) {
     case Phase::Stopped: return "Stopped";
@@ -98,9 +105,8 @@ void Referee::score(const iws_world* world, int id, int leds, bool returning_hea
   // The simulation runs again: Ciber-Rato resumes its robots before the step.
   if (s.phase == Phase::Stopped) s.phase = s.resume;
   if (s.phase != Phase::Running && s.phase != Phase::Returning) return;
-  // Ciber-Rato blames a robot for meeting another only when it was moving; the world flags both
-  // bodies of a contact, so one that did not try to move (v = 0) is not charged.
-  const bool wall = st->contact & IWS_CONTACT_WALL, body = (st->contact & IWS_CONTACT_BODY) && st->v != 0;
+  const CiberContact hit = ciber_contact(*st);
+  const bool wall = hit.wall, body = hit.body;
   if ((wall || body) && !s.collided) {
     s.penalties += (wall ? params_.collision_wall_penalty : 0) + (body ? params_.collision_robot_penalty : 0);
     ++s.collisions;

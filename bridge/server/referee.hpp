@@ -41,6 +41,17 @@ const char* phase_name(Phase p);  // as Ciber-Rato spells it in the viewer's <Ro
 // LED bits, as Actions carry them (messages.hpp).
 constexpr int kEndLed = 1, kReturningLed = 2, kVisitingLed = 4;
 
+// Ciber-Rato's collision flags of a robot's last step (CIBERRATO-PROTOCOL.md 6.3): a wall
+// contact, and a robot contact only while it was moving (v != 0). The world flags both bodies of a
+// contact; Ciber-Rato flags the one moving towards the other, which a robot standing still or
+// turning in place never is. (A robot moving away while another runs into it is flagged here and
+// not by Ciber-Rato: the world does not say which body it touched.)
+struct CiberContact {
+  bool wall = false, body = false;
+  bool any() const { return wall || body; }
+};
+CiberContact ciber_contact(const iws_robot_state& s);
+
 struct Standing {
   Phase phase = Phase::Stopped;
   Phase resume = Phase::Running;  // the phase a stopped robot takes again
