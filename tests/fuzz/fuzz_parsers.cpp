@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// libFuzzer target: every XML entry point of the library, and iwsimd's message parsers, on
-// arbitrary bytes. Any crash, leak or sanitizer report is a bug; errors must come back as statuses
-// with a message.
+// libFuzzer target: every XML entry point of the library, iwsimd's message parsers, and its
+// referee and way-back graph on the labs that load, on arbitrary bytes. Any crash, leak or
+// sanitizer report is a bug; errors must come back as statuses with a message.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -12,6 +12,8 @@
 #include "iwproto/protocol.h"
 #include "iwsim/iwsim.h"
 #include "messages.hpp"
+#include "path_graph.hpp"
+#include "referee.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const char* text = reinterpret_cast<const char*>(data);
@@ -29,8 +31,24 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (iws_world_add_robot(w, &r, &id, &err) == IWS_OK) {
         iws_world_set_motors(w, id, 0.15, 0.1);
         iws_world_step(w);
+        // iwsimd's referee on it: a robot enters and is scored (its targets, its LEDs).
+        iwsd::Referee referee(map, iws_params_default());
+        referee.sync(w);
+        referee.score(w, id, iwsd::kVisitingLed, false, 1, 0);
+        referee.update_phase(w, id, iwsd::kReturningLed, true);
       }
       iws_world_destroy(w);
+    }
+    // The way back's graph, on labs small enough to build in a moment (it is O(corners^2)):
+    // lengths are >= 0 or +inf, never NaN.
+    int corners = 0;
+    for (int i = 0; i < iws_map_wall_count(map); ++i) corners += iws_map_wall(map, i, nullptr, nullptr, 0);
+    if (corners <= 64) {
+      const iwsd::PathGraph graph(map, 0.5);
+      const iwsd::Point start{iws_map_width(map) / 3, iws_map_height(map) / 3};
+      const iwsd::PathGraph::Field field = graph.field_to(start);
+      const double d = graph.distance(field, {iws_map_width(map) * 0.75, iws_map_height(map) * 0.6});
+      if (!(d >= 0)) std::abort();
     }
     iws_map_destroy(map);
   } else if (std::strlen(err.message) == 0) {
