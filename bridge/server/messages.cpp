@@ -237,7 +237,8 @@ std::string measures(const MeasureInput& m) {
 }
 
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
-                         const Standing& st) {
+                         const Standing& st, bool ciber) {
+  const bool collision = ciber ? ciber_contact(s).any() : s.collision != 0;
   const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
   std::string out = "<Robot Name=\"" + std::string(d.name) + "\" Id=\"" + std::to_string(s.id) +
                     "\" Height=\"" + g(d.height) + "\" Width=\"" + g(d.width) +
@@ -245,7 +246,7 @@ std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int t
                     std::to_string(time) + "\" Score=\"" + std::to_string(st.score) + "\" ArrivalTime=\"" +
                     std::to_string(st.arrival_time) + "\" ReturningTime=\"" + std::to_string(st.returning_time) +
                     "\" VisitedMask=\"" + st.visited + "\" Collisions=\"" + std::to_string(st.collisions) +
-                    "\" Collision=\"" + (s.collision ? "True" : "False") + "\" State=\"" + phase_name(st.phase) + "\">\n";
+                    "\" Collision=\"" + (collision ? "True" : "False") + "\" State=\"" + phase_name(st.phase) + "\">\n";
   out += "\t<Position X=\"" + g(s.x) + "\" Y=\"" + g(s.y) + "\" Dir=\"" + g(s.dir * kDeg) + "\"/>\n</Robot>\n";
   return out;
 }

@@ -67,8 +67,9 @@ void measures(const MeasureInput& m, TextOut* out);
 std::string measures(const MeasureInput& m);
 
 // A viewer's <Robot> status: the seed's Fig 6.3 fields and Ciber-Rato's (score, times, state).
+// ciber: a Ciber-Rato robot, whose Collision is Ciber-Rato's flag (ciber_contact).
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
-                         const Standing& standing);
+                         const Standing& standing, bool ciber);
 std::string lab_xml(const iws_map* map);
 std::string grid_xml(const iws_grid& g);
 

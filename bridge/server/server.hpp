@@ -91,6 +91,8 @@ struct Server {
   std::vector<int64_t> period_error_us;
   std::vector<pollfd> pollfds;
   iwsd::TextOut measures_text;  // each agent's Measures in turn, its buffer kept
+  std::vector<int> ciber_ids;  // a cycle's Ciber-Rato robots, sorted, for viewers
+  bool ciber_known = false;     // ciber_ids gathered this cycle
   // recvmmsg's buffers, set up once.
   struct Batch {
     static constexpr int kSize = 16;

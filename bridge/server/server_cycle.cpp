@@ -119,6 +119,7 @@ void Server::cycle(bool step) {
     const int64_t utime = std::llround(iws_world_time(world) * 1e6);
     for (int i = 0; i < k; ++i) out.pose(utime, *iws_world_robot_state(world, ids[i]));
   }
+  ciber_ids.clear(), ciber_known = false;  // the Ciber-Rato robots, gathered at the first viewer
   for (Agent& a : agents) {
     if (a.answered) a.asked_us = now_us();  // the first Measures it has not answered yet
     a.answered = false;
@@ -146,11 +147,17 @@ void Server::cycle(bool step) {
     } else if (!a.panel) {
       int ids[IWS_MAX_GRID_POSITIONS];
       const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+      if (!ciber_known) {  // once a cycle, for every viewer
+        for (const Agent& b : agents)
+          if (b.robot && b.ciber) ciber_ids.push_back(b.robot);
+        std::sort(ciber_ids.begin(), ciber_ids.end());
+        ciber_known = true;
+      }
       for (int i = 0; i < k; ++i)
         if (const Standing* st = referee->standing(ids[i]))
           send_to(a.fd, a.addr,
-                  iwsd::robot_status(*iws_world_robot_state(world, ids[i]),
-                                     *iws_world_robot_def(world, ids[i]), time, *st));
+                  iwsd::robot_status(*iws_world_robot_state(world, ids[i]), *iws_world_robot_def(world, ids[i]),
+                                     time, *st, std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i])));
     }
   }
   referee_pass(false);

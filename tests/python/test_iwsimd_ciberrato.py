@@ -103,6 +103,41 @@ def test_a_ciber_rato_robots_ground_is_the_target_that_holds_all_of_it(root, tmp
     p.communicate(timeout=20)
 
 
+def test_only_the_ciber_rato_robot_that_moved_is_told_of_a_collision(root, tmp_path):
+    """Ciber-Rato flags a robot-robot contact on the robot moving towards the other
+    (CIBERRATO-PROTOCOL.md 6.3): robot 1 drives into robot 2, which stands still. Robot 1's
+    Collision sensor and its viewer status say so; robot 2's never do."""
+    lab, grid = tmp_path / "lab.xml", tmp_path / "grid.xml"
+    lab.write_text('<Lab Name="open" Width="10" Height="14"></Lab>\n')
+    grid.write_text('<Grid><Position X="3" Y="7" Dir="0"/><Position X="4.6" Y="7" Dir="0"/></Grid>\n')
+    port = free_port()
+    p = spawn([os.environ["IWSIMD"], "--lab", str(lab), "--grid", str(grid), "--port", str(port),
+               "--lockstep", "--agents", "2", "--autostart", "--no-noise", "--cycles", "15",
+               "--agent-timeout-ms", "20000", "--json"])
+    assert "listening" in p.stderr.readline()
+    a = iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=1))
+    b = iwclient.Agent.robot(("127.0.0.1", port), CIBER.format(id=2))
+    v = iwclient.Agent.viewer(("127.0.0.1", port))
+    told = {1: [], 2: []}
+    for _ in range(14):
+        told[1].append(a.measures().find("Sensors").get("Collision"))
+        told[2].append(b.measures().find("Sensors").get("Collision"))
+        a.actions(0.15, 0.15)
+        b.actions(0, 0)
+    p.communicate(timeout=20)
+    shown = {1: [], 2: []}
+    v.sock.setblocking(False)
+    try:
+        while True:
+            s = iwclient.ET.fromstring(v.sock.recvfrom(65536)[0].rstrip(b"\0").decode())
+            if s.tag == "Robot":
+                shown[int(s.get("Id"))].append(s.get("Collision"))
+    except BlockingIOError:
+        pass
+    assert "Yes" in told[1] and set(told[2]) == {"No"}
+    assert "True" in shown[1] and set(shown[2]) == {"False"}
+
+
 def test_ciber_rato_robots_move_as_ciber_ratos_do(root, tmp_path):
     """Ciber-Rato's kinematics (CIBERRATO-PROTOCOL.md 6.1-6.2): from rest at power 0.1 on both
     wheels, the filtered output after k cycles is 0.1 (1 - 0.5^k) and the robot moves that many
