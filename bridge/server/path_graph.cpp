@@ -91,14 +91,21 @@ void PathGraph::index_edges() {
   nx_ = std::max(1, (int)std::ceil(width_ / cell_));
   ny_ = std::max(1, (int)std::ceil(height_ / cell_));
   cells_.assign((size_t)nx_ * (size_t)ny_, {});
-  auto cx = [this](double x) { return std::clamp((int)std::floor(x / cell_), 0, nx_ - 1); };
-  auto cy = [this](double y) { return std::clamp((int)std::floor(y / cell_), 0, ny_ - 1); };
+  auto cx = [this](double x) { return cell_index(x, nx_); };
+  auto cy = [this](double y) { return cell_index(y, ny_); };
   for (size_t i = 0; i < edges_.size(); ++i) {
     const Edge& e = edges_[i];
     for (int iy = cy(e.y0); iy <= cy(e.y1); ++iy)
       for (int ix = cx(e.x0); ix <= cx(e.x1); ++ix) cells_[(size_t)iy * (size_t)nx_ + (size_t)ix].push_back((int)i);
   }
   stamp_.assign(edges_.size(), 0);
+}
+
+int PathGraph::cell_index(double v, int n) const {
+  // Clamped as a double first: a wall may reach far outside the lab (a corner at 1e50 loads), and
+  // converting such a quotient to int is undefined. NaN goes to cell 0.
+  const double c = std::floor(v / cell_);
+  return c >= 0 ? (int)std::min(c, (double)(n - 1)) : 0;
 }
 
 bool PathGraph::clear(Point p, Point q, double margin) const {
@@ -112,10 +119,9 @@ bool PathGraph::clear(Point p, Point q, double margin) const {
   const double step = cell_ / 2, len = length(p, q);
   const int steps = std::max(1, (int)std::ceil(len / step));
   const int k = (int)std::floor((margin + step / 2) / cell_) + 1;
-  auto cell_of = [this](double v, int n) { return std::clamp((int)std::floor(v / cell_), 0, n - 1); };
   for (int t = 0; t <= steps; ++t) {
     const double f = (double)t / steps;
-    const int cx = cell_of(p.x + f * (q.x - p.x), nx_), cy = cell_of(p.y + f * (q.y - p.y), ny_);
+    const int cx = cell_index(p.x + f * (q.x - p.x), nx_), cy = cell_index(p.y + f * (q.y - p.y), ny_);
     for (int iy = std::max(0, cy - k); iy <= std::min(ny_ - 1, cy + k); ++iy)
       for (int ix = std::max(0, cx - k); ix <= std::min(nx_ - 1, cx + k); ++ix)
         for (int i : cells_[(size_t)iy * (size_t)nx_ + (size_t)ix]) {

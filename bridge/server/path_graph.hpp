@@ -60,6 +60,7 @@ class PathGraph {
   double margin_at(Point p) const;
 
   void index_edges();
+  int cell_index(double v, int n) const;  // the grid cell of coordinate v, clamped to [0, n)
 
   double r_;
   double width_, height_;

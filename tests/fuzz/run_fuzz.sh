@@ -19,5 +19,7 @@ clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
   "$scratch/build/lib/libiwsim.a" \
   -lpugixml -o "$scratch/fuzz_parsers"
 find "$src/tests/data" "$src/maps" -name '*.xml' -size -64k -exec cp -t "$scratch/corpus" {} +
+# Inputs that once found a bug (tests/fuzz/regressions): run first, every time.
+cp -t "$scratch/corpus" "$src"/tests/fuzz/regressions/*
 "$scratch/fuzz_parsers" -seed=1 -artifact_prefix="$scratch/" -runs="$runs" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
   "$scratch/corpus" 2>&1 | tail -n 3
