@@ -62,6 +62,9 @@ void Referee::sync(const iws_world* world) {
     s.penalties = kVisitReward * targets + kReturnReward;
     s.score = s.penalties;
     s.collided = st->collision != 0;
+    // The way back's graph and field now, not at the return: on a large map building them takes
+    // a while (0.9 s for the 394-wall generated world), better spent on entering than mid-run.
+    if (targets > 0) way_back(ids[i], s, s.start.x, s.start.y);
     next.push_back(std::move(s));
   }
   for (int id : ids_)

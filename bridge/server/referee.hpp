@@ -102,7 +102,7 @@ class Referee {
   std::vector<int> ids_;
   std::vector<Standing> standings_;
   std::map<int, PathGraph::Field> fields_;               // per robot: the way back to its start
-  std::map<double, std::unique_ptr<PathGraph>> graphs_;  // per clearance, built when first needed
+  std::map<double, std::unique_ptr<PathGraph>> graphs_;  // per clearance, built when a robot enters
 };
 
 }  // namespace iwsd
