@@ -106,6 +106,41 @@ TEST_CASE("determinism: a snapshot that does not fit is refused and changes noth
   CHECK(iws_world_hash(c.world) == before);
 }
 
+TEST_CASE("determinism: a snapshot needs the same encoders and navigation sensors",
+          "[determinism][snapshot]") {
+  // Each of these changes what a step does with the same state, so each must refuse the image.
+  auto variant = [](int which) {
+    iws_robot_def d = robot(5, 5, 0);
+    if (which == 1) d.nav.compass_noise *= 2;
+    if (which == 2) d.encoder.slip_sd = 0.01;
+    if (which == 3) d.encoder.ticks_per_rev = 2048;
+    if (which == 4) d.nav.sensors &= ~IWS_SENSE_GPS;
+    if (which == 5) d.nav.ground_rule = IWS_GROUND_WHOLE_BODY;
+    return d;
+  };
+  MapPtr map = empty_map(10, 10);
+  WorldPtr source = make_world(map.get());
+  add(source.get(), variant(0));
+  iws_world_set_motors(source.get(), 1, 0.1, 0.05);
+  for (int s = 0; s < 5; ++s) iws_world_step(source.get());
+  std::vector<unsigned char> snap(iws_world_snapshot(source.get(), nullptr, 0));
+  iws_world_snapshot(source.get(), snap.data(), snap.size());
+  iws_error e;
+  for (int which = 0; which <= 5; ++which) {
+    WorldPtr w = make_world(map.get());
+    add(w.get(), variant(which));
+    const iws_status st = iws_world_restore(w.get(), snap.data(), snap.size(), &e);
+    INFO("variant " << which);
+    if (which == 0) {
+      CHECK(st == IWS_OK);
+      CHECK(iws_world_hash(w.get()) == iws_world_hash(source.get()));
+    } else {
+      CHECK(st == IWS_ERR_STATE);
+      CHECK(std::string(e.message) == "robot 1 differs from the snapshot's");
+    }
+  }
+}
+
 TEST_CASE("determinism: the spatial index's cell size and refits never change results",
           "[determinism][index]") {
   // A 100 m hall: the limits are far, and pillars stand 12 to 19 m from the robot with the 20 m

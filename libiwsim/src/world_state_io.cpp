@@ -12,7 +12,7 @@ namespace iws {
 namespace {
 
 constexpr uint32_t kMagic = 0x53535749u;  // "IWSS"
-constexpr uint32_t kFormat = 2;           // bump when the visited fields change
+constexpr uint32_t kFormat = 3;           // bump when the visited fields or the fingerprint change
 
 template <class V>
 void visit_robot(V& v, RobotState& r) {
@@ -125,10 +125,17 @@ uint64_t fingerprint(const iws_robot_def& d) {
     int32_t shape = (int32_t)d.shape;
     h(shape);
   }
-  if (d.nav.ground_rule != IWS_GROUND_CENTRE) {  // the same
-    int32_t rule = (int32_t)d.nav.ground_rule;
-    h(rule);
-  }
+  // The encoders and the navigation sensors shape what a step does with the state as much as the
+  // body does: a snapshot restored into a robot with other noise figures would not go on as the
+  // run it came from.
+  double encoder[] = {d.encoder.wheel_radius, d.encoder.slip_sd};
+  int32_t ticks = d.encoder.ticks_per_rev, sensors = (int32_t)d.nav.sensors,
+          ground = (int32_t)d.nav.ground_rule;
+  double nav[] = {d.nav.compass_noise, d.nav.gps_noise, d.nav.gps_dir_noise, d.nav.beacon_noise,
+                  d.nav.beacon_aperture, d.nav.motor_noise};
+  h.bytes(encoder, sizeof encoder);
+  h.bytes(nav, sizeof nav);
+  h(ticks); h(sensors); h(ground);
   for (int k = 0; k < d.sensor_count; ++k) {
     const iws_proximity_def& s = d.sensors[k];
     double geo[] = {s.x, s.y, s.angle, s.cone, s.model.min_range, s.model.max_range,

@@ -165,8 +165,9 @@ IWS_API const iws_world_def* iws_world_get_def(const iws_world* world);
 IWS_API uint64_t iws_world_hash(const iws_world* world);
 
 /** Snapshot of the whole state into buf; returns the bytes needed (write happens only when cap is
- *  enough). A snapshot restores only into a world with the same robots (ids and definitions) and the
- *  same library version; otherwise IWS_ERR_STATE and the world is left unchanged. */
+ *  enough). A snapshot restores only into a world with the same robots (ids and definitions: body,
+ *  sensors, encoders, navigation sensors and their noise; not the start pose) and the same snapshot
+ *  format; otherwise IWS_ERR_STATE and the world is left unchanged. */
 IWS_API size_t iws_world_snapshot(const iws_world* world, void* buf, size_t cap);
 IWS_API iws_status iws_world_restore(iws_world* world, const void* buf, size_t len, iws_error* err);
 
