@@ -4,6 +4,7 @@
 // sanitizer report is a bug; errors must come back as statuses with a message.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -14,6 +15,7 @@
 #include "messages.hpp"
 #include "path_graph.hpp"
 #include "referee.hpp"
+#include "text_out.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const char* text = reinterpret_cast<const char*>(data);
@@ -89,6 +91,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   iwsd::parse_add_body(text, size, &body);
   iwsd::parse_removal(text, size);
   iwsd::datagram_length(text, size);
+  // The server's %g on the bytes read as doubles: it must agree with printf on every one.
+  for (size_t at = 0; at + sizeof(double) <= size && at < 256; at += sizeof(double)) {
+    double v;
+    std::memcpy(&v, data + at, sizeof v);
+    char ours[iwsd::kGChars + 1], theirs[64];
+    *iwsd::format_g(v, ours) = '\0';
+    std::snprintf(theirs, sizeof theirs, "%g", v);
+    if (std::strcmp(ours, theirs) != 0) std::abort();
+  }
   // The boards' protocol: a stream decoder over the same bytes, whole and split in two.
   iwp_decoder dec;
   iwp_decoder_init(&dec);
