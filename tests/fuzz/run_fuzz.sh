@@ -5,6 +5,9 @@
 # usage: run_fuzz.sh SOURCE_DIR SCRATCH_DIR [RUNS]
 set -euo pipefail
 src=$1 scratch=$2 runs=${3:-20000}
+# Every run starts from the same seeds (libFuzzer adds what it finds to the corpus folder): the
+# same inputs each time, so the test repeats and does not slow down as the folder grows.
+rm -rf "$scratch/corpus"
 mkdir -p "$scratch/corpus"
 flags="-g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
 CC=clang CXX=clang++ cmake -S "$src" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=None \
