@@ -50,6 +50,7 @@ target_link_libraries(iwbridge_bench PRIVATE iwproto)
 # iwsimd's benchmark baseline: the same sockets, wake-ups and datagram sizes without a world.
 add_executable(iwsimd_floor bench/udp_floor.cpp)
 set_target_properties(iwsimd_floor PROPERTIES OUTPUT_NAME iwsimd-floor)
+target_include_directories(iwsimd_floor PRIVATE src)  # wall_clock.hpp
 
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
 # Ciber-Rato's referee (states, score, the way back): a library of its own so its tests link it.

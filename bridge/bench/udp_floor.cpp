@@ -28,18 +28,12 @@
 #include <string>
 #include <vector>
 
+#include "wall_clock.hpp"
+
 namespace {
 
-int64_t now_us() {
-  timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (int64_t)t.tv_sec * 1000000 + t.tv_nsec / 1000;
-}
-
-void sleep_until_us(int64_t t) {
-  timespec ts{(time_t)(t / 1000000), (long)(t % 1000000) * 1000};
-  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
-}
+using iwb::now_us;
+using iwb::sleep_until_us;
 
 int64_t cpu_us() {
   rusage ru;
