@@ -198,7 +198,8 @@ void measures(const MeasureInput& m, TextOut* out) {
     o.put("\t\t<IRSensor Id=\"").put_int(r.id).put("\" Value=\"").put_g(r.value).put("\"");
     // Status only when the reading is not a plain one (Ciber-Rato clients ignore the attribute).
     static const char* const kStatus[] = {"", "NoEcho", "TooClose", "Dropout"};
-    if (r.status > IWS_PROX_OK && r.status <= IWS_PROX_DROPOUT) o.put(" Status=\"").put(kStatus[r.status]).put("\"");
+    if (r.status > IWS_PROX_OK && r.status <= IWS_PROX_DROPOUT)
+      o.put(" Status=\"").put(kStatus[r.status]).put("\"");
     o.put("/>\n");
   }
   const iws_robot_state* bs = source(m.beacon);
@@ -210,16 +211,20 @@ void measures(const MeasureInput& m, TextOut* out) {
     o.put("\"/>\n");
   }
   if (!m.ciber) {  // Intellwheels extensions: encoders, GPS with heading
-    o.put("\t\t<Encoders Left=\"").put_int(s.encoder_ticks[0]).put("\" Right=\"").put_int(s.encoder_ticks[1]).put("\"/>\n");
-    o.put("\t\t<GPS X=\"").put_g(s.gps_x).put("\" Y=\"").put_g(s.gps_y).put("\" Dir=\"").put_g(s.gps_dir * kDeg).put("\" />\n");
+    o.put("\t\t<Encoders Left=\"").put_int(s.encoder_ticks[0]);
+    o.put("\" Right=\"").put_int(s.encoder_ticks[1]).put("\"/>\n");
+    o.put("\t\t<GPS X=\"").put_g(s.gps_x).put("\" Y=\"").put_g(s.gps_y);
+    o.put("\" Dir=\"").put_g(s.gps_dir * kDeg).put("\" />\n");
   } else if (ciber_params && p->gps) {  // Ciber-Rato's: position only, to 0.1 (no offset added)
-    o.put("\t\t<GPS X=\"").put_g(std::round(s.gps_x * 10) / 10).put("\" Y=\"").put_g(std::round(s.gps_y * 10) / 10).put("\" />\n");
+    o.put("\t\t<GPS X=\"").put_g(std::round(s.gps_x * 10) / 10);
+    o.put("\" Y=\"").put_g(std::round(s.gps_y * 10) / 10).put("\" />\n");
   }
   if (ciber_params && p->score_sensor && m.standing) {
     const Standing& st = *m.standing;
     o.put("\t\t<Score Score=\"").put_int(st.score).put("\" ArrivalTime=\"").put_int(st.arrival_time);
     o.put("\" ReturningTime=\"").put_int(st.returning_time).put("\" Collisions=\"").put_int(st.collisions);
-    o.put("\" Collision=\"").put(collided(m, s) ? "True" : "False").put("\" VisitedMask=\"").put(st.visited).put("\" />\n");
+    o.put("\" Collision=\"").put(collided(m, s) ? "True" : "False");
+    o.put("\" VisitedMask=\"").put(st.visited).put("\" />\n");
   }
   for (const auto& h : m.heard)
     o.put("\t\t<Message From=\"").put_int(h.first).put("\"><![CDATA[").put(h.second).put("]]></Message>\n");

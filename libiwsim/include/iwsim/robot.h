@@ -121,7 +121,8 @@ IWS_API iws_status iws_robot_def_check(const iws_robot_def* def, iws_error* err)
  *  and metres as in the seed. Accepts the seed's aliases (Heigth, COMass, CenterOfMovement,
  *  AccerelationCurve). Missing attributes keep their defaults; `has_pose` (optional) tells whether X
  *  and Y were given. iwsim's extensions: `Shape="Rectangle|Disc"` and
- *  `Ground="Centre|WholeBody"` on the robot, `Geometry="cone|ciberrato"` on a sensor. The result has passed iws_robot_def_check. */
+ *  `Ground="Centre|WholeBody"` on the robot, `Geometry="cone|ciberrato"` on a sensor. The result
+ *  has passed iws_robot_def_check. */
 IWS_API iws_status iws_robot_def_parse(const char* data, size_t len, const char* source,
                                        iws_robot_def* out, int* has_pose, iws_error* err);
 IWS_API iws_status iws_robot_def_load(const char* path, iws_robot_def* out, int* has_pose,
