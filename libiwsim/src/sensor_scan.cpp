@@ -46,7 +46,8 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
     put(st.edges[(size_t)*e].a, st.edges[(size_t)*e].b, eb);
     n += eb.overlaps(box);
   }
-  // Bodies: at most 2 x 2 cells of the dynamic index.
+  // Bodies: at most 2 x 2 cells of the dynamic index in a first pass (refit_indexes), more in a
+  // second over a long reach; the stamps take each body once.
   int ix0, iy0, ix1, iy1;
   w.bodies.shape().range(box, &ix0, &iy0, &ix1, &iy1);
   w.robot_seen.next();

@@ -90,18 +90,25 @@ void relink_models(iws_world* w) {
 }
 
 // Sizes the indexes that depend on the robots. The sensing index covers the farthest sensor's
-// reach; the dynamic index's cells are twice that, so a sensing query visits at most 2 x 2 cells
-// (and never fewer than the static index's cells). Cells as large as the reach were measured
+// reach. The dynamic index's cells are twice the largest first gathering radius (near_radius), so
+// the first pass of a sensor scan, the one that settles most sensors, visits at most 2 x 2 cells
+// (and never fewer than the static index's cells); the rarer second pass over a long reach visits
+// more. Sized by the whole reach instead, a lab seen by Ciber-Rato's 20 m IRs was one cell: every
+// scan and every body test looked at every robot. Cells as large as the radius were measured
 // slower: the query's 3 x 3 cells cost more than the fewer bodies in them save. Each robot's
-// indexed box and the storage the step fills are sized here, never inside a step. Rebuilding
-// only when a robot sees farther than any before keeps adding robots cheap.
-void refit_indexes(iws_world* w, bool reach_grew) {
+// indexed box and the storage the step fills are sized here, never inside a step. Rebuilding only
+// when a robot sees or gathers farther than any before keeps adding robots cheap.
+void refit_indexes(iws_world* w, bool rebuild) {
   const iws::StaticIndex& st = w->statics;
-  if (reach_grew || w->sensing.reach < 0) {
-    double reach = 0;
-    for (const iws::RobotModel& m : w->models) reach = std::fmax(reach, m.sense_radius);
+  if (rebuild || w->sensing.reach < 0) {
+    double reach = 0, near = 0;
+    for (const iws::RobotModel& m : w->models) {
+      reach = std::fmax(reach, m.sense_radius);
+      near = std::fmax(near, m.near_radius);
+    }
     w->sensing.build(st, w->width, w->height, reach);
-    double cell = std::fmax(st.shape.cell, 2 * reach);
+    w->near_reach = near;
+    double cell = std::fmax(st.shape.cell, 2 * near);
     iws::GridShape dyn = iws::GridShape::over(w->width, w->height, cell);
     while ((double)dyn.nx * dyn.ny > iws::StaticIndex::kMaxCells)
       dyn = iws::GridShape::over(w->width, w->height, cell *= 2);
@@ -263,7 +270,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     w->models.insert(w->models.begin() + (long)at, m);
     w->defs.insert(w->defs.begin() + (long)at, d);
     relink_models(w);
-    refit_indexes(w, m.sense_radius > w->sensing.reach);
+    refit_indexes(w, m.sense_radius > w->sensing.reach || m.near_radius > w->near_reach);
     w->state.robots.insert(w->state.robots.begin() + (long)at, s);
     iws::Inbox empty;
     empty.count = empty.bytes = 0;
