@@ -39,8 +39,13 @@ target_compile_options(iwsim_lcmtypes PRIVATE -w)  # generated code
 add_custom_target(iwsim_lcmtypes_python ALL DEPENDS ${LCMGEN_DIR}/python/iwsim/__init__.py)
 set(IWSIM_LCM_PYTHONPATH ${LCMGEN_DIR}/python PARENT_SCOPE)
 
-target_sources(iwbridge PRIVATE src/lcm_out.cpp src/world_link.cpp)
-target_link_libraries(iwbridge PRIVATE iwsim_lcmtypes)
+# LCM out (publishing, captures) and the world link (a robot in iwsimd's world over LCM): the
+# bridge's, the server's and the LCM link test's.
+add_library(iwlcm_link STATIC src/lcm_out.cpp src/world_link.cpp)
+target_compile_options(iwlcm_link PRIVATE ${IWSIM_FP_FLAGS})
+target_include_directories(iwlcm_link PUBLIC src)
+target_link_libraries(iwlcm_link PUBLIC iwsim_lcmtypes iwproto iwsim_static)
+target_link_libraries(iwbridge PRIVATE iwlcm_link)
 
 # The bridge's benchmark (not a test): latency against a raw pty echo, and a 1 kHz stream.
 add_executable(iwbridge_bench bench/bench_bridge.cpp)
@@ -66,8 +71,9 @@ target_include_directories(iwsimd_messages PUBLIC server)
 target_link_libraries(iwsimd_messages PUBLIC iwsimd_referee iwsim_internal pugixml::static)
 
 add_executable(iwsimd server/iwsimd.cpp server/server_register.cpp server/server_lcm.cpp
-  server/server_traffic.cpp server/server_cycle.cpp server/server_legacy.cpp src/lcm_out.cpp src/world_link.cpp)
+  server/server_traffic.cpp server/server_cycle.cpp server/server_legacy.cpp)
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd PRIVATE src)
-target_link_libraries(iwsimd PRIVATE iwsimd_messages iwsimd_referee iwsim_internal pugixml::static iwfw_registry iwboard iwsim_lcmtypes)
+target_link_libraries(iwsimd PRIVATE iwsimd_messages iwsimd_referee iwlcm_link iwsim_internal pugixml::static
+  iwfw_registry iwboard)
 install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

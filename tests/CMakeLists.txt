@@ -20,10 +20,8 @@ target_link_libraries(iwsim_tests PRIVATE iwsimd_messages iwsimd_referee iwsim_c
 catch_discover_tests(iwsim_tests)
 
 # The world link over real LCM multicast, so only inside a private network namespace.
-add_executable(iwsim_lcm_link_test lcm_link_test.cpp ${PROJECT_SOURCE_DIR}/bridge/src/lcm_out.cpp
-  ${PROJECT_SOURCE_DIR}/bridge/src/world_link.cpp)
-target_include_directories(iwsim_lcm_link_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
-target_link_libraries(iwsim_lcm_link_test PRIVATE iwsim_lcmtypes iwproto iwsim_static Catch2::Catch2WithMain)
+add_executable(iwsim_lcm_link_test lcm_link_test.cpp)
+target_link_libraries(iwsim_lcm_link_test PRIVATE iwlcm_link Catch2::Catch2WithMain)
 add_test(NAME lcm_link COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh $<TARGET_FILE:iwsim_lcm_link_test>)
 
 # Its own executable: it replaces malloc for the whole process.
