@@ -91,24 +91,3 @@ TEST_CASE("Measures: an Intellwheels robot carries encoders and GPS with heading
   CHECK(text.find("\t\t<GPS X=\"12.345\" Y=\"7.06\" Dir=\"90\" />\n") != std::string::npos);
   CHECK(text.find("<BeaconSensor Id=\"0\" Value=\"-14\"/>") != std::string::npos);
 }
-
-TEST_CASE("Measures: a Ciber-Rato robot is told of a collision as Ciber-Rato flags it", "[measures]") {
-  iws_robot_state s = ciber_state();
-  auto collision = [&](bool ciber) {
-    iwsd::MeasureInput m{1, &s, nullptr, ciber, true, 0, {}};
-    const std::string text = iwsd::measures(m);
-    return text.find("Collision=\"Yes\"") != std::string::npos;
-  };
-  s.collision = 1;
-  s.contact = IWS_CONTACT_BODY;
-  s.v = 0;  // standing still: another robot ran into it
-  CHECK_FALSE(collision(true));
-  CHECK(collision(false));  // an Intellwheels robot gets the world's flag
-  s.v = 0.1;  // it was moving
-  CHECK(collision(true));
-  s.v = 0, s.contact = IWS_CONTACT_WALL;  // a wall, whatever the speed
-  CHECK(collision(true));
-  s.collision = 0, s.contact = 0;
-  CHECK_FALSE(collision(true));
-  CHECK_FALSE(collision(false));
-}

@@ -187,6 +187,43 @@ TEST_CASE("referee: collisions cost the wall's or the robot's penalty once per c
   CHECK(ref.standing(other) == nullptr);
 }
 
+TEST_CASE("referee: Ciber-Rato flags a robot contact on the robot moving towards the other",
+          "[referee][collision]") {
+  MapPtr map = empty_map(20, 10);
+  WorldPtr w = make_world(map.get());
+  // Robots a hair apart in a row, all heading +x: `rammer` drives into `parked`; `chaser` runs
+  // into `leader`, which drives on slowly; `backer` backs into `post`.
+  const int rammer = add(w.get(), disc(2.0, 2, 0)), parked = add(w.get(), disc(3.01, 2, 0));
+  const int chaser = add(w.get(), disc(2.0, 5, 0)), leader = add(w.get(), disc(3.01, 5, 0));
+  const int post = add(w.get(), disc(2.0, 8, 0)), backer = add(w.get(), disc(3.01, 8, 0));
+  iws_world_set_motors(w.get(), rammer, 1, 1);
+  iws_world_set_motors(w.get(), chaser, 1, 1);
+  iws_world_set_motors(w.get(), leader, 0.1, 0.1);
+  iws_world_set_motors(w.get(), backer, -1, -1);
+  iws_world_step(w.get());
+  // The world flags both bodies of each contact.
+  for (int id : {rammer, parked, chaser, leader, post, backer})
+    REQUIRE(state(w.get(), id).contact == IWS_CONTACT_BODY);
+  auto flagged = [&](int id) {
+    const iws_robot_state v = iwsd::ciber_view(w.get(), id);
+    CHECK(v.collision == (v.contact != 0));
+    CHECK(v.x == state(w.get(), id).x);  // a copy: nothing else changes
+    return v.collision != 0;
+  };
+  CHECK(flagged(rammer));
+  CHECK_FALSE(flagged(parked));  // it stood still
+  CHECK(flagged(chaser));
+  CHECK_FALSE(flagged(leader));  // it moved away from the robot behind it
+  CHECK(flagged(backer));        // backing: the robot behind it is the way it moves
+  CHECK_FALSE(flagged(post));
+  // A wall contact counts whatever the robot does.
+  const int stuck = add(w.get(), disc(19.49, 2, 0));
+  iws_world_set_motors(w.get(), stuck, 1, 1);
+  iws_world_step(w.get());
+  REQUIRE(state(w.get(), stuck).contact & IWS_CONTACT_WALL);
+  CHECK(flagged(stuck));
+}
+
 TEST_CASE("referee: the returning LED away from a target finishes; returning at SimTime costs 15",
           "[referee]") {
   MapPtr map = block_lab();

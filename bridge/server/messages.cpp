@@ -40,12 +40,6 @@ std::string g(double v) {
   return std::string(buf, format_g(v, buf));
 }
 
-// The collision a robot's agent is told of: Ciber-Rato's flag for a Ciber-Rato robot (a robot
-// standing still is not flagged for another's running into it), the world's for the others.
-bool collided(const MeasureInput& m, const iws_robot_state& s) {
-  return m.ciber ? ciber_contact(s).any() : s.collision != 0;
-}
-
 }  // namespace
 
 size_t datagram_length(const char* data, size_t n) {
@@ -173,7 +167,7 @@ void measures(const MeasureInput& m, TextOut* out) {
   o.put("<Measures Time=\"").put_int(m.time).put("\">\n\t<Sensors");
   if (sent(p ? p->collision_requestable : 0, "Collision", kUnnumbered)) {
     const iws_robot_state* c = source(m.collision);
-    o.put(c && collided(m, *c) ? " Collision=\"Yes\"" : " Collision=\"No\"");
+    o.put(c && c->collision ? " Collision=\"Yes\"" : " Collision=\"No\"");
   }
   // A Ciber-Rato robot carries the sensors the parameters switch on (CompassSensor, BeaconSensor,
   // GPS, ScoreSensor); an Intellwheels one carries them all.
@@ -223,7 +217,7 @@ void measures(const MeasureInput& m, TextOut* out) {
     const Standing& st = *m.standing;
     o.put("\t\t<Score Score=\"").put_int(st.score).put("\" ArrivalTime=\"").put_int(st.arrival_time);
     o.put("\" ReturningTime=\"").put_int(st.returning_time).put("\" Collisions=\"").put_int(st.collisions);
-    o.put("\" Collision=\"").put(collided(m, s) ? "True" : "False");
+    o.put("\" Collision=\"").put(s.collision ? "True" : "False");
     o.put("\" VisitedMask=\"").put(st.visited).put("\" />\n");
   }
   for (const auto& h : m.heard)
@@ -242,8 +236,7 @@ std::string measures(const MeasureInput& m) {
 }
 
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
-                         const Standing& st, bool ciber) {
-  const bool collision = ciber ? ciber_contact(s).any() : s.collision != 0;
+                         const Standing& st) {
   const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
   std::string out = "<Robot Name=\"" + std::string(d.name) + "\" Id=\"" + std::to_string(s.id) +
                     "\" Height=\"" + g(d.height) + "\" Width=\"" + g(d.width) +
@@ -251,7 +244,7 @@ std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int t
                     std::to_string(time) + "\" Score=\"" + std::to_string(st.score) + "\" ArrivalTime=\"" +
                     std::to_string(st.arrival_time) + "\" ReturningTime=\"" + std::to_string(st.returning_time) +
                     "\" VisitedMask=\"" + st.visited + "\" Collisions=\"" + std::to_string(st.collisions) +
-                    "\" Collision=\"" + (collision ? "True" : "False") + "\" State=\"" + phase_name(st.phase) + "\">\n";
+                    "\" Collision=\"" + (s.collision ? "True" : "False") + "\" State=\"" + phase_name(st.phase) + "\">\n";
   out += "\t<Position X=\"" + g(s.x) + "\" Y=\"" + g(s.y) + "\" Dir=\"" + g(s.dir * kDeg) + "\"/>\n</Robot>\n";
   return out;
 }

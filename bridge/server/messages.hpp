@@ -44,7 +44,7 @@ std::string body_refused(const std::string& why);  // to a viewer whose <AddBody
 
 struct MeasureInput {
   int time;                       // cycle number
-  const iws_robot_state* s;
+  const iws_robot_state* s;       // a Ciber-Rato robot's from ciber_view (its Collision as Ciber-Rato's)
   const iws_robot_def* d;
   bool ciber;                     // a Ciber-Rato robot: IR values as it prints them
   bool running;                   // the Start/Stop buttons
@@ -67,9 +67,9 @@ void measures(const MeasureInput& m, TextOut* out);
 std::string measures(const MeasureInput& m);
 
 // A viewer's <Robot> status: the seed's Fig 6.3 fields and Ciber-Rato's (score, times, state).
-// ciber: a Ciber-Rato robot, whose Collision is Ciber-Rato's flag (ciber_contact).
+// (For a Ciber-Rato robot, pass ciber_view's state: its Collision as Ciber-Rato flags it.)
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
-                         const Standing& standing, bool ciber);
+                         const Standing& standing);
 std::string lab_xml(const iws_map* map);
 std::string grid_xml(const iws_grid& g);
 

@@ -9,6 +9,7 @@
 namespace iwsd {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
 constexpr int kVisitReward = 100, kReturnReward = 100, kWayBackScale = 100;
 constexpr int kWrongVisitPenalty = 5, kNotFinishedPenalty = 15;
 
@@ -22,6 +23,26 @@ double extent(const iws_robot_def& d) {
 
 int visited_count(const Standing& s) { return (int)std::count(s.visited.begin(), s.visited.end(), '1'); }
 
+// Whether another robot within touching reach of robot s lies the way s is moving (ciber_view).
+bool moving_towards_a_body(const iws_world* world, const iws_robot_state& s) {
+  if (s.v == 0) return false;
+  const double dt = iws_world_get_def(world)->dt;
+  const iws_robot_def& d = *iws_world_robot_def(world, s.id);
+  int ids[IWS_MAX_GRID_POSITIONS];
+  const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+  for (int i = 0; i < k; ++i) {
+    if (ids[i] == s.id) continue;
+    const iws_robot_state& o = *iws_world_robot_state(world, ids[i]);
+    const iws_robot_def& od = *iws_world_robot_def(world, ids[i]);
+    const double reach = extent(d) + extent(od) + (d.max_speed + od.max_speed) * dt + 1e-6;
+    const double dx = o.x - s.x, dy = o.y - s.y;
+    if (dx * dx + dy * dy > reach * reach) continue;
+    const double off = std::fabs(std::remainder(std::atan2(dy, dx) - s.dir, 2 * kPi));  // [0, pi]
+    if (s.v > 0 ? off < kPi / 2 : off > kPi / 2) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 CiberContact ciber_contact(const iws_robot_state& s) {
@@ -29,6 +50,13 @@ CiberContact ciber_contact(const iws_robot_state& s) {
   c.wall = (s.contact & IWS_CONTACT_WALL) != 0;
   c.body = (s.contact & IWS_CONTACT_BODY) != 0 && s.v != 0;
   return c;
+}
+
+iws_robot_state ciber_view(const iws_world* world, int id) {
+  iws_robot_state s = *iws_world_robot_state(world, id);
+  if ((s.contact & IWS_CONTACT_BODY) && !moving_towards_a_body(world, s)) s.contact &= ~IWS_CONTACT_BODY;
+  s.collision = s.contact != 0;
+  return s;
 }
 
 const char* phase_name(Phase p) {
@@ -108,7 +136,7 @@ void Referee::score(const iws_world* world, int id, int leds, bool returning_hea
   // The simulation runs again: Ciber-Rato resumes its robots before the step.
   if (s.phase == Phase::Stopped) s.phase = s.resume;
   if (s.phase != Phase::Running && s.phase != Phase::Returning) return;
-  const CiberContact hit = ciber_contact(*st);
+  const CiberContact hit = ciber_contact(ciber_view(world, id));
   const bool wall = hit.wall, body = hit.body;
   if ((wall || body) && !s.collided) {
     s.penalties += (wall ? params_.collision_wall_penalty : 0) + (body ? params_.collision_robot_penalty : 0);

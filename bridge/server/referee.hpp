@@ -42,15 +42,20 @@ const char* phase_name(Phase p);  // as Ciber-Rato spells it in the viewer's <Ro
 constexpr int kEndLed = 1, kReturningLed = 2, kVisitingLed = 4;
 
 // Ciber-Rato's collision flags of a robot's last step (CIBERRATO-PROTOCOL.md 6.3): a wall
-// contact, and a robot contact only while it was moving (v != 0). The world flags both bodies of a
-// contact; Ciber-Rato flags the one moving towards the other, which a robot standing still or
-// turning in place never is. (A robot moving away while another runs into it is flagged here and
-// not by Ciber-Rato: the world does not say which body it touched.)
+// contact, and a robot contact only while it was moving (v != 0).
 struct CiberContact {
   bool wall = false, body = false;
   bool any() const { return wall || body; }
 };
 CiberContact ciber_contact(const iws_robot_state& s);
+
+// Robot `id`'s state as Ciber-Rato would flag its collision (a copy; `id` must be in the world).
+// The world flags both bodies of a contact. Ciber-Rato flags a robot only when it is moving
+// towards the other: the other's centre lies ahead of it (within 90 degrees of its heading) when
+// it goes forward, behind it when it backs, and never when it stands or turns in place. Here the
+// body contact stays only if some robot within touching reach (both extents and a step of each at
+// full speed) lies that way; `collision` follows.
+iws_robot_state ciber_view(const iws_world* world, int id);
 
 struct Standing {
   Phase phase = Phase::Stopped;

@@ -126,12 +126,14 @@ void Server::cycle(bool step) {
     a.budget = max_per_cycle;
     if (a.lcm) {
       report_to(a);
-    } else if (a.legacy) {
-      if (const iws_robot_state* s = iws_world_robot_state(world, a.robot))
-        send_raw(a.fd, a.addr, legacy_sense(a, *s));
+    } else if (a.legacy) {  // a Ciber-Rato robot
+      if (iws_world_robot_state(world, a.robot)) send_raw(a.fd, a.addr, legacy_sense(a, ciber_view(world, a.robot)));
     } else if (a.robot) {
       const iws_robot_state* s = iws_world_robot_state(world, a.robot);
       if (!s) continue;
+      // A Ciber-Rato robot is told of a collision as Ciber-Rato flags it (its history too).
+      iws_robot_state view;
+      if (a.ciber) view = ciber_view(world, a.robot), s = &view;
       iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
       m.params = &params;
       m.requested = &a.requests;
@@ -154,10 +156,12 @@ void Server::cycle(bool step) {
         ciber_known = true;
       }
       for (int i = 0; i < k; ++i)
-        if (const Standing* st = referee->standing(ids[i]))
+        if (const Standing* st = referee->standing(ids[i])) {
+          const bool ciber = std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i]);
           send_to(a.fd, a.addr,
-                  iwsd::robot_status(*iws_world_robot_state(world, ids[i]), *iws_world_robot_def(world, ids[i]),
-                                     time, *st, std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i])));
+                  iwsd::robot_status(ciber ? ciber_view(world, ids[i]) : *iws_world_robot_state(world, ids[i]),
+                                     *iws_world_robot_def(world, ids[i]), time, *st));
+        }
     }
   }
   referee_pass(false);
