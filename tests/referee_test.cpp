@@ -205,7 +205,8 @@ TEST_CASE("referee: Ciber-Rato flags a robot contact on the robot moving towards
   for (int id : {rammer, parked, chaser, leader, post, backer})
     REQUIRE(state(w.get(), id).contact == IWS_CONTACT_BODY);
   auto flagged = [&](int id) {
-    const iws_robot_state v = iwsd::ciber_view(w.get(), id);
+    iws_robot_state scratch;
+    const iws_robot_state& v = *iwsd::ciber_view(w.get(), id, &scratch);
     CHECK(v.collision == (v.contact != 0));
     CHECK(v.x == state(w.get(), id).x);  // a copy: nothing else changes
     return v.collision != 0;

@@ -52,11 +52,13 @@ CiberContact ciber_contact(const iws_robot_state& s) {
   return c;
 }
 
-iws_robot_state ciber_view(const iws_world* world, int id) {
-  iws_robot_state s = *iws_world_robot_state(world, id);
-  if ((s.contact & IWS_CONTACT_BODY) && !moving_towards_a_body(world, s)) s.contact &= ~IWS_CONTACT_BODY;
-  s.collision = s.contact != 0;
-  return s;
+const iws_robot_state* ciber_view(const iws_world* world, int id, iws_robot_state* scratch) {
+  const iws_robot_state* s = iws_world_robot_state(world, id);
+  if (!(s->contact & IWS_CONTACT_BODY) || moving_towards_a_body(world, *s)) return s;  // as it is
+  *scratch = *s;
+  scratch->contact &= ~IWS_CONTACT_BODY;
+  scratch->collision = scratch->contact != 0;
+  return scratch;
 }
 
 const char* phase_name(Phase p) {
@@ -136,7 +138,8 @@ void Referee::score(const iws_world* world, int id, int leds, bool returning_hea
   // The simulation runs again: Ciber-Rato resumes its robots before the step.
   if (s.phase == Phase::Stopped) s.phase = s.resume;
   if (s.phase != Phase::Running && s.phase != Phase::Returning) return;
-  const CiberContact hit = ciber_contact(ciber_view(world, id));
+  iws_robot_state scratch;
+  const CiberContact hit = ciber_contact(*ciber_view(world, id, &scratch));
   const bool wall = hit.wall, body = hit.body;
   if ((wall || body) && !s.collided) {
     s.penalties += (wall ? params_.collision_wall_penalty : 0) + (body ? params_.collision_robot_penalty : 0);

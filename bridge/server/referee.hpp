@@ -49,13 +49,14 @@ struct CiberContact {
 };
 CiberContact ciber_contact(const iws_robot_state& s);
 
-// Robot `id`'s state as Ciber-Rato would flag its collision (a copy; `id` must be in the world).
-// The world flags both bodies of a contact. Ciber-Rato flags a robot only when it is moving
-// towards the other: the other's centre lies ahead of it (within 90 degrees of its heading) when
-// it goes forward, behind it when it backs, and never when it stands or turns in place. Here the
-// body contact stays only if some robot within touching reach (both extents and a step of each at
-// full speed) lies that way; `collision` follows.
-iws_robot_state ciber_view(const iws_world* world, int id);
+// Robot `id`'s state as Ciber-Rato would flag its collision (`id` must be in the world): the
+// world's own when the two agree, else a copy in *scratch. The world flags both bodies of a
+// contact. Ciber-Rato flags a robot only when it is moving towards the other: the other's centre
+// lies ahead of it (within 90 degrees of its heading) when it goes forward, behind it when it
+// backs, and never when it stands or turns in place. Here the body contact stays only if some
+// robot within touching reach (both extents and a step of each at full speed) lies that way;
+// `collision` follows.
+const iws_robot_state* ciber_view(const iws_world* world, int id, iws_robot_state* scratch);
 
 struct Standing {
   Phase phase = Phase::Stopped;

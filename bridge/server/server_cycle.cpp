@@ -127,13 +127,15 @@ void Server::cycle(bool step) {
     if (a.lcm) {
       report_to(a);
     } else if (a.legacy) {  // a Ciber-Rato robot
-      if (iws_world_robot_state(world, a.robot)) send_raw(a.fd, a.addr, legacy_sense(a, ciber_view(world, a.robot)));
+      iws_robot_state scratch;
+      if (iws_world_robot_state(world, a.robot))
+        send_raw(a.fd, a.addr, legacy_sense(a, *ciber_view(world, a.robot, &scratch)));
     } else if (a.robot) {
       const iws_robot_state* s = iws_world_robot_state(world, a.robot);
       if (!s) continue;
       // A Ciber-Rato robot is told of a collision as Ciber-Rato flags it (its history too).
-      iws_robot_state view;
-      if (a.ciber) view = ciber_view(world, a.robot), s = &view;
+      iws_robot_state scratch;
+      if (a.ciber) s = ciber_view(world, a.robot, &scratch);
       iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
       m.params = &params;
       m.requested = &a.requests;
@@ -157,10 +159,11 @@ void Server::cycle(bool step) {
       }
       for (int i = 0; i < k; ++i)
         if (const Standing* st = referee->standing(ids[i])) {
-          const bool ciber = std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i]);
-          send_to(a.fd, a.addr,
-                  iwsd::robot_status(ciber ? ciber_view(world, ids[i]) : *iws_world_robot_state(world, ids[i]),
-                                     *iws_world_robot_def(world, ids[i]), time, *st));
+          iws_robot_state scratch;
+          const iws_robot_state* s = std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i])
+                                         ? ciber_view(world, ids[i], &scratch)
+                                         : iws_world_robot_state(world, ids[i]);
+          send_to(a.fd, a.addr, iwsd::robot_status(*s, *iws_world_robot_def(world, ids[i]), time, *st));
         }
     }
   }
