@@ -14,7 +14,6 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
-#include <sys/resource.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
@@ -28,25 +27,15 @@
 #include <string>
 #include <vector>
 
+#include "load_figures.hpp"
 #include "wall_clock.hpp"
 
 namespace {
 
+using iwb::cpu_us;
 using iwb::now_us;
+using iwb::percentile;
 using iwb::sleep_until_us;
-
-int64_t cpu_us() {
-  rusage ru;
-  getrusage(RUSAGE_SELF, &ru);
-  return (int64_t)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1000000 + ru.ru_utime.tv_usec +
-         ru.ru_stime.tv_usec;
-}
-
-int64_t percentile(std::vector<int64_t> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[(size_t)std::llround(p / 100.0 * (double)(v.size() - 1))];
-}
 
 struct Agent {
   int fd;

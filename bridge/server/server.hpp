@@ -29,8 +29,6 @@ constexpr double kPi = 3.14159265358979323846;
 
 // U+201C and U+201D (UTF-8) as '"'.
 std::string straight_quotes(const std::string& s);
-// The p-th percentile (0..100) of v (sorted here); 0 when empty.
-int64_t percentile(std::vector<int64_t>& v, double p);
 // A legacy binary robot's registration (22 bytes, comm 10)?
 bool is_legacy_registration(const char* data, size_t n);
 

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // One cycle: the step, every agent's Measures or status, Ciber-Rato's latencies, the status line.
 #include <arpa/inet.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,18 +10,12 @@
 
 #include "iwproto/world_report.h"
 #include "server.hpp"
+#include "load_figures.hpp"
 #include "wall_clock.hpp"
 
 namespace iwsd {
 
 using iwb::now_us;
-
-// The p-th percentile (0..100) of v (sorted here); 0 when empty.
-int64_t percentile(std::vector<int64_t>& v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[(size_t)std::llround(p / 100.0 * (double)(v.size() - 1))];
-}
 
 void Server::delay(Agent& a, const iws_robot_state& s, iwsd::MeasureInput* m) {
   const int lat[5] = {params.obstacle_latency, params.beacon_latency, params.ground_latency,
@@ -56,12 +49,9 @@ void Server::referee_pass(bool scoring) {
 }
 
 std::string Server::status_json() {
-  struct rusage ru;
-  getrusage(RUSAGE_SELF, &ru);
-  const int64_t cpu_us = (int64_t)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1000000 +
-                         ru.ru_utime.tv_usec + ru.ru_stime.tv_usec;
+  const int64_t cpu_us = iwb::cpu_us();
   std::vector<int64_t> jitter = period_error_us;
-  const long long p50 = (long long)percentile(jitter, 50), p99 = (long long)percentile(jitter, 99);
+  const long long p50 = (long long)iwb::percentile(jitter, 50), p99 = (long long)iwb::percentile(jitter, 99);
   char buf[1024];
   auto u = [](uint64_t v) { return (unsigned long long)v; };
   std::snprintf(
