@@ -2,7 +2,7 @@ add_subdirectory(protocol)
 
 # iwbridge: the boards on a pty. Its in-process world runs any firmware the scenario gives other
 # robots (doors) through the simulated backend.
-add_executable(iwbridge src/iwbridge.cpp src/bridge_pty.cpp src/bridge_world.cpp src/bridge_boards.cpp src/pty.cpp
+add_executable(iwbridge src/iwbridge.cpp src/bridge_pty.cpp src/bridge_world.cpp src/bridge_boards.cpp src/pty.cpp src/tx_queue.cpp
   src/boards.cpp src/replay.cpp src/serial_port.cpp)
 target_compile_options(iwbridge PRIVATE ${IWSIM_FP_FLAGS})
 target_link_libraries(iwbridge PRIVATE iwfw_registry iwboard iwproto util)

@@ -22,6 +22,11 @@ bool Boards::open(const std::string& path,
     *err = path + ": cannot open the boards: " + std::strerror(errno);
     return false;
   }
+  // Non-blocking: boards that stop reading (flow control, a wedged emulator) must never stop the
+  // bridge's cycle or its watchdog.
+  fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
+  tx_.clear();
+  cutter_.clear();
   if (!configure_serial(fd_, baud, err)) {
     *err = path + ": " + *err;
     ::close(fd_);
@@ -49,6 +54,12 @@ void Boards::close() {
   std::memset(&off, 0, sizeof off);
   off.type = IWP_MOTORS;  // enable 0: the motors off, not a cycle
   send(&off);
+  // The last word gets a bounded wait to reach the wire (at exit only, never in a cycle).
+  for (int tries = 0; pending() && tries < 10; ++tries) {
+    struct pollfd p = {fd_, POLLOUT, 0};
+    if (poll(&p, 1, 20) < 0 && errno != EINTR) break;
+    if (!flush()) break;
+  }
   ::close(fd_);
   fd_ = -1;
 }
@@ -58,13 +69,11 @@ bool Boards::send(iwp_msg* m) {
   m->sequence = seq_++;
   const size_t n = iwp_encode(m, frame, sizeof frame);
   if (on_frame_) on_frame_(1, frame, n);
-  for (size_t at = 0; at < n;) {
-    const ssize_t w = write(fd_, frame + at, n - at);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    at += (size_t)w;
-  }
-  return true;
+  // A command the tty has not taken yet gives way to the newer one; a full queue drops, counted.
+  const bool command = m->type == IWP_MOTORS;
+  if (command) tx_.coalesce();
+  tx_.push(frame, n, command);
+  return flush();
 }
 
 void Boards::on_msg(void* user, const iwp_msg* m) {
@@ -81,10 +90,12 @@ void Boards::on_msg(void* user, const iwp_msg* m) {
 
 bool Boards::wait_set(int timeout_ms) {
   while (!set_done_) {
-    struct pollfd p = {fd_, POLLIN, 0};
+    struct pollfd p = {fd_, (short)(POLLIN | (pending() ? POLLOUT : 0)), 0};
     const int r = poll(&p, 1, timeout_ms);
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) return false;
+    if ((p.revents & POLLOUT) && !flush()) return false;
+    if (!(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
     uint8_t buf[1024];
     const ssize_t n = read(fd_, buf, sizeof buf);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
@@ -95,14 +106,10 @@ bool Boards::wait_set(int timeout_ms) {
 }
 
 void Boards::consume(const uint8_t* buf, size_t n) {
-  for (size_t i = 0; i < n; ++i) {  // frame by frame for the capture, then decoded
-    in_frame_.push_back((char)buf[i]);
-    if (buf[i] == 0) {
-      if (on_frame_) on_frame_(0, (const uint8_t*)in_frame_.data(), in_frame_.size());
-      iwp_decoder_feed(&dec_, (const uint8_t*)in_frame_.data(), in_frame_.size(), on_msg, this);
-      in_frame_.clear();
-    }
-  }
+  cutter_.feed(buf, n, [this](const uint8_t* piece, size_t len) {  // for the capture, then decoded
+    if (on_frame_) on_frame_(0, piece, len);
+    iwp_decoder_feed(&dec_, piece, len, on_msg, this);
+  });
 }
 
 bool Boards::read_available() {

@@ -6,7 +6,9 @@
 #include <functional>
 #include <string>
 
+#include "frame_cutter.hpp"
 #include "iwproto/protocol.h"
+#include "tx_queue.hpp"
 
 namespace iwb {
 
@@ -26,9 +28,14 @@ class Boards {
   void close();
   // Sends a motor command and waits (up to timeout_ms) for the next report set.
   bool exchange(int16_t left, int16_t right, int enable, int timeout_ms);
-  // Real time: send a command without waiting; read what has arrived (false: the boards are
-  // gone); take_set() is true once per complete report set.
+  // Real time: send a command without waiting (a command the tty has not taken yet gives way to
+  // the newer one); read what has arrived (false: the boards are gone); take_set() is true once
+  // per complete report set. Writes never block: frames wait in a bounded queue (tx_queue.hpp).
   bool send_motors(int16_t left, int16_t right, int enable);
+  // Writes what the tty takes now of the queued frames; pending() says whether any wait.
+  bool flush() { return tx_.flush(fd_); }
+  bool pending() const { return !tx_.empty(); }
+  const TxQueue& tx() const { return tx_; }
   bool read_available();
   bool take_set() {
     const bool done = set_done_;
@@ -50,7 +57,8 @@ class Boards {
   bool set_done_ = false, hello_ = false;
   ReportSet reports_{};
   std::function<void(int, const uint8_t*, size_t)> on_frame_;
-  std::string in_frame_;
+  FrameCutter cutter_;
+  TxQueue tx_;
 };
 
 // Dead reckoning from encoder ticks (midpoint heading), as the chair's control software does.

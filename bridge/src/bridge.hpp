@@ -3,6 +3,7 @@
 // server's), and in augmented and real modes the real boards. The members are defined by topic in
 // bridge_pty.cpp, bridge_world.cpp and bridge_boards.cpp; iwbridge.cpp sets a Bridge up and runs it.
 #pragma once
+#include <poll.h>
 #include <signal.h>
 
 #include <cstdint>
@@ -11,11 +12,13 @@
 #include <vector>
 
 #include "boards.hpp"
+#include "frame_cutter.hpp"
 #include "iwhal/scenario.h"
 #include "iwhal/sim_control.h"
 #include "iwproto/protocol.h"
 #include "lcm_out.hpp"
 #include "pty.hpp"
+#include "tx_queue.hpp"
 #include "world_link.hpp"
 
 namespace iwb {
@@ -45,6 +48,13 @@ struct Bridge {
   int robot = 1;
   Pty pty;
   iwp_decoder dec;
+  iwp_counters totals{};  // the decoder's counters of the connections before this one
+  // Every connection's counters: the summary's.
+  iwp_counters counters() const {
+    iwp_counters c = totals;
+    iwp_counters_add(&c, &dec.counters);
+    return c;
+  }
   uint16_t seq = 0;
   bool connected = false, hung_up = false;
   bool lockstep = false;
@@ -52,6 +62,7 @@ struct Bridge {
   int64_t last_command_us = 0;  // real time: when the last motor command came
   int64_t watchdog_us = 250000;
   uint16_t faults = 0;
+  uint64_t watchdog_trips = 0, hangups = 0;  // for the summary
   double cmd[2] = {0, 0};       // real time: the latest command, fractions of full power
   LcmOut out;              // LCM messages and the capture
   // Augmented mode: the real boards, the chair's odometry, and this cycle's readings.
@@ -63,7 +74,10 @@ struct Bridge {
   Odometry odo;
   iwp_channel real_ch[IWP_MAX_CHANNELS];
   int real_n = 0;
-  std::vector<uint8_t> in_frame;  // bytes from the pty since the last delimiter (for the capture)
+  FrameCutter cutter;  // bytes from the pty cut into frames (for the capture)
+  // Frames to the control software: written without ever blocking; a controller that does not read
+  // loses report sets (coalesced or dropped, counted), never the cycle or the watchdog.
+  TxQueue tx;
   // REPORT_CONFIG from the control software: what a report set holds (STATUS always ends one) and,
   // in real time, how often one goes out (-1: every cycle; 0: only after a cycle with a command).
   // Lockstep answers every command with a set whatever the period.
@@ -82,7 +96,14 @@ struct Bridge {
   // Bytes from the control software: captured frame by frame as they came (garbage included),
   // then decoded.
   void receive(const uint8_t* data, size_t n);
-  bool send(iwp_msg* m);
+  // The bytes since the last delimiter go to the capture (a hang-up, the end of the run).
+  void finish_received();
+  // Queues a frame for the control software (`report`: part of a report set, which a newer set
+  // replaces while it waits) and writes what the pty takes now.
+  bool send(iwp_msg* m, bool report = false);
+  // Writes what the pty takes now of the queued frames.
+  void flush_pty();
+  short pty_events() const { return (short)(POLLIN | (tx.empty() ? 0 : POLLOUT)); }
   bool report_due() const;
   void maybe_report();
   void report_set();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The control software's side: frames in and out of the pty, report sets, commands, the watchdog, hang-ups.
 #include <poll.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -17,32 +18,27 @@ namespace iwb {
 
 void Bridge::receive(const uint8_t* data, size_t n) {
   if (out.active())
-    for (size_t i = 0; i < n; ++i) {
-      in_frame.push_back(data[i]);
-      if (data[i] == 0) {
-        out.frame(sim_us(), "pty", 0, in_frame.data(), in_frame.size());
-        in_frame.clear();
-      }
-    }
+    cutter.feed(data, n, [this](const uint8_t* piece, size_t len) { out.frame(sim_us(), "pty", 0, piece, len); });
   iwp_decoder_feed(&dec, data, n, on_msg, this);
 }
 
-bool Bridge::send(iwp_msg* m) {
+void Bridge::finish_received() {
+  cutter.finish([this](const uint8_t* piece, size_t len) { out.frame(sim_us(), "pty", 0, piece, len); });
+}
+
+bool Bridge::send(iwp_msg* m, bool report) {
   uint8_t frame[IWP_MAX_FRAME];
   m->sequence = seq++;
   const size_t n = iwp_encode(m, frame, sizeof frame);
-  out.frame(sim_us(), "pty", 1, frame, n);
-  for (size_t at = 0; at < n;) {
-    const ssize_t w = write(pty.master, frame + at, n - at);
-    if (w < 0 && (errno == EINTR || errno == EAGAIN)) {
-      struct pollfd p = {pty.master, POLLOUT, 0};
-      poll(&p, 1, 100);
-      continue;
-    }
-    if (w <= 0) return false;
-    at += (size_t)w;
-  }
-  return true;
+  out.frame(sim_us(), "pty", 1, frame, n);  // as queued: a frame the pty never took is counted
+  const bool queued = tx.push(frame, n, report);
+  flush_pty();
+  return queued;
+}
+
+void Bridge::flush_pty() {
+  // EIO: no one has the slave open; the read side notices the hang-up.
+  if (!tx.flush(pty.master) && errno == EIO) tx.clear();
 }
 
 bool Bridge::report_due() const {
@@ -58,6 +54,8 @@ void Bridge::maybe_report() {
 void Bridge::report_set() {
   last_set_us = sim_us();
   commanded = false;
+  // A set the control software has not begun to read gives way to this newer one.
+  if (!tx.empty()) tx.coalesce();
   // Real mode passes the boards' clock through; otherwise the world's (in lockstep augmented
   // mode the two step together).
   const uint32_t t = real_only ? boards.reports().status.u.status.time_us : (uint32_t)rd.t_us;
@@ -84,7 +82,7 @@ void Bridge::report_set() {
     for (int k = 0; k < rd.n; ++k)  // a silent server vouches for nothing
       m.u.proximity.ch[k] = rd.stale ? iwp_channel{rd.ch[k].kind, IWP_PROX_INVALID, 0} : rd.ch[k];
   }
-  if (report_mask & IWP_REPORT_PROXIMITY) send(&m);
+  if (report_mask & IWP_REPORT_PROXIMITY) send(&m, true);
   out.proximity(sim_us(), m.u.proximity.ch, m.u.proximity.count);
   std::memset(&m, 0, sizeof m);
   m.type = IWP_ENCODERS;
@@ -96,7 +94,7 @@ void Bridge::report_set() {
     m.u.encoders.left = rd.enc[0];
     m.u.encoders.right = rd.enc[1];
   }
-  if (report_mask & IWP_REPORT_ENCODERS) send(&m);
+  if (report_mask & IWP_REPORT_ENCODERS) send(&m, true);
   std::memset(&m, 0, sizeof m);
   m.type = IWP_INPUTS;
   m.u.inputs.time_us = t;
@@ -104,7 +102,7 @@ void Bridge::report_set() {
   m.u.inputs.bumper = (uint8_t)(rd.collision || (augmented && boards.reports().inputs.u.inputs.bumper));
   m.u.inputs.joy_x = (int16_t)std::lround(rd.jx * 10000.0f);
   m.u.inputs.joy_y = (int16_t)std::lround(rd.jy * 10000.0f);
-  if (report_mask & IWP_REPORT_INPUTS) send(&m);
+  if (report_mask & IWP_REPORT_INPUTS) send(&m, true);
   std::memset(&m, 0, sizeof m);
   m.type = IWP_STATUS;
   m.u.status.time_us = t;
@@ -119,7 +117,7 @@ void Bridge::report_set() {
     if (augmented) o.x = odo.x, o.y = odo.y, o.dir = odo.dir;  // the chair's pose is its odometry
     out.pose(sim_us(), o);
   }
-  send(&m);  // STATUS ends a report set
+  send(&m, true);  // STATUS ends a report set
   out.status(sim_us(), real_only ? "real" : (augmented ? "augmented" : "virtual"),
              m.u.status.flags, faults, (int64_t)cycles);
 }
@@ -171,6 +169,7 @@ bool Bridge::watchdog(int64_t now) {
     std::fprintf(stderr, "iwbridge: watchdog: no motor command for %lld ms: motors off\n",
                  (long long)(watchdog_us / 1000));
     faults |= IWP_FAULT_WATCHDOG;
+    ++watchdog_trips;
     cmd[0] = cmd[1] = 0;
   }
   if (!silent) faults &= (uint16_t)~IWP_FAULT_WATCHDOG;
@@ -179,10 +178,15 @@ bool Bridge::watchdog(int64_t now) {
 
 void Bridge::hang_up() {
   std::fprintf(stderr, "iwbridge: the control software hung up: motors off\n");
+  ++hangups;
   cmd[0] = cmd[1] = 0;
   set_motors(0, 0);
   if (boards_ok) boards.send_motors(0, 0, 1);
   connected = hung_up = false;
+  finish_received();
+  tx.clear();  // nothing queued for the last control software reaches the next one
+  tcflush(pty.master, TCOFLUSH);
+  iwp_counters_add(&totals, &dec.counters);  // the summary counts every connection
   iwp_decoder_init(&dec);
 }
 

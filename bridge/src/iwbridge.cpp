@@ -266,9 +266,12 @@ int main(int argc, char** argv) {
   while (!g_stop && !(b.hung_up && (lockstep || exit_on_hangup))) {
     if (b.augmented && !lockstep) {  // real time with real boards
       if (b.hung_up) b.hang_up();
-      struct pollfd p[2] = {{b.pty.master, POLLIN, 0}, {b.boards_ok ? b.boards.fd() : -1, POLLIN, 0}};
+      struct pollfd p[2] = {{b.pty.master, b.pty_events(), 0},
+                            {b.boards_ok ? b.boards.fd() : -1, (short)(POLLIN | (b.boards.pending() ? POLLOUT : 0)), 0}};
       poll(p, 2, 20);
+      if (p[0].revents & POLLOUT) b.flush_pty();
       if (p[0].revents & (POLLIN | POLLHUP)) b.read_pty();
+      if (b.boards_ok && (p[1].revents & POLLOUT) && !b.boards.flush()) b.lose_boards();
       if (b.boards_ok && (p[1].revents & (POLLIN | POLLHUP | POLLERR))) {
         if (!b.boards.read_available()) b.lose_boards();
         while (b.boards_ok && b.boards.take_set()) {
@@ -281,8 +284,9 @@ int main(int argc, char** argv) {
     }
     if (b.server && !lockstep) {  // virtual, real time: the server's reports pace the cycles
       if (b.hung_up) b.hang_up();
-      struct pollfd p[2] = {{b.pty.master, POLLIN, 0}, {b.wc.fd(), POLLIN, 0}};
+      struct pollfd p[2] = {{b.pty.master, b.pty_events(), 0}, {b.wc.fd(), POLLIN, 0}};
       poll(p, 2, 20);
+      if (p[0].revents & POLLOUT) b.flush_pty();
       if (p[0].revents & (POLLIN | POLLHUP)) b.read_pty();
       const int64_t now = now_us();
       if ((p[1].revents & POLLIN) && b.wc.poll(0)) {
@@ -307,16 +311,18 @@ int main(int argc, char** argv) {
       }
       timeout_ms = (int)((next_tick - now + 999) / 1000);
     }
-    struct pollfd p = {b.pty.master, POLLIN, 0};
+    struct pollfd p = {b.pty.master, b.pty_events(), 0};
     const int r = poll(&p, 1, timeout_ms);
     if (r < 0 && errno != EINTR) break;
     if (r <= 0) continue;
-    b.read_pty();
+    if (p.revents & POLLOUT) b.flush_pty();
+    if (p.revents & (POLLIN | POLLHUP | POLLERR)) b.read_pty();
   }
   b.set_motors(0, 0);  // safety: hang-up and signals stop the chair
   if (b.augmented) b.boards.close();  // its last word: motors off
   iwb::pty_close(&b.pty);
   b.wc.close();
+  b.finish_received();
   b.out.close();  // the capture ends with a whole record
   // The chair's final state: the in-process world's (with its hash), or the server's last report
   // (the server prints the world's hash).
@@ -325,18 +331,25 @@ int main(int argc, char** argv) {
   const double x = s ? s->x : b.wc.report().x, y = s ? s->y : b.wc.report().y;
   char hash[24] = "null";
   if (!b.server) std::snprintf(hash, sizeof hash, "\"%016llx\"", (unsigned long long)iws_world_hash(b.world));
-  const iwp_counters& c = b.dec.counters;
+  const iwp_counters c = b.counters();
   if (json)
     std::printf("{\"cycles\":%llu,\"frames\":%llu,\"garbage_bytes\":%llu,\"crc_errors\":%llu,"
+                "\"watchdog_trips\":%llu,\"hangups\":%llu,\"tx_coalesced\":%llu,\"tx_dropped\":%llu,"
                 "\"collisions\":%u,\"x\":%.17g,\"y\":%.17g,\"hash\":%s}\n",
                 (unsigned long long)b.cycles, (unsigned long long)c.frames,
                 (unsigned long long)c.garbage_bytes, (unsigned long long)c.crc_errors,
+                (unsigned long long)b.watchdog_trips, (unsigned long long)b.hangups,
+                (unsigned long long)b.tx.coalesced(), (unsigned long long)b.tx.dropped(),
                 collisions, x, y, hash);
   else
-    std::printf("iwbridge: %llu cycles, %llu frames in (%llu garbage bytes, %llu CRC errors); "
-                "robot %d collisions %u final (%.2f, %.2f); hash %s\n",
+    std::printf("iwbridge: %llu cycles, %llu frames in (%llu garbage bytes, %llu CRC errors), "
+                "%llu watchdog trips, %llu hang-ups, %llu report frames coalesced and %llu dropped "
+                "for a control software that did not read; robot %d collisions %u final (%.2f, "
+                "%.2f); hash %s\n",
                 (unsigned long long)b.cycles, (unsigned long long)c.frames,
-                (unsigned long long)c.garbage_bytes, (unsigned long long)c.crc_errors, robot,
+                (unsigned long long)c.garbage_bytes, (unsigned long long)c.crc_errors,
+                (unsigned long long)b.watchdog_trips, (unsigned long long)b.hangups,
+                (unsigned long long)b.tx.coalesced(), (unsigned long long)b.tx.dropped(), robot,
                 collisions, x, y, hash);
   if (b.sim) iwh_sim_destroy(b.sim);
   if (b.sc) iwh_scenario_destroy(b.sc);

@@ -236,3 +236,16 @@ int iwp_decoder_feed(iwp_decoder* d, const uint8_t* data, size_t n,
   }
   return decoded;
 }
+
+void iwp_counters_add(iwp_counters* total, const iwp_counters* c) {
+  total->frames += c->frames;
+  total->garbage_bytes += c->garbage_bytes;
+  total->cobs_errors += c->cobs_errors;
+  total->too_short += c->too_short;
+  total->crc_errors += c->crc_errors;
+  total->unknown_types += c->unknown_types;
+  total->bad_lengths += c->bad_lengths;
+  total->other_versions += c->other_versions;
+  total->oversize += c->oversize;
+  total->sequence_gaps += c->sequence_gaps;
+}

@@ -103,6 +103,8 @@ typedef struct iwp_decoder {
 } iwp_decoder;
 
 void iwp_decoder_init(iwp_decoder* d);
+/** Adds every counter of `c` to `total` (a summary over several decoders or connections). */
+void iwp_counters_add(iwp_counters* total, const iwp_counters* c);
 /** Feeds bytes; calls `on_msg(user, msg)` for each message decoded. Returns messages decoded. */
 int iwp_decoder_feed(iwp_decoder* d, const uint8_t* data, size_t n,
                      void (*on_msg)(void* user, const iwp_msg* msg), void* user);
