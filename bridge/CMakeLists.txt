@@ -3,7 +3,7 @@ add_subdirectory(protocol)
 # iwbridge: the boards on a pty. Its in-process world runs any firmware the scenario gives other
 # robots (doors) through the simulated backend.
 add_executable(iwbridge src/iwbridge.cpp src/bridge_pty.cpp src/bridge_world.cpp src/bridge_boards.cpp src/pty.cpp src/tx_queue.cpp
-  src/boards.cpp src/replay.cpp src/serial_port.cpp)
+  src/boards.cpp src/replay.cpp src/capture_reader.cpp src/serial_port.cpp)
 target_compile_options(iwbridge PRIVATE ${IWSIM_FP_FLAGS})
 target_link_libraries(iwbridge PRIVATE iwfw_registry iwboard iwproto util)
 install(TARGETS iwbridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -41,7 +41,7 @@ set(IWSIM_LCM_PYTHONPATH ${LCMGEN_DIR}/python PARENT_SCOPE)
 
 # LCM out (publishing, captures) and the world link (a robot in iwsimd's world over LCM): the
 # bridge's, the server's and the LCM link test's.
-add_library(iwlcm_link STATIC src/lcm_out.cpp src/world_link.cpp)
+add_library(iwlcm_link STATIC src/lcm_out.cpp src/world_link.cpp src/lcm_checked.cpp)
 target_compile_options(iwlcm_link PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwlcm_link PUBLIC src)
 target_link_libraries(iwlcm_link PUBLIC iwsim_lcmtypes iwproto iwsim_static)

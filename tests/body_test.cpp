@@ -40,8 +40,8 @@ TEST_CASE("body: the definition checks refuse out-of-range values with the reaso
       {"COM 1", [](iws_robot_def& r) { r.com = 1.0; }, "COM 1 is outside ]0, 1["},
       {"COM 0", [](iws_robot_def& r) { r.com = 0.0; }, "COM 0 is outside ]0, 1["},
       {"curve 1", [](iws_robot_def& r) { r.acceleration_curve = 1.0; }, "would never move"},
-      {"width 0", [](iws_robot_def& r) { r.width = 0; }, "Width 0 must be > 0"},
-      {"speed", [](iws_robot_def& r) { r.max_speed = -1; }, "MaxSpeed -1 must be > 0"},
+      {"width 0", [](iws_robot_def& r) { r.width = 0; }, "Width 0 is outside ]0, 1000] m"},
+      {"speed", [](iws_robot_def& r) { r.max_speed = -1; }, "MaxSpeed -1 is outside ]0, 100] m/s"},
       {"cone 180",
        [](iws_robot_def& r) {
          r.sensor_count = 1;

@@ -6,6 +6,10 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include <vector>
+
+#include "iwsim_register_t.h"
+#include "iwsim_world_report_t.h"
 #include "world_link.hpp"
 
 namespace {
@@ -81,6 +85,63 @@ TEST_CASE("a bridge that falls 40 cycles behind gets the newest report", "[lcm]"
   CHECK(client.report().utime == 4000000);
   CHECK(client.report().x == 0.1 * 40.0);
   CHECK(polls >= 1);
+  client.close();
+  host.close();
+}
+
+namespace {
+
+// A good message's bytes with the big-endian int32 at `at` replaced.
+std::vector<uint8_t> with_int32(std::vector<uint8_t> b, size_t at, int32_t v) {
+  for (int k = 0; k < 4; ++k) b[at + (size_t)k] = (uint8_t)((uint32_t)v >> (24 - 8 * k));
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("a REGISTER whose string length is -1 is dropped and counted; the server goes on",
+          "[lcm][hostile]") {
+  Bus server(0), agent(3);
+  std::vector<std::string> registered;
+  iwb::WorldHost host;
+  REQUIRE(host.open(&server.out, [&](int, int64_t, const std::string& xml) { registered.push_back(xml); },
+                    [](const iwb::Drive&) {}));
+  char xml[] = "<Robot Id=\"3\"/>";
+  const iwsim_register_t reg{0, 3, 42, xml};
+  const auto good = iwb::encode(reg, iwsim_register_t_encoded_size, iwsim_register_t_encode);
+  agent.out.emit("IWSIM/3/REGISTER", 0, with_int32(good, 28, -1));  // crashed iwsimd --lcm
+  agent.out.emit("IWSIM/3/REGISTER", 0, with_int32(good, 28, 1 << 30));
+  agent.out.emit("IWSIM/3/DRIVE", 0, std::vector<uint8_t>(good.begin(), good.begin() + 12));
+  agent.out.emit("IWSIM/3/REGISTER", 0, good);
+  handle_until(server.out, [&] { return !registered.empty(); });
+  REQUIRE(registered.size() == 1);
+  CHECK(registered[0] == xml);
+  CHECK(host.bad_messages() == 3);
+  host.close();
+}
+
+TEST_CASE("a WORLD whose count is -1 is dropped and counted; the bridge keeps its last report",
+          "[lcm][hostile]") {
+  Bus server(0), bridge(5);
+  iwb::WorldHost host;
+  REQUIRE(host.open(&server.out, [](int, int64_t, const std::string&) {}, [](const iwb::Drive&) {}));
+  iwb::WorldClient client;
+  std::string err;
+  REQUIRE(client.open(&bridge.out, 5, &err));
+  iwb::WorldReport r;
+  r.robot = 5, r.cycle = 1, r.utime = 100000, r.x = 2.5, r.count = 1;
+  host.report(r);
+  for (int k = 0; k < 500 && !client.has_report(); ++k) client.poll(10);
+  REQUIRE(client.report().cycle == 1);
+  int8_t kind[] = {0}, status[] = {0};
+  int32_t value[] = {5};
+  const iwsim_world_report_t m{200000, 5, 2, 9.0, 0, 0, {0, 0}, 0, 0, 1, kind, status, value};
+  const auto good = iwb::encode(m, iwsim_world_report_t_encoded_size, iwsim_world_report_t_encode);
+  server.out.emit("IWSIM/5/WORLD", 200000, with_int32(good, 65, -1));  // killed a running bridge
+  for (int k = 0; k < 500 && client.bad_messages() < 1; ++k) client.poll(10);
+  CHECK(client.bad_messages() == 1);
+  CHECK(client.report().cycle == 1);
+  CHECK(client.report().x == 2.5);
   client.close();
   host.close();
 }

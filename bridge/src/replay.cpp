@@ -5,9 +5,10 @@
 // readings (IWSIM/N/PROXIMITY_VIRTUAL) and the frames sent to the control software. For each
 // PROXIMITY frame that went out, the same merge code (iwp_merge) is given the real board frames
 // and the virtual readings that preceded it; any difference is printed and ends the replay with
-// status 1. A capture cut short (a power cut) replays up to its last whole record.
-#include <lcm/eventlog.h>
-
+// status 1. A capture cut short (a power cut) replays up to its last whole record. Nothing in the
+// capture is trusted: records are read by capture_reader.hpp and messages checked before they are
+// decoded (lcm_checked.hpp); a damaged record ends the replay and a malformed message is dropped,
+// each with a message, and either makes the replay fail (status 1) after what was whole.
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -15,7 +16,9 @@
 #include "iwproto/merge.h"
 #include "iwproto/protocol.h"
 #include "iwsim_frame_t.h"
+#include "capture_reader.hpp"
 #include "iwsim_proximity_t.h"
+#include "lcm_checked.hpp"
 #include "replay.hpp"
 
 namespace iwb {
@@ -67,46 +70,64 @@ void on_pty(void* user, const iwp_msg* m) {
 }  // namespace
 
 int replay_main(const char* path, int robot) {
-  lcm_eventlog_t* log = lcm_eventlog_create(path, "r");
-  if (!log) {
-    std::fprintf(stderr, "%s: cannot read the capture\n", path);
+  CaptureReader log;
+  std::string why;
+  if (!log.open(path, &why)) {
+    std::fprintf(stderr, "%s\n", why.c_str());
     return 2;
   }
   State s;
   iwp_decoder_init(&s.boards);
   iwp_decoder_init(&s.pty);
   const std::string prefix = "IWSIM/" + std::to_string(robot) + "/";
-  long events = 0;
-  while (!s.diverged) {
-    lcm_eventlog_event_t* ev = lcm_eventlog_read_next_event(log);
-    if (!ev) break;  // the end, or a record cut short
+  long events = 0, bad = 0;
+  CaptureRecord ev;
+  CaptureReader::Result end = CaptureReader::kEnd;
+  auto drop = [&](const std::string& reason) {
+    if (++bad <= 5)
+      std::fprintf(stderr, "%s: record at byte %llu dropped: %s\n", path,
+                   (unsigned long long)ev.offset, reason.c_str());
+  };
+  while (!s.diverged && (end = log.next(&ev, &why)) == CaptureReader::kRecord) {
     ++events;
-    s.event = ev->eventnum;
-    s.utime = ev->timestamp;
-    const std::string ch(ev->channel, (size_t)ev->channellen);
-    if (ch == prefix + "FRAME") {
+    s.event = ev.eventnum;
+    s.utime = ev.timestamp;
+    if (ev.channel == prefix + "FRAME") {
       iwsim_frame_t f;
-      if (iwsim_frame_t_decode(ev->data, 0, ev->datalen, &f) >= 0) {
-        const bool from_boards = !std::strcmp(f.port, "boards") && f.direction == 0;
-        const bool to_pty = !std::strcmp(f.port, "pty") && f.direction == 1;
-        if (from_boards) iwp_decoder_feed(&s.boards, f.data, (size_t)f.length, on_boards, &s);
-        if (to_pty) iwp_decoder_feed(&s.pty, f.data, (size_t)f.length, on_pty, &s);
-        iwsim_frame_t_decode_cleanup(&f);
+      if (!lcm_decode_checked(kFrameLayout, ev.data.data(), ev.data.size(), &f, iwsim_frame_t_decode,
+                              &why)) {
+        drop(why);
+        continue;
       }
-    } else if (ch == prefix + "PROXIMITY_VIRTUAL") {
+      const bool from_boards = !std::strcmp(f.port, "boards") && f.direction == 0;
+      const bool to_pty = !std::strcmp(f.port, "pty") && f.direction == 1;
+      if (from_boards) iwp_decoder_feed(&s.boards, f.data, (size_t)f.length, on_boards, &s);
+      if (to_pty) iwp_decoder_feed(&s.pty, f.data, (size_t)f.length, on_pty, &s);
+      iwsim_frame_t_decode_cleanup(&f);
+    } else if (ev.channel == prefix + "PROXIMITY_VIRTUAL") {
       iwsim_proximity_t p;
-      if (iwsim_proximity_t_decode(ev->data, 0, ev->datalen, &p) >= 0) {
-        s.virt_n = p.count < IWP_MAX_CHANNELS ? p.count : IWP_MAX_CHANNELS;
-        for (int k = 0; k < s.virt_n; ++k)
-          s.virt[k] = iwp_channel{(uint8_t)p.kind[k], (uint8_t)p.status[k], (uint16_t)p.value[k]};
-        s.virt_fresh = true;
-        s.sources = true;
-        iwsim_proximity_t_decode_cleanup(&p);
+      if (!lcm_decode_checked(kProximityLayout, ev.data.data(), ev.data.size(), &p,
+                              iwsim_proximity_t_decode, &why)) {
+        drop(why);
+        continue;
       }
+      s.virt_n = p.count;  // checked: at most IWP_MAX_CHANNELS
+      for (int k = 0; k < s.virt_n; ++k)
+        s.virt[k] = iwp_channel{(uint8_t)p.kind[k], (uint8_t)p.status[k], (uint16_t)p.value[k]};
+      s.virt_fresh = true;
+      s.sources = true;
+      iwsim_proximity_t_decode_cleanup(&p);
     }
-    lcm_eventlog_free_event(ev);
   }
-  lcm_eventlog_destroy(log);
+  if (end == CaptureReader::kCut)  // a power cut: what was whole replays
+    std::fprintf(stderr, "%s: %s; replayed up to it\n", path, why.c_str());
+  if (end == CaptureReader::kDamaged || bad > 0) {
+    if (end == CaptureReader::kDamaged) std::printf("%s: damaged: %s\n", path, why.c_str());
+    std::printf("%s: %ld merged readings replayed from %ld events before the damage, %ld bad "
+                "messages dropped: not verified\n",
+                path, s.merged, events, bad);
+    return 1;
+  }
   if (s.diverged) return 1;
   if (s.merged == 0) {
     std::printf("%s: no merged readings to replay (%ld events): not an augmented capture\n", path,

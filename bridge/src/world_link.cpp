@@ -57,7 +57,10 @@ int WorldClient::fd() const { return lcm_get_fileno(out_->lcm()); }
 void WorldClient::on_world(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   WorldClient* c = static_cast<WorldClient*>(user);
   iwsim_world_report_t m;
-  if (iwsim_world_report_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) return;
+  std::string why;
+  if (!lcm_decode_checked(kWorldReportLayout, rbuf->data, rbuf->data_size, &m,
+                          iwsim_world_report_t_decode, &why))
+    return c->bad_.note("iwbridge", channel, why);
   c->out_->record(channel, m.utime, rbuf->data, rbuf->data_size);
   if (m.cycle > c->report_.cycle && m.count >= 0 && m.count <= IWP_MAX_CHANNELS) {
     WorldReport& r = c->report_;
@@ -77,7 +80,10 @@ void WorldClient::on_world(const lcm_recv_buf_t* rbuf, const char* channel, void
 void WorldClient::on_registered(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   WorldClient* c = static_cast<WorldClient*>(user);
   iwsim_registered_t m;
-  if (iwsim_registered_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) return;
+  std::string why;
+  if (!lcm_decode_checked(kRegisteredLayout, rbuf->data, rbuf->data_size, &m,
+                          iwsim_registered_t_decode, &why))
+    return c->bad_.note("iwbridge", channel, why);
   c->out_->record(channel, m.utime, rbuf->data, rbuf->data_size);
   if (m.session != c->session_) {  // another bridge's answer
     iwsim_registered_t_decode_cleanup(&m);
@@ -161,12 +167,18 @@ void WorldHost::on_message(const lcm_recv_buf_t* rbuf, const char* channel, void
   const int robot = channel_robot(channel);
   if (ends_with(channel, "/REGISTER")) {
     iwsim_register_t m;
-    if (iwsim_register_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) return;
+    std::string why;
+    if (!lcm_decode_checked(kRegisterLayout, rbuf->data, rbuf->data_size, &m,
+                            iwsim_register_t_decode, &why))
+      return h->bad_.note("iwsimd", channel, why);
     if (m.robot == robot && m.xml) h->on_register_(robot, m.session, m.xml);
     iwsim_register_t_decode_cleanup(&m);
   } else {
     iwsim_drive_t m;
-    if (iwsim_drive_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) return;
+    std::string why;
+    if (!lcm_decode_checked(kDriveLayout, rbuf->data, rbuf->data_size, &m, iwsim_drive_t_decode,
+                            &why))
+      return h->bad_.note("iwsimd", channel, why);
     if (m.robot == robot)
       h->on_drive_(Drive{m.utime, m.cycle, m.robot, m.session, m.kind == 1, m.kind == 2, m.left, m.right, m.x, m.y, m.dir});
     iwsim_drive_t_decode_cleanup(&m);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "iwproto/protocol.h"
+#include "lcm_checked.hpp"
 #include "lcm_out.hpp"
 
 namespace iwb {
@@ -79,6 +80,7 @@ class WorldClient {
   bool has_report() const { return report_.cycle >= 0; }
   const WorldReport& report() const { return report_; }
   int64_t report_wall_us() const { return report_wall_us_; }  // when it came (wall clock)
+  uint64_t bad_messages() const { return bad_.count; }  // malformed, dropped (lcm_checked.hpp)
 
  private:
   static void on_world(const lcm_recv_buf_t* rbuf, const char* channel, void* user);
@@ -92,6 +94,7 @@ class WorldClient {
   bool fresh_ = false;
   bool answered_ = false;
   Registered registered_;
+  BadMessages bad_;
 };
 
 // The server's side: registrations and drives come in, reports and answers go out.
@@ -105,6 +108,7 @@ class WorldHost {
   void handle(int max_messages);  // what has come in, without waiting
   void report(const WorldReport& r);
   void registered(const Registered& r, int64_t utime);
+  uint64_t bad_messages() const { return bad_.count; }  // malformed, dropped (lcm_checked.hpp)
 
  private:
   static void on_message(const lcm_recv_buf_t* rbuf, const char* channel, void* user);
@@ -112,6 +116,7 @@ class WorldHost {
   lcm_subscription_t* sub_ = nullptr;
   OnRegister on_register_;
   OnDrive on_drive_;
+  BadMessages bad_;
 };
 
 }  // namespace iwb

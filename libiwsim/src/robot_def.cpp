@@ -92,18 +92,20 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
     return fail(err, IWS_ERR_VALUE, "Id %d is outside [0, 65535]", d->id);
   if (d->type != IWS_ROBOT_SIMULATED && d->type != IWS_ROBOT_REAL && d->type != IWS_ROBOT_DOOR)
     return fail(err, IWS_ERR_VALUE, "Type %d is none of Simulated, Real, Door", (int)d->type);
-  if (!(d->width > 0) || !std::isfinite(d->width))
-    return fail(err, IWS_ERR_VALUE, "Width %g must be > 0 m", d->width);
-  if (!(d->height > 0) || !std::isfinite(d->height))
-    return fail(err, IWS_ERR_VALUE, "Height %g must be > 0 m", d->height);
+  if (!(d->width > 0 && d->width <= IWS_MAX_BODY_SIZE))
+    return fail(err, IWS_ERR_VALUE, "Width %g is outside ]0, %g] m", d->width, IWS_MAX_BODY_SIZE);
+  if (!(d->height > 0 && d->height <= IWS_MAX_BODY_SIZE))
+    return fail(err, IWS_ERR_VALUE, "Height %g is outside ]0, %g] m", d->height, IWS_MAX_BODY_SIZE);
   if (!(d->com > 0 && d->com < 1))
     return fail(err, IWS_ERR_VALUE, "COM %g is outside ]0, 1[", d->com);
   if (d->shape != IWS_BODY_RECTANGLE && d->shape != IWS_BODY_DISC)
     return fail(err, IWS_ERR_VALUE, "body shape %d is neither a rectangle nor a disc", (int)d->shape);
-  if (!std::isfinite(d->x) || !std::isfinite(d->y) || !std::isfinite(d->dir))
-    return fail(err, IWS_ERR_VALUE, "start pose (%g, %g, %g) is not finite", d->x, d->y, d->dir);
-  if (!(d->max_speed > 0) || !std::isfinite(d->max_speed))
-    return fail(err, IWS_ERR_VALUE, "MaxSpeed %g must be > 0 m/s", d->max_speed);
+  if (!(std::fabs(d->x) <= IWS_MAX_COORD && std::fabs(d->y) <= IWS_MAX_COORD) ||
+      !std::isfinite(d->dir))
+    return fail(err, IWS_ERR_VALUE, "start pose (%g, %g, %g) is not finite or beyond %g m", d->x,
+                d->y, d->dir, IWS_MAX_COORD);
+  if (!(d->max_speed > 0 && d->max_speed <= IWS_MAX_SPEED))
+    return fail(err, IWS_ERR_VALUE, "MaxSpeed %g is outside ]0, %g] m/s", d->max_speed, IWS_MAX_SPEED);
   if (!(d->acceleration_curve >= 0 && d->acceleration_curve < 1))
     return fail(err, IWS_ERR_VALUE,
                 "AccelerationCurve %g is outside [0, 1[ (a curve of 1 would never move)",
@@ -116,8 +118,13 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
     for (int j = 0; j < i; ++j)
       if (d->sensors[j].id == s.id)
         return fail(err, IWS_ERR_VALUE, "sensor Id %d is used twice", s.id);
-    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.angle))
-      return fail(err, IWS_ERR_VALUE, "sensor %d: position or angle is not finite", s.id);
+    if (!(std::fabs(s.x) <= IWS_MAX_BODY_SIZE && std::fabs(s.y) <= IWS_MAX_BODY_SIZE) ||
+        !std::isfinite(s.angle))
+      return fail(err, IWS_ERR_VALUE, "sensor %d: position (%g, %g) beyond %g m, or angle not finite",
+                  s.id, s.x, s.y, IWS_MAX_BODY_SIZE);
+    if (!(s.model.max_range <= IWS_MAX_RANGE))
+      return fail(err, IWS_ERR_VALUE, "sensor %d: MaxRange %g m is over %g m", s.id,
+                  s.model.max_range, IWS_MAX_RANGE);
     if (!(s.cone > 0 && s.cone < kPi))
       return fail(err, IWS_ERR_VALUE, "sensor %d: Cone %g deg is outside ]0, 180[", s.id,
                   iws::rad2deg(s.cone));
@@ -128,9 +135,10 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
     if (iws_proximity_model_check(&s.model, &e) != IWS_OK)
       return fail(err, IWS_ERR_VALUE, "sensor %d: %s", s.id, e.message);
   }
-  if (!(d->encoder.wheel_radius > 0) || !std::isfinite(d->encoder.wheel_radius))
-    return fail(err, IWS_ERR_VALUE, "encoder wheel radius %g must be > 0 m",
-                d->encoder.wheel_radius);
+  if (!(d->encoder.wheel_radius >= IWS_MIN_WHEEL_RADIUS &&
+        d->encoder.wheel_radius <= IWS_MAX_WHEEL_RADIUS))
+    return fail(err, IWS_ERR_VALUE, "encoder wheel radius %g is outside [%g, %g] m",
+                d->encoder.wheel_radius, IWS_MIN_WHEEL_RADIUS, IWS_MAX_WHEEL_RADIUS);
   if (d->encoder.ticks_per_rev <= 0)
     return fail(err, IWS_ERR_VALUE, "encoder ticks per revolution %d must be > 0",
                 d->encoder.ticks_per_rev);
@@ -202,6 +210,14 @@ iws_status parse_sensor(const XmlDoc& doc, pugi::xml_node s, int index, iws_prox
       return doc.fail_at(err, IWS_ERR_VALUE, s, "Geometry",
                          "<IRSensor> Geometry=\"%s\" is neither cone nor ciberrato", g.value());
   }
+  const struct { const char* name; double v, max; } bounds[] = {
+      {"X", std::fabs(out->x), IWS_MAX_BODY_SIZE},
+      {"Y", std::fabs(out->y), IWS_MAX_BODY_SIZE},
+      {"MaxRange", out->model.max_range, IWS_MAX_RANGE}};
+  for (const auto& b : bounds)
+    if (!(b.v <= b.max))
+      return doc.fail_at(err, IWS_ERR_VALUE, s, b.name, "<IRSensor> %s=%s is beyond %g m", b.name,
+                         s.attribute(b.name).value(), b.max);
   const double cone_deg = iws::rad2deg(out->cone);
   if (!(cone_deg > 0 && cone_deg < 180))
     return doc.fail_at(err, IWS_ERR_VALUE, s, "Cone", "<IRSensor> Cone=%g is outside ]0, 180[",
@@ -261,10 +277,12 @@ iws_status parse_robot_element(const XmlDoc& doc, pugi::xml_node r, iws_robot_de
     return IWS_ERR_VALUE;
   struct Check { const char* aliases; bool ok; const char* why; };
   const Check checks[] = {
-      {"Width\0", d.width > 0, "must be > 0 m"},
-      {"Height\0Heigth\0", d.height > 0, "must be > 0 m"},
+      {"Width\0", d.width > 0 && d.width <= IWS_MAX_BODY_SIZE, "is outside ]0, 1000] m"},
+      {"Height\0Heigth\0", d.height > 0 && d.height <= IWS_MAX_BODY_SIZE, "is outside ]0, 1000] m"},
       {"COM\0COMass\0CenterOfMovement\0", d.com > 0 && d.com < 1, "is outside ]0, 1["},
-      {"MaxSpeed\0", d.max_speed > 0, "must be > 0 m/s"},
+      {"X\0", std::fabs(d.x) <= IWS_MAX_COORD, "is beyond 1e7 m"},
+      {"Y\0", std::fabs(d.y) <= IWS_MAX_COORD, "is beyond 1e7 m"},
+      {"MaxSpeed\0", d.max_speed > 0 && d.max_speed <= IWS_MAX_SPEED, "is outside ]0, 100] m/s"},
       {"AccelerationCurve\0AccerelationCurve\0",
        d.acceleration_curve >= 0 && d.acceleration_curve < 1,
        "is outside [0, 1[ (a curve of 1 would never move)"}};
@@ -296,7 +314,12 @@ iws_status parse_robot_element(const XmlDoc& doc, pugi::xml_node r, iws_robot_de
       return IWS_ERR_VALUE;
     if (!(ticks >= 1 && ticks <= 1e9) || ticks != std::floor(ticks))
       return doc.fail_at(err, IWS_ERR_VALUE, e, "TicksPerRev",
-                         "<Encoder> TicksPerRev=%g must be a whole number >= 1", ticks);
+                         "<Encoder> TicksPerRev=%g must be a whole number in [1, 1e9]", ticks);
+    const double r = d.encoder.wheel_radius;
+    if (!(r >= IWS_MIN_WHEEL_RADIUS && r <= IWS_MAX_WHEEL_RADIUS))
+      return doc.fail_at(err, IWS_ERR_VALUE, e, "WheelRadius",
+                         "<Encoder> WheelRadius=%g is outside [%g, %g] m", r, IWS_MIN_WHEEL_RADIUS,
+                         IWS_MAX_WHEEL_RADIUS);
     d.encoder.ticks_per_rev = (int)ticks;
   }
   iws_error e;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "spatial_index.hpp"
 
+#include "iwsim/base.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,13 +10,17 @@ namespace iws {
 
 GridShape GridShape::over(double width, double height, double cell) {
   GridShape g;
+  // Whatever reaches here: a cell that is not a positive finite size becomes one cell over the
+  // whole lab (the API bounds bodies and ranges; this keeps a bad value from hanging or wrapping).
+  const double whole = std::fmax(std::fmax(width, height), 1.0);
+  if (!(cell > 0 && cell <= 4 * IWS_MAX_COORD)) cell = std::isfinite(whole) ? whole : 4 * IWS_MAX_COORD;
   g.cell = cell;
   g.x0 = -cell;
   g.y0 = -cell;
   // Computed in double and bounded before the conversion: a huge lab must not overflow an int.
   auto cells = [&](double extent) {
     const double n = std::ceil((extent + 2 * cell) / cell);
-    return n >= 1 << 24 ? 1 << 24 : (n < 1 ? 1 : (int)n);
+    return n >= 1 << 24 ? 1 << 24 : (n >= 1 ? (int)n : 1);  // NaN: one cell
   };
   g.nx = cells(width);
   g.ny = cells(height);

@@ -63,6 +63,12 @@ void build_statics(iws_world* w, const iws_map* map) {
     }
 }
 
+// A pose the API takes: finite, and within IWS_MAX_COORD (a pose at 1e308 would overflow the
+// encoders and the indexes).
+bool pose_in_bounds(double x, double y, double dir) {
+  return std::fabs(x) <= IWS_MAX_COORD && std::fabs(y) <= IWS_MAX_COORD && std::isfinite(dir);
+}
+
 double sense_radius(const iws_robot_def& d) {
   double r = 0;
   for (int i = 0; i < d.sensor_count; ++i) {
@@ -72,10 +78,12 @@ double sense_radius(const iws_robot_def& d) {
   return r;
 }
 
-// A box of side `extent` overlaps at most floor(extent / cell) + 2 cells per axis.
-size_t cells_bound(double extent, double cell) {
-  size_t per_axis = (size_t)std::floor(extent / cell) + 2;
-  return per_axis * per_axis;
+// A box of side `extent` overlaps at most floor(extent / cell) + 2 cells per axis, and never more
+// cells than the grid has.
+size_t cells_bound(double extent, double cell, const iws::GridShape& grid) {
+  const double per_axis = std::floor(extent / cell) + 2;
+  const double n = per_axis * per_axis;
+  return n < (double)grid.ncells() ? (size_t)n : (size_t)grid.ncells();
 }
 
 // SensorLanes::model points into defs, whose elements move when one is inserted or erased; ids
@@ -120,7 +128,7 @@ void refit_indexes(iws_world* w, bool rebuild) {
     // One step moves a body by at most MaxSpeed * dt; half a cell more is ample for the box
     // around both bodies. A Real robot that jumps farther is indexed by its two bodies.
     m.union_extent = std::hypot(m.width, m.height) + 0.5 * cell;
-    m.cells_bound = cells_bound(m.union_extent, cell);
+    m.cells_bound = cells_bound(m.union_extent, cell, w->bodies.shape());
     reserved += 2 * m.cells_bound;
   }
   w->bodies.reserve_items(reserved);
@@ -331,8 +339,7 @@ iws_status iws_world_set_motors(iws_world* w, int id, double left, double right)
 
 iws_status iws_world_set_pose(iws_world* w, int id, double x, double y, double dir) {
   int i = w ? w->index_of(id) : -1;
-  if (i < 0 || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(dir))
-    return IWS_ERR_ARGUMENT;
+  if (i < 0 || !pose_in_bounds(x, y, dir)) return IWS_ERR_ARGUMENT;
   iws::RobotState& s = w->state.robots[(size_t)i];
   s.cmd_x = x;
   s.cmd_y = y;
@@ -350,8 +357,7 @@ iws_status iws_world_hold(iws_world* w, int id, int hold) {
 
 iws_status iws_world_place(iws_world* w, int id, double x, double y, double dir) {
   int i = w ? w->index_of(id) : -1;
-  if (i < 0 || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(dir))
-    return IWS_ERR_ARGUMENT;
+  if (i < 0 || !pose_in_bounds(x, y, dir)) return IWS_ERR_ARGUMENT;
   iws::RobotState& s = w->state.robots[(size_t)i];
   s.pub.x = x;
   s.pub.y = y;
@@ -410,7 +416,7 @@ const iws_world_def* iws_world_get_def(const iws_world* w) { return w ? &w->def 
 
 extern "C" int iws_world_pose_is_free(const iws_world* w, const iws_robot_def* d, double x,
                                       double y, double dir) {
-  if (!w || !d || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(dir)) return -1;
+  if (!w || !d || !pose_in_bounds(x, y, dir)) return -1;
   const iws::Obb b = iws::body_at(x, y, dir, d->width, d->height, d->com, d->shape);
   if (iws::touches_limits(w->width, w->height, b) ||
       iws::touches_walls(w->statics, b, nullptr, nullptr))

@@ -130,3 +130,64 @@ def test_line_noise_without_a_delimiter_does_not_grow_memory_and_is_all_captured
                  if e.channel == "IWSIM/1/FRAME"]
     sizes = [f.length for f in frames_in if f.direction == 0]
     assert sum(sizes) == (160 << 16) + len(hello) and max(sizes) <= 1024  # every byte, in bounded records
+
+
+def test_replay_of_damaged_captures_never_crashes_and_says_where(root, tmp_path):
+    import random
+    import struct
+    import subprocess
+
+    from test_bridge import augmented_run, rewrite_capture
+
+    lcm, types = lcm_types()
+    _, bridge, _ = tools()
+    _, _, _, cap = augmented_run(root, tmp_path, cycles=60)
+    good = cap.read_bytes()
+    ok = subprocess.run([bridge, "replay", str(cap)], capture_output=True, text=True, timeout=60)
+    assert ok.returncode == 0 and "identical" in ok.stdout
+    rng = random.Random(11)
+    outcomes = {}
+    for k in range(200):  # before the fix 8 of 200 such copies crashed the replay
+        b = bytearray(good)
+        for _ in range(8):
+            b[rng.randrange(len(b))] ^= 1 << rng.randrange(8)
+        copy = tmp_path / "flipped.lcmlog"
+        copy.write_bytes(bytes(b))
+        r = subprocess.run([bridge, "replay", str(copy)], capture_output=True, text=True, timeout=60)
+        assert r.returncode in (0, 1), (k, r.returncode, r.stderr[-500:])
+        outcomes[r.returncode] = outcomes.get(r.returncode, 0) + 1
+    assert outcomes.get(1, 0) > 100  # most damage is found and said
+
+    def set_int32(data, at, value):
+        return data[:at] + struct.pack(">i", value) + data[at + 4:]
+
+    for channel, offset in (("IWSIM/1/FRAME", None), ("IWSIM/1/PROXIMITY_VIRTUAL", 8 + 8 + 4)):
+        done = {"n": 0}
+
+        def edit(ch, data):
+            if ch != channel or done["n"]:
+                return data
+            done["n"] = 1
+            if offset is not None:
+                return set_int32(data, offset, -1)  # proximity_t.count = -1
+            f = types.frame_t.decode(data)  # frame_t.length = -1, after the port string
+            at = 8 + 8 + 4 + 4 + len(f.port) + 1 + 1
+            return set_int32(data, at, -1)
+
+        bad = tmp_path / "bad_length.lcmlog"
+        rewrite_capture(lcm, types, cap, bad, edit)
+        r = subprocess.run([bridge, "replay", str(bad)], capture_output=True, text=True, timeout=60)
+        assert r.returncode == 1, r.stderr
+        assert "count -1 is outside" in r.stderr and "not verified" in r.stdout
+
+    at = 0
+    for _ in range(100):  # the 100th record's offset, from the event-log format
+        chlen, dlen = struct.unpack(">ii", good[at + 20:at + 28])
+        at += 28 + chlen + dlen
+    damaged = bytearray(good)
+    damaged[at:at + 4] = b"\xff\xff\xff\xff"  # its sync word
+    copy = tmp_path / "damaged.lcmlog"
+    copy.write_bytes(bytes(damaged))
+    r = subprocess.run([bridge, "replay", str(copy)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1
+    assert f"damaged: byte {at}: no record starts here" in r.stdout and "from 100 events" in r.stdout

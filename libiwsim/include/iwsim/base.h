@@ -66,7 +66,13 @@ typedef struct iws_vec2 {
 #define IWS_MAX_SENSORS 32          /* proximity sensors per robot */
 #define IWS_MAX_NAME 20             /* robot and map name length, characters, excluding the NUL */
 #define IWS_MAX_CORNERS 4096        /* corners of one wall */
-#define IWS_MAX_LAB_SIZE 1e6        /* m: largest lab width or height; coordinates within 1e7 */
+#define IWS_MAX_LAB_SIZE 1e6        /* m: largest lab width or height */
+#define IWS_MAX_COORD 1e7           /* m: largest |coordinate| of a wall corner, a pose, a body */
+#define IWS_MAX_BODY_SIZE 1e3       /* m: largest body Width or Height, or sensor offset */
+#define IWS_MAX_RANGE 1e4           /* m: largest proximity sensor MaxRange */
+#define IWS_MAX_SPEED 100.0         /* m/s: largest MaxSpeed */
+#define IWS_MIN_WHEEL_RADIUS 1e-3   /* m: encoder wheel radius in [1e-3, 10] */
+#define IWS_MAX_WHEEL_RADIUS 10.0
 #define IWS_MAX_CURVE_POINTS 16     /* rows of a characteristic-curve table */
 #define IWS_MESSAGE_MAX_SEND 100    /* bytes in one robot-to-robot message */
 #define IWS_MESSAGE_MAX_RECEIVE 400 /* bytes a robot receives in one step */
