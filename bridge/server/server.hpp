@@ -42,6 +42,7 @@ struct Agent {
   bool panel = false;   // a <Panel/>: accepted, its commands ignored, sent nothing (as Ciber-Rato)
   bool legacy = false;  // Ciber-Rato's binary MicroRato robot (server_legacy.cpp)
   bool answered = false;
+  bool unbound = false; // its robot was removed: it is forgotten at the end of the reading
   int budget = 0;       // datagrams it may still send this cycle (a flood beyond is dropped)
   int leds = 0;
   int leds_heard = 0;   // the LEDs this cycle's Actions named (the referee's "received" flags)
@@ -108,6 +109,9 @@ struct Server {
 
   void send_to(int fd, const sockaddr_in& to, const std::string& xml);
   int new_socket();
+  // An agent's own socket, connected to the agent's address: the kernel drops whatever any other
+  // source sends to it, so a spoofing flood cannot fill the buffer the agent's Actions need.
+  int new_agent_socket(const sockaddr_in& agent);
   void refuse(const sockaddr_in& from, const std::string& why);
   // robot 0: a viewer, or with `panel` a panel.
   void accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel = false);
@@ -141,6 +145,12 @@ struct Server {
   // meanwhile) is dropped; its robot is removed, or kept stopped. One that has answered and waits
   // for the others is never dropped; viewers owe no answers and are kept.
   void drop_vanished(int64_t now);
+  // A robot leaves the world (a viewer's removal, its agent vanished): the agents bound to it are
+  // unbound, so a later robot with the same Id is never driven or told by them.
+  void remove_robot(int id);
+  // Closes and forgets the unbound agents (between readings: indexes into agents stay valid
+  // while datagrams are handled).
+  void forget_unbound();
 
   // --- robots over LCM (server_lcm.cpp) ---
   Agent* lcm_agent(int robot);

@@ -65,7 +65,7 @@ void Server::register_legacy(const char* data, const sockaddr_in& from) {
     return;
   }
   Agent a;
-  a.fd = new_socket();
+  a.fd = new_agent_socket(from);
   if (a.fd < 0) {
     iws_world_remove_robot(world, id);
     return;

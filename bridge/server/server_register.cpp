@@ -47,6 +47,15 @@ int Server::new_socket() {
   return -1;
 }
 
+int Server::new_agent_socket(const sockaddr_in& agent) {
+  const int fd = new_socket();
+  if (fd >= 0 && connect(fd, (const sockaddr*)&agent, sizeof agent) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
 void Server::refuse(const sockaddr_in& from, const std::string& why) {
   ++c.refused;
   std::fprintf(stderr, "iwsimd: registration refused: %s\n", why.c_str());
@@ -59,7 +68,7 @@ void Server::refuse(const sockaddr_in& from, const std::string& why) {
 void Server::accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel) {
   Agent a;
   a.panel = panel;
-  a.fd = new_socket();
+  a.fd = new_agent_socket(from);
   if (a.fd < 0) {
     if (robot) iws_world_remove_robot(world, robot);
     refuse(from, std::string("no socket: ") + std::strerror(errno));

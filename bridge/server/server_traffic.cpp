@@ -70,7 +70,7 @@ void Server::on_viewer(Agent& a, const char* data, size_t n) {
   else if (root == "Start") running = !finished;  // after SimTime, as Ciber-Rato: no restart
   else if (root == "Stop") running = false;
   else if (root == "AddBody") add_body(a, data, n);
-  else if (const int id = iwsd::parse_removal(data, n)) iws_world_remove_robot(world, id);
+  else if (const int id = iwsd::parse_removal(data, n)) remove_robot(id);
   else ++c.unknown_root;
 }
 
@@ -81,6 +81,7 @@ void Server::on_datagram(const char* buf, size_t n, const sockaddr_in& from, lon
   }
   if (agent_index < 0) return on_reception(buf, n, from);
   Agent* agent = &agents[(size_t)agent_index];  // afresh: a registration may grow the vector
+  if (agent->unbound) return;  // its robot is gone
   if (from.sin_addr.s_addr != agent->addr.sin_addr.s_addr || from.sin_port != agent->addr.sin_port) {
     ++c.spoofed;
     return;
@@ -132,6 +133,27 @@ void Server::receive(int timeout_ms) {
   for (size_t i = 0; i < udp_agents; ++i)
     if (!agents[i].lcm && (p[i + 2].revents & POLLIN)) drain(agents[i].fd, (long)i, kMaxReads);
   if (p[1].revents & POLLIN) host.handle(kMaxReads);
+  forget_unbound();
+}
+
+void Server::remove_robot(int id) {
+  iws_world_remove_robot(world, id);
+  for (Agent& a : agents)
+    if (a.robot == id && !a.unbound) {
+      a.unbound = true;
+      std::fprintf(stderr, "iwsimd: robot %d removed: its agent is unbound\n", id);
+    }
+}
+
+void Server::forget_unbound() {
+  for (size_t i = 0; i < agents.size();) {
+    if (!agents[i].unbound) {
+      ++i;
+      continue;
+    }
+    if (agents[i].fd >= 0) close(agents[i].fd);
+    agents.erase(agents.begin() + (long)i);
+  }
 }
 
 void Server::drop_vanished(int64_t now) {

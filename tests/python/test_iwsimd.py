@@ -99,7 +99,8 @@ def test_spoofed_malformed_and_oversize_datagrams_are_dropped_and_counted(root):
         last = gps(a.measures())
     assert last == start  # nobody but the agent drives its robot
     s = sv.finish()
-    assert s["spoofed"] == 29 and s["oversize"] == 29 and s["malformed"] == 58
+    # The agent's socket is connected to it: the kernel drops the spoofer's datagrams unread.
+    assert s["spoofed"] == 0 and s["oversize"] == 29 and s["malformed"] == 58
 
 
 def test_say_is_heard_by_a_robot_in_range(root):

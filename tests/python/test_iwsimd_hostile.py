@@ -36,3 +36,54 @@ def test_trace_refuses_a_huge_robot_file_with_its_position(iwsim, root, tmp_path
     p = iwsim("trace", "--map", root / "maps/IW_LIACC.xml", "--robot", robot, "--pose", "10,6,0",
               "--actions", "-", stdin="0.1 0.1 5\n", check=2)
     assert p.stderr.startswith(f"{robot}:2:8: ") and "Width=1e308" in p.stderr
+
+
+def test_a_removed_robots_agent_is_unbound_and_never_drives_its_successor(root):
+    sv = Server(root, "--autostart", "--no-noise", "--cycle-ms", 20)
+    old = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    old.measures()
+    v = iwclient.Agent.viewer(sv.addr)
+    v.send('<Robot Id="1" Removed="Yes"/>')
+    import time
+    time.sleep(0.2)
+    new = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))  # Id 1 is free again
+    start = new.latest_measures().find("Sensors/GPS")
+    old.drain()
+    old.sock.settimeout(0.5)
+    with pytest.raises(socket.timeout):  # before the fix it got the new robot's Measures
+        old.measures()
+    for _ in range(10):  # and its Actions (to its old socket) drove the new robot
+        try:
+            old.actions(0.15, 0.15)
+        except OSError:
+            pass  # the socket is gone: the kernel may say so
+        time.sleep(0.02)
+    m = new.latest_measures()
+    assert m.find("Sensors").get("Collision") != "Yes"
+    s = sv.finish(stop=True)
+    assert s["registrations"] == 3 and s["robots"] == 1 and s["agents"] == 2
+
+
+def test_a_spoofing_flood_on_an_agents_port_cannot_crowd_out_its_actions(root):
+    import time
+    # Real time: between cycles the server sleeps, and the flood fills what the socket holds just
+    # before each of the agent's Actions.
+    sv = Server(root, "--autostart", "--no-noise", "--cycle-ms", 50)
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    spoof = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    junk = b'<Actions LeftMotor="0" RightMotor="0"/>'  # the agent's own size: no room left for it
+    sent = answered = 0
+    for _ in range(40):  # two seconds of cycles
+        a.latest_measures()
+        for _ in range(3000):  # more than any socket buffer here holds
+            spoof.sendto(junk, a.peer)
+            sent += 1
+        a.actions(0, 0)
+        answered += 1
+        time.sleep(0.005)
+    spoof.close()
+    time.sleep(0.1)
+    s = sv.finish(stop=True)
+    # Every Action counted, none of the flood's (the kernel drops datagrams from other sources);
+    # before the fix most Actions found the socket full.
+    assert s["actions"] == answered and s["spoofed"] == 0
