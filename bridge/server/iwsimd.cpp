@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
     else if (a == "--json") json = true;
     else return usage();
   }
-  if (sv.lab_path.empty() == scenario_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 ||
+  if (sv.lab_path.empty() == scenario_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 || cycle_ms > 60000 ||
       sv.max_agents < 1 ||
       agent_timeout_ms <= 0 || min_agents < 1 || !(speed >= 0) || sv.status_every < 0 ||
       (!lockstep && speed == 0) ||

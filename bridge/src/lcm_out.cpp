@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "lcm_out.hpp"
 
+#include <sys/stat.h>
+
+#include <cstdio>
 #include <cstring>
 
 #include "iwsim_frame_t.h"
@@ -11,6 +14,29 @@
 
 namespace iwb {
 
+namespace {
+
+// A capture may replace only an empty file or an earlier capture (an LCM event log, which starts
+// with its sync word): never a world file named by mistake, nor anything that is not a file.
+bool may_replace(const std::string& path, std::string* err) {
+  struct stat st;
+  if (lstat(path.c_str(), &st) != 0) return true;  // nothing there
+  if (!S_ISREG(st.st_mode)) {
+    *err = path + ": exists and is not a regular file: refusing to write a capture over it";
+    return false;
+  }
+  if (st.st_size == 0) return true;
+  unsigned char head[4] = {0, 0, 0, 0};
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  const bool read = f && std::fread(head, 1, 4, f) == 4;
+  if (f) std::fclose(f);
+  if (read && head[0] == 0xED && head[1] == 0xA1 && head[2] == 0xDA && head[3] == 0x01) return true;
+  *err = path + ": exists and is not an LCM capture: refusing to overwrite it";
+  return false;
+}
+
+}  // namespace
+
 bool LcmOut::open(const std::string& url, const std::string& capture, int robot, std::string* err) {
   robot_ = robot;
   url_ = url;
@@ -18,6 +44,7 @@ bool LcmOut::open(const std::string& url, const std::string& capture, int robot,
     *err = "cannot open LCM " + url;
     return false;
   }
+  if (!capture.empty() && !may_replace(capture, err)) return false;
   if (!capture.empty() && !(log_ = lcm_eventlog_create(capture.c_str(), "w"))) {
     *err = capture + ": cannot write the capture";
     return false;

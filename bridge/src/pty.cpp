@@ -2,6 +2,7 @@
 #include "pty.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <pty.h>
 #include <termios.h>
 #include <unistd.h>
@@ -11,7 +12,29 @@
 
 namespace iwb {
 
+namespace {
+
+// The link may replace only a link to a pty (a bridge's, left behind): never a file, a folder or a
+// link to anything else that happens to have the name.
+bool may_replace(const std::string& link, std::string* err) {
+  struct stat st;
+  if (lstat(link.c_str(), &st) != 0) return true;  // nothing there
+  if (S_ISLNK(st.st_mode)) {
+    char target[256];
+    const ssize_t n = readlink(link.c_str(), target, sizeof target - 1);
+    if (n > 0) {
+      target[n] = 0;
+      if (!std::strncmp(target, "/dev/pts/", 9)) return true;
+    }
+  }
+  *err = link + ": exists and is not a link to a pty: refusing to replace it";
+  return false;
+}
+
+}  // namespace
+
 bool pty_open(Pty* p, const std::string& link, std::string* err) {
+  if (!link.empty() && !may_replace(link, err)) return false;
   int master = -1, slave = -1;
   char name[128];
   if (openpty(&master, &slave, name, nullptr, nullptr) != 0) {

@@ -13,9 +13,15 @@
 
 namespace {
 
+constexpr double kMaxTimeLimit = 1e6;  // s: eleven days
+constexpr double kMaxCycles = 1e9;     // a run's cycles (TimeLimit / CycleTime)
+constexpr size_t kMaxParamName = 64;   // characters
+constexpr size_t kMaxParams = 256;     // <Param> and <Waypoint> values of one robot
+
 struct Robot {
   iws_robot_def def;
   std::string firmware;                              // "" = none
+  std::string firmware_at;                           // FILE:LINE:COL of its Firmware attribute
   std::vector<std::pair<std::string, double>> params;  // in order; later ones win
 };
 
@@ -76,11 +82,17 @@ iws_status parse(const XmlDoc& doc, iwh_scenario* sc, iws_error* err) {
   if (!(seed >= 0 && seed <= 9007199254740992.0) || seed != std::floor(seed))
     return doc.fail_at(err, IWS_ERR_VALUE, root, "Seed", "Seed must be a whole number >= 0");
   sc->seed = (uint64_t)seed;
-  if (!(sc->time_limit > 0))
-    return doc.fail_at(err, IWS_ERR_VALUE, root, "TimeLimit", "TimeLimit must be > 0 s");
+  if (!(sc->time_limit > 0 && sc->time_limit <= kMaxTimeLimit))
+    return doc.fail_at(err, IWS_ERR_VALUE, root, "TimeLimit", "TimeLimit=%g is outside ]0, %g] s",
+                       sc->time_limit, kMaxTimeLimit);
   if (root.attribute("CycleTime")) sc->dt /= 1000.0;  // the file gives ms, as Ciber-Rato does
-  if (!(sc->dt > 0))
-    return doc.fail_at(err, IWS_ERR_VALUE, root, "CycleTime", "CycleTime must be > 0 ms");
+  if (!(sc->dt >= 1e-4 && sc->dt <= 60))
+    return doc.fail_at(err, IWS_ERR_VALUE, root, "CycleTime",
+                       "CycleTime=%g ms is outside [0.1, 60000] ms", sc->dt * 1000);
+  if (sc->time_limit / sc->dt > kMaxCycles)
+    return doc.fail_at(err, IWS_ERR_VALUE, root, "TimeLimit",
+                       "TimeLimit / CycleTime is %.3g cycles, over %.0g", sc->time_limit / sc->dt,
+                       kMaxCycles);
   // The map, relative to the scenario's folder.
   std::string map_path = map_attr.value();
   if (map_path.empty() || map_path[0] != '/') map_path = dir_of(sc->path) + "/" + map_path;
@@ -104,8 +116,10 @@ iws_status parse(const XmlDoc& doc, iwh_scenario* sc, iws_error* err) {
       if (!doc.number(n, "X", true, &c.x, err) || !doc.number(n, "Y", true, &c.y, err) ||
           !doc.number(n, "Radius", false, &c.radius, err))
         return IWS_ERR_VALUE;
-      if (!(c.radius > 0))
-        return doc.fail_at(err, IWS_ERR_VALUE, n, "Radius", "<Checkpoint> Radius must be > 0");
+      if (!(c.radius > 0 && c.radius <= IWS_MAX_LAB_SIZE))
+        return doc.fail_at(err, IWS_ERR_VALUE, n, "Radius", "<Checkpoint> Radius must be in ]0, 1e6] m");
+      if (!(std::fabs(c.x) <= IWS_MAX_COORD && std::fabs(c.y) <= IWS_MAX_COORD))
+        return doc.fail_at(err, IWS_ERR_VALUE, n, nullptr, "<Checkpoint> is beyond 1e7 m");
       sc->checkpoints.push_back(c);
     } else if (!std::strcmp(tag, "Robot")) {
       Robot r;
@@ -119,6 +133,7 @@ iws_status parse(const XmlDoc& doc, iwh_scenario* sc, iws_error* err) {
         if (o.def.id == r.def.id)
           return doc.fail_at(err, IWS_ERR_VALUE, n, "Id", "<Robot> Id=%d is used twice", r.def.id);
       r.firmware = n.attribute("Firmware").value();
+      if (!r.firmware.empty()) r.firmware_at = doc.where(n, "Firmware");
       int wp = 0;
       for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
         if (!std::strcmp(c.name(), "Waypoint")) {
@@ -133,10 +148,16 @@ iws_status parse(const XmlDoc& doc, iwh_scenario* sc, iws_error* err) {
           double v;
           if (!*pname || std::strpbrk(pname, ",= "))
             return doc.fail_at(err, IWS_ERR_VALUE, c, "Name", "<Param> needs a Name without , = or spaces");
+          if (std::strlen(pname) > kMaxParamName)
+            return doc.fail_at(err, IWS_ERR_LIMIT, c, "Name", "<Param> Name is longer than %d characters",
+                               (int)kMaxParamName);
           if (!doc.number(c, "Value", true, &v, err)) return IWS_ERR_VALUE;
           r.params.push_back({pname, v});
         }
       }
+      if (r.params.size() > kMaxParams)
+        return doc.fail_at(err, IWS_ERR_LIMIT, n, nullptr,
+                           "<Robot> has more than %d <Param> and <Waypoint> values", (int)kMaxParams);
       if (wp) r.params.insert(r.params.begin(), {"waypoints", (double)wp});
       sc->robots.push_back(r);
     } else if (!std::strcmp(tag, "Joystick")) {
@@ -145,7 +166,14 @@ iws_status parse(const XmlDoc& doc, iwh_scenario* sc, iws_error* err) {
       if (!doc.integer(n, "Robot", true, &robot, err) || !doc.number(n, "Time", true, &t, err) ||
           !doc.number(n, "X", false, &x, err) || !doc.number(n, "Y", false, &y, err))
         return IWS_ERR_VALUE;
-      if (t < 0) return doc.fail_at(err, IWS_ERR_VALUE, n, "Time", "<Joystick> Time is negative");
+      if (!(t >= 0 && t <= kMaxTimeLimit))
+        return doc.fail_at(err, IWS_ERR_VALUE, n, "Time", "<Joystick> Time=%g is outside [0, %g] s", t,
+                           kMaxTimeLimit);
+      for (const char* axis : {"X", "Y"}) {
+        const double v = axis[0] == 'X' ? x : y;
+        if (!(v >= -1 && v <= 1))
+          return doc.fail_at(err, IWS_ERR_VALUE, n, axis, "<Joystick> %s=%g is outside [-1, 1]", axis, v);
+      }
       if (!sc->joystick.empty() && t * 1e6 < (double)sc->joystick.back().t_us)
         return doc.fail_at(err, IWS_ERR_VALUE, n, "Time", "<Joystick> events must be in time order");
       sc->joystick.push_back({robot, (uint64_t)std::llround(t * 1e6), (float)x, (float)y});
@@ -263,7 +291,7 @@ iwh_sim* iwh_scenario_start(const iwh_scenario* sc, const iwh_firmware_entry* ta
       if (err) {
         err->status = IWS_ERR_VALUE;
         std::snprintf(err->message, sizeof err->message, "%s: robot %d: no firmware named \"%s\"",
-                      sc->path.c_str(), r.def.id, r.firmware.c_str());
+                      r.firmware_at.c_str(), r.def.id, r.firmware.c_str());
       }
       iwh_sim_destroy(sim);
       return nullptr;

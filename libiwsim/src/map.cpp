@@ -194,26 +194,38 @@ iws_status parse_params(const XmlDoc& doc, iws_params* out, iws_error* err) {
   pugi::xml_node root = doc.root();
   if (!doc.expect(root, "Parameters", err)) return IWS_ERR_PARSE;
   iws_params p = *out;
-  struct IntField { const char* name; int* field; };
-  struct RealField { const char* name; double* field; };
+  // Every number is bounded: a latency is a ring of that many states per robot, a cycle time is
+  // multiplied into microseconds. Penalties and rewards may be negative.
+  constexpr int kMaxCycles = 100000000;  // SimTime, KeyTime: about 58 days of 50 ms cycles
+  constexpr int kMaxLatency = 1000;      // cycles
+  constexpr int kMaxScore = 1000000;
+  struct IntField { const char* name; int* field; int lo, hi; };
+  struct RealField { const char* name; double* field; double hi; };
   struct SwitchField { const char* name; int* field; };
   const IntField ints[] = {
-      {"SimTime", &p.sim_time}, {"CycleTime", &p.cycle_time_ms}, {"KeyTime", &p.key_time},
-      {"NRequestsPerCycle", &p.n_requests_per_cycle}, {"ObstacleLatency", &p.obstacle_latency},
-      {"BeaconLatency", &p.beacon_latency}, {"GroundLatency", &p.ground_latency},
-      {"CompassLatency", &p.compass_latency},
+      {"SimTime", &p.sim_time, 0, kMaxCycles}, {"CycleTime", &p.cycle_time_ms, 1, 60000},
+      {"KeyTime", &p.key_time, 0, kMaxCycles},
+      {"NRequestsPerCycle", &p.n_requests_per_cycle, 0, 64},
+      {"ObstacleLatency", &p.obstacle_latency, 0, kMaxLatency},
+      {"BeaconLatency", &p.beacon_latency, 0, kMaxLatency},
+      {"GroundLatency", &p.ground_latency, 0, kMaxLatency},
+      {"CompassLatency", &p.compass_latency, 0, kMaxLatency},
       // Ciber-Rato reads the lower-case spelling; accept both.
-      {"collisionLatency", &p.collision_latency}, {"CollisionLatency", &p.collision_latency},
-      {"ReturnTimePenalty", &p.return_time_penalty},
-      {"ArrivalTimePenalty", &p.arrival_time_penalty},
-      {"CollisionWallPenalty", &p.collision_wall_penalty},
-      {"CollisionRobotPenalty", &p.collision_robot_penalty}, {"TargetReward", &p.target_reward},
-      {"HomeReward", &p.home_reward}};
-  const RealField reals[] = {{"CompassNoise", &p.compass_noise}, {"BeaconNoise", &p.beacon_noise},
-                             {"ObstacleNoise", &p.obstacle_noise},
-                             {"MotorsNoise", &p.motors_noise}, {"GPSLinNoise", &p.gps_lin_noise},
-                             {"GPSDirNoise", &p.gps_dir_noise},
-                             {"BeaconAperture", &p.beacon_aperture}};
+      {"collisionLatency", &p.collision_latency, 0, kMaxLatency},
+      {"CollisionLatency", &p.collision_latency, 0, kMaxLatency},
+      {"ReturnTimePenalty", &p.return_time_penalty, -kMaxScore, kMaxScore},
+      {"ArrivalTimePenalty", &p.arrival_time_penalty, -kMaxScore, kMaxScore},
+      {"CollisionWallPenalty", &p.collision_wall_penalty, -kMaxScore, kMaxScore},
+      {"CollisionRobotPenalty", &p.collision_robot_penalty, -kMaxScore, kMaxScore},
+      {"TargetReward", &p.target_reward, -kMaxScore, kMaxScore},
+      {"HomeReward", &p.home_reward, -kMaxScore, kMaxScore}};
+  const RealField reals[] = {{"CompassNoise", &p.compass_noise, 360},
+                             {"BeaconNoise", &p.beacon_noise, 360},
+                             {"ObstacleNoise", &p.obstacle_noise, 100},
+                             {"MotorsNoise", &p.motors_noise, 100},
+                             {"GPSLinNoise", &p.gps_lin_noise, 1000},
+                             {"GPSDirNoise", &p.gps_dir_noise, 360},
+                             {"BeaconAperture", &p.beacon_aperture, 3.1416}};  // rad
   const SwitchField switches[] = {
       {"GPS", &p.gps}, {"BeaconSensor", &p.beacon_sensor}, {"CompassSensor", &p.compass_sensor},
       {"ScoreSensor", &p.score_sensor}, {"ObstacleRequestable", &p.obstacle_requestable},
@@ -222,14 +234,15 @@ iws_status parse_params(const XmlDoc& doc, iws_params* out, iws_error* err) {
       {"CollisionRequestable", &p.collision_requestable}};
   for (const IntField& f : ints) {
     if (!doc.integer(root, f.name, false, f.field, err)) return IWS_ERR_VALUE;
-    if (root.attribute(f.name) && *f.field < 0 && std::strstr(f.name, "Penalty") == nullptr &&
-        std::strstr(f.name, "Reward") == nullptr)
-      return doc.fail_at(err, IWS_ERR_VALUE, root, f.name, "%s=%d is negative", f.name, *f.field);
+    if (root.attribute(f.name) && (*f.field < f.lo || *f.field > f.hi))
+      return doc.fail_at(err, IWS_ERR_VALUE, root, f.name, "%s=%d is outside [%d, %d]", f.name,
+                         *f.field, f.lo, f.hi);
   }
   for (const RealField& f : reals) {
     if (!doc.number(root, f.name, false, f.field, err)) return IWS_ERR_VALUE;
-    if (root.attribute(f.name) && *f.field < 0)
-      return doc.fail_at(err, IWS_ERR_VALUE, root, f.name, "%s=%g is negative", f.name, *f.field);
+    if (root.attribute(f.name) && !(*f.field >= 0 && *f.field <= f.hi))
+      return doc.fail_at(err, IWS_ERR_VALUE, root, f.name, "%s=%g is outside [0, %g]", f.name,
+                         *f.field, f.hi);
   }
   for (const SwitchField& f : switches) {
     pugi::xml_attribute a = root.attribute(f.name);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "xml_doc.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -8,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 #include <sys/stat.h>
+
+#include <vector>
 
 #include "error.hpp"
 
@@ -38,6 +41,10 @@ bool XmlDoc::load_file(const char* path, iws_error* err) {
   }
   if (S_ISDIR(st.st_mode)) {
     fail(err, IWS_ERR_IO, "%s: is a directory", source_.c_str());
+    return false;
+  }
+  if (!S_ISREG(st.st_mode)) {  // a FIFO or a device would block or never end
+    fail(err, IWS_ERR_IO, "%s: is not a regular file", source_.c_str());
     return false;
   }
   if (st.st_size > (off_t)IWS_MAX_FILE_BYTES) {
@@ -118,6 +125,34 @@ bool XmlDoc::parse(iws_error* err) {
   if (!doc_.document_element()) {
     fail(err, IWS_ERR_PARSE, "%s:1:1: no root element", source_.c_str());
     return false;
+  }
+  return no_duplicate_attributes(err);
+}
+
+bool XmlDoc::no_duplicate_attributes(iws_error* err) const {
+  // pugixml keeps both copies of an attribute given twice and every lookup finds the first: a
+  // file that says Width="28" Width="50" means nothing, so it is refused. Every element, without
+  // recursion (nesting depth is the file's to choose), names sorted (no quadratic cost).
+  std::vector<const char*> names;
+  pugi::xml_node n = doc_.document_element();
+  while (n) {
+    names.clear();
+    for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) names.push_back(a.name());
+    if (names.size() > 1) {
+      std::sort(names.begin(), names.end(), [](const char* a, const char* b) { return std::strcmp(a, b) < 0; });
+      for (size_t i = 1; i < names.size(); ++i)
+        if (!std::strcmp(names[i - 1], names[i])) {
+          fail_at(err, IWS_ERR_PARSE, n, names[i], "<%s> has the attribute %s more than once",
+                  n.name(), names[i]);
+          return false;
+        }
+    }
+    if (n.first_child()) {
+      n = n.first_child();
+      continue;
+    }
+    while (n && !n.next_sibling()) n = n.parent();
+    if (n) n = n.next_sibling();
   }
   return true;
 }

@@ -47,6 +47,7 @@ class XmlDoc {
 
  private:
   bool parse(iws_error* err);
+  bool no_duplicate_attributes(iws_error* err) const;
   void line_col(ptrdiff_t offset, int* line, int* col) const;
   ptrdiff_t attr_offset(pugi::xml_node node, const char* attr) const;
 

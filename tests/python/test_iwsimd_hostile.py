@@ -87,3 +87,21 @@ def test_a_spoofing_flood_on_an_agents_port_cannot_crowd_out_its_actions(root):
     # Every Action counted, none of the flood's (the kernel drops datagrams from other sources);
     # before the fix most Actions found the socket full.
     assert s["actions"] == answered and s["spoofed"] == 0
+
+
+@pytest.mark.parametrize("attr", ['ObstacleLatency="100000000"', 'CycleTime="2147483647"',
+                                  'CycleTime="0"', 'SimTime="-1"', 'CompassNoise="1e300"'])
+def test_out_of_range_parameters_are_refused_at_their_position(root, tmp_path, iwsim, attr):
+    import os
+    import subprocess
+    from iwsimd_harness import GRID, LAB, free_port
+    params = tmp_path / "params.xml"
+    params.write_text(f'<Parameters KeyTime="100"\n  {attr}/>\n')
+    name = attr.split("=")[0]
+    check = iwsim("map", "check", params)
+    assert check.returncode == 1 and f"{params}:2:3: " in check.stdout + check.stderr
+    r = subprocess.run([os.environ["IWSIMD"], "--lab", root / LAB, "--grid", root / GRID,
+                        "--param", params, "--port", str(free_port())], capture_output=True, text=True,
+                       timeout=10)
+    assert r.returncode == 2
+    assert r.stderr.startswith(f"{params}:2:3: ") and f"{name}=" in r.stderr and "outside" in r.stderr
