@@ -59,10 +59,11 @@ target_include_directories(iwsimd_floor PRIVATE src)  # wall_clock.hpp
 
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
 # Ciber-Rato's referee (states, score, the way back): a library of its own so its tests link it.
-add_library(iwsimd_referee STATIC server/referee.cpp server/path_graph.cpp)
+add_library(iwsimd_referee STATIC server/referee.cpp server/path_graph.cpp server/way_backs.cpp)
+find_package(Threads REQUIRED)
 target_compile_options(iwsimd_referee PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd_referee PUBLIC server)
-target_link_libraries(iwsimd_referee PUBLIC iwsim_internal)  # libiwsim's plane geometry
+target_link_libraries(iwsimd_referee PUBLIC iwsim_internal Threads::Threads)  # libiwsim's plane geometry
 
 # Its messages (parsing what agents send, writing what the server sends): a library so tests link it.
 add_library(iwsimd_messages STATIC server/messages.cpp server/text_out.cpp)

@@ -116,3 +116,45 @@ TEST_CASE("limits: a grid over a bad cell size is one cell, never a hang or a wr
   const iws::GridShape fine = iws::GridShape::over(28, 14, 1e-300);  // many cells, capped
   CHECK(fine.nx == 1 << 24);
 }
+
+namespace {
+
+std::string lab_error(const std::string& text) {
+  iws_map* m = nullptr;
+  iws_error err;
+  const iws_status st = iws_map_load_lab_buffer(text.data(), text.size(), "lab.xml", &m, &err);
+  iws_map_destroy(m);
+  REQUIRE(st != IWS_OK);
+  return err.message;
+}
+
+}  // namespace
+
+TEST_CASE("limits: labs are bounded: far walls, huge rows, too many corners", "[limits][map]") {
+  CHECK_THAT(lab_error("<Lab Width=\"28\" Height=\"14\">\n<Wall><Corner X=\"2.8e6\" Y=\"1\"/>"
+                       "<Corner X=\"2.8e6\" Y=\"2\"/><Corner X=\"2.9e6\" Y=\"2\"/></Wall></Lab>"),
+             StartsWith("lab.xml:2:7: ") && Contains("farther from the lab"));
+  CHECK_THAT(lab_error("<Lab Width=\"28\" Height=\"14\"><Wall><Corner X=\"1e300\" Y=\"1\"/>"
+                       "<Corner X=\"1\" Y=\"2\"/><Corner X=\"2\" Y=\"2\"/></Wall></Lab>"),
+             Contains("farther from the lab"));
+  CHECK_THAT(lab_error("<Lab Width=\"28\" Height=\"14\"><Row Pos=\"2147483647\" Pattern=\"|\"/></Lab>"),
+             Contains("Pos=2147483647 is outside"));
+  // One row of a 4 MiB file: refused at once, not 475 MB of walls.
+  const std::string wide = "<Lab Width=\"28\" Height=\"14\"><Row Pos=\"0\" Pattern=\"" +
+                           std::string(4000000, '|') + "\"/></Lab>";
+  CHECK_THAT(lab_error(wide), Contains("Pattern has 4000000 columns"));
+  // As wide as a lab may be, its rows still stop at the map's corner budget.
+  std::string rows = "<Lab Width=\"1000000\" Height=\"14\">";
+  for (int k = 0; k < 4; ++k) rows += "<Row Pos=\"" + std::to_string(2 * k) + "\" Pattern=\"" + std::string(30000, '|') + "\"/>";
+  CHECK_THAT(lab_error(rows + "</Lab>"), Contains("more than 262144 corners"));
+  // The API keeps the same budget.
+  iws_error err;
+  MapPtr map = empty_map(100, 100);
+  int added = 0;
+  while (iws_map_add_box(map.get(), 1, 1, 1, 2, 2, &err) == IWS_OK) ++added;
+  CHECK(added == IWS_MAX_MAP_CORNERS / 4);
+  CHECK_THAT(err.message, Contains("more than 262144 corners"));
+  iws_vec2 far[3] = {{0, 0}, {1e7, 0}, {0, 1}};
+  MapPtr small = empty_map(10, 10);
+  CHECK(iws_map_add_wall(small.get(), 1, far, 3, &err) == IWS_ERR_VALUE);
+}

@@ -251,3 +251,31 @@ TEST_CASE("referee: the returning LED away from a target finishes; returning at 
   cycle(b, 15, 3, 0, /*sim_time=*/time + 1);  // the last cycle, still returning
   CHECK(ref.standing(b)->score == before + 15);
 }
+
+TEST_CASE("referee: ways back are bounded: a huge lab has none, a flood of sizes keeps few graphs",
+          "[referee][limits]") {
+  iws_error err;
+  MapPtr huge = empty_map(1000, 1000);
+  for (int k = 0; k < 1100; ++k) {  // 4400 corners
+    const double x = 1 + (k % 30) * 30, y = 1 + (k / 30) * 20;
+    REQUIRE(iws_map_add_box(huge.get(), 1, x, y, x + 1, y + 1, &err) == IWS_OK);
+  }
+  iwsd::WayBacks none(huge.get());
+  CHECK_FALSE(none.enabled());
+  none.enter(1, 0.5, {500, 500});
+  CHECK(std::isinf(none.distance(1, {501, 500})));
+
+  MapPtr lab = block_lab();
+  iwsd::WayBacks ways(lab.get());
+  REQUIRE(ways.enabled());
+  for (int id = 1; id <= 60; ++id) {  // sixty robots of sixty sizes come and go
+    ways.enter(id, 0.2 + 0.001 * id, {5, 3});
+    CHECK(ways.cached() <= (size_t)iwsd::WayBacks::kMaxCached);
+    CHECK(ways.builders() <= (size_t)iwsd::WayBacks::kMaxCached);
+    if (id % 2) CHECK(ways.distance(id, {5, 3}) == 0);  // its own start: no way to go
+    ways.forget(id);
+  }
+  ways.enter(99, 0.3, {5, 3});  // the same answer as a graph built on the spot
+  const iwsd::PathGraph direct(lab.get(), 0.3);
+  CHECK(ways.distance(99, {15, 3}) == direct.distance(direct.field_to({5, 3}), {15, 3}));
+}

@@ -249,16 +249,19 @@ std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int t
   return out;
 }
 
-std::string lab_xml(const iws_map* map) {
+std::string lab_xml(const iws_map* map, bool compact) {
+  const char* t1 = compact ? "" : "\t";
+  const char* t2 = compact ? "" : "\t\t";
+  const char* nl = compact ? "" : "\n";
   std::string out = "<Lab Name=\"" + std::string(iws_map_name(map)) + "\" Height=\"" +
-                    g(iws_map_height(map)) + "\" Width=\"" + g(iws_map_width(map)) + "\">\n";
+                    g(iws_map_height(map)) + "\" Width=\"" + g(iws_map_width(map)) + "\">" + nl;
   for (int i = 0; i < iws_map_beacon_count(map); ++i) {
     const iws_beacon b = iws_map_beacon(map, i);
-    out += "\t<Beacon X=\"" + g(b.x) + "\" Y=\"" + g(b.y) + "\" Height=\"" + g(b.height) + "\"/>\n";
+    out += t1 + std::string("<Beacon X=\"") + g(b.x) + "\" Y=\"" + g(b.y) + "\" Height=\"" + g(b.height) + "\"/>" + nl;
   }
   for (int i = 0; i < iws_map_target_count(map); ++i) {
     const iws_target t = iws_map_target(map, i);
-    out += "\t<Target X=\"" + g(t.x) + "\" Y=\"" + g(t.y) + "\" Radius=\"" + g(t.radius) + "\"/>\n";
+    out += t1 + std::string("<Target X=\"") + g(t.x) + "\" Y=\"" + g(t.y) + "\" Radius=\"" + g(t.radius) + "\"/>" + nl;
   }
   std::vector<iws_vec2> pts;
   for (int i = 0; i < iws_map_wall_count(map); ++i) {
@@ -266,11 +269,15 @@ std::string lab_xml(const iws_map* map) {
     const int n = iws_map_wall(map, i, &h, nullptr, 0);
     pts.resize((size_t)n);
     iws_map_wall(map, i, &h, pts.data(), n);
-    out += "\t<Wall Height=\"" + g(h) + "\">\n";
-    for (const iws_vec2& p : pts) out += "\t\t<Corner X=\"" + g(p.x) + "\" Y=\"" + g(p.y) + "\"/>\n";
-    out += "\t</Wall>\n";
+    out += t1 + std::string("<Wall Height=\"") + g(h) + "\">" + nl;
+    for (const iws_vec2& p : pts) out += t2 + std::string("<Corner X=\"") + g(p.x) + "\" Y=\"" + g(p.y) + "\"/>" + nl;
+    out += t1 + std::string("</Wall>") + nl;
   }
   return out + "</Lab>\n";
+}
+
+std::string lab_refused(const std::string& why) {
+  return "<LabRefused Reason=\"" + attribute_text(why) + "\"/>\n";
 }
 
 std::string grid_xml(const iws_grid& gr) {

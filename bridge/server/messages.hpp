@@ -70,7 +70,10 @@ std::string measures(const MeasureInput& m);
 // (For a Ciber-Rato robot, pass ciber_view's state: its Collision as Ciber-Rato flags it.)
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
                          const Standing& standing);
-std::string lab_xml(const iws_map* map);
+// The lab for a viewer's LabReq; compact: without indentation and line breaks (for a lab whose
+// indented form does not fit in one datagram).
+std::string lab_xml(const iws_map* map, bool compact = false);
+std::string lab_refused(const std::string& why);  // to a viewer whose LabReq cannot be answered
 std::string grid_xml(const iws_grid& g);
 
 }  // namespace iwsd

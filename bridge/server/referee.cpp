@@ -92,13 +92,13 @@ void Referee::sync(const iws_world* world) {
     s.penalties = kVisitReward * targets + kReturnReward;
     s.score = s.penalties;
     s.collided = st->collision != 0;
-    // The way back's graph and field now, not at the return: on a large map building them takes
-    // a while (0.9 s for the 394-wall generated world), better spent on entering than mid-run.
-    if (targets > 0) way_back(ids[i], s, s.start.x, s.start.y);
+    // The way back's graph starts building now, off the cycle (way_backs.hpp): on a large map it
+    // takes a while (0.9 s for the 394-wall generated world).
+    if (targets > 0) ways_.enter(ids[i], s.radius, s.start);
     next.push_back(std::move(s));
   }
   for (int id : ids_)
-    if (!std::binary_search(ids, ids + k, id)) fields_.erase(id);  // a robot that left is forgotten
+    if (!std::binary_search(ids, ids + k, id)) ways_.forget(id);  // a robot that left is forgotten
   ids_ = std::move(next_ids);
   standings_ = std::move(next);
 }
@@ -122,13 +122,7 @@ bool Referee::all_visited(const Standing& s) const {
   return visited_count(s) == (int)s.visited.size();
 }
 
-double Referee::way_back(int id, Standing& s, double x, double y) {
-  std::unique_ptr<PathGraph>& g = graphs_[s.radius];
-  if (!g) g = std::make_unique<PathGraph>(map_, s.radius);
-  auto f = fields_.find(id);
-  if (f == fields_.end()) f = fields_.emplace(id, g->field_to(s.start)).first;
-  return g->distance(f->second, {x, y});
-}
+double Referee::way_back(int id, double x, double y) { return ways_.distance(id, {x, y}); }
 
 void Referee::score(const iws_world* world, int id, int leds, bool returning_heard, int time, int sim_time) {
   Standing* found = find(id);
@@ -160,11 +154,11 @@ void Referee::score(const iws_world* world, int id, int leds, bool returning_hea
   auto way_back_term = [&]() -> int {
     const double w = s.way_back_at_start;
     if (!(w > 0) || !std::isfinite(w)) return 0;
-    const double now = way_back(id, s, st->x, st->y);
+    const double now = way_back(id, st->x, st->y);
     return std::isfinite(now) ? (int)(kWayBackScale * now / w) : kWayBackScale;
   };
   auto begin_return = [&] {
-    s.way_back_at_start = way_back(id, s, st->x, st->y);
+    s.way_back_at_start = way_back(id, st->x, st->y);
     s.return_start = time;
     s.returning_time = 0;
   };

@@ -32,6 +32,7 @@
 
 #include "iwsim/iwsim.h"
 #include "path_graph.hpp"
+#include "way_backs.hpp"
 
 namespace iwsd {
 
@@ -76,7 +77,7 @@ struct Standing {
 
 class Referee {
  public:
-  Referee(const iws_map* map, const iws_params& params) : map_(map), params_(params) {}
+  Referee(const iws_map* map, const iws_params& params) : map_(map), params_(params), ways_(map) {}
 
   // Robots that appeared in the world enter (their start: where they are now; score 100 * (1 +
   // targets)); robots that left are forgotten. Call before each cycle's step.
@@ -97,7 +98,7 @@ class Referee {
  private:
   int target_at(const Standing& s, double x, double y) const;  // first target holding it, or -1
   bool all_visited(const Standing& s) const;
-  double way_back(int id, Standing& s, double x, double y);
+  double way_back(int id, double x, double y);
 
   Standing* find(int id);
 
@@ -107,8 +108,7 @@ class Referee {
   // robot's is looked up several times a cycle.
   std::vector<int> ids_;
   std::vector<Standing> standings_;
-  std::map<int, PathGraph::Field> fields_;               // per robot: the way back to its start
-  std::map<double, std::unique_ptr<PathGraph>> graphs_;  // per clearance, built when a robot enters
+  WayBacks ways_;  // per robot: the way back to its start, built off the cycle
 };
 
 }  // namespace iwsd

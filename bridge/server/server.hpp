@@ -25,6 +25,7 @@
 namespace iwsd {
 
 constexpr size_t kMaxDatagram = 1023;  // what Ciber-Rato reads; longer ones are counted and dropped
+constexpr size_t kMaxReply = 65507;    // the largest UDP datagram over IPv4, with its NUL
 constexpr double kPi = 3.14159265358979323846;
 
 // U+201C and U+201D (UTF-8) as '"'.
@@ -58,7 +59,7 @@ struct Agent {
 struct Counters {
   uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
            spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0,
-           bodies_added = 0, requests_refused = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
+           bodies_added = 0, requests_refused = 0, unsendable = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
 };
 
 struct Server {
@@ -132,6 +133,9 @@ struct Server {
   // any robot does (<Robot Id="N" Removed="Yes"/>).
   void add_body(const Agent& viewer, const char* data, size_t n);
   void on_viewer(Agent& a, const char* data, size_t n);
+  // The lab for a LabReq: indented, compact when that does not fit one datagram, else refused
+  // with the reason (<LabRefused Reason="..."/>), logged and counted (`unsendable`).
+  void send_lab(const Agent& viewer);
   // One datagram from the reception port (agent < 0) or from agent `agent`'s socket.
   void on_datagram(const char* buf, size_t n, const sockaddr_in& from, long agent_index);
   // Reads up to `max` datagrams from a socket, kBatch a call (recvmmsg: one call in the common

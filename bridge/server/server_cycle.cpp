@@ -52,7 +52,7 @@ std::string Server::status_json() {
   const int64_t cpu_us = iwb::cpu_us();
   std::vector<int64_t> jitter = period_error_us;
   const long long p50 = (long long)iwb::percentile(jitter, 50), p99 = (long long)iwb::percentile(jitter, 99);
-  char buf[1024];
+  char buf[2048];
   auto u = [](uint64_t v) { return (unsigned long long)v; };
   std::snprintf(
       buf, sizeof buf,
@@ -60,12 +60,14 @@ std::string Server::status_json() {
       "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
       "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
       "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
-      "\"stray_drives\":%llu,\"bodies_added\":%llu,\"requests_refused\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
+      "\"stray_drives\":%llu,\"lcm_malformed\":%llu,\"bodies_added\":%llu,\"requests_refused\":%llu,"
+      "\"unsendable\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
       "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld,\"hash\":\"%016llx\"}",
       time, finished ? "true" : "false", iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
       u(c.malformed), u(c.unknown_root), u(c.oversize), u(c.spoofed), u(c.flooded), u(c.actions),
       u(c.lockstep_timeouts), u(c.vanished), u(c.lcm_registrations), u(c.lcm_drives),
-      u(c.lcm_resends), u(c.stray_drives), u(c.bodies_added), u(c.requests_refused), (long long)cpu_us, u(robot_cycles), p50, p99,
+      u(c.lcm_resends), u(c.stray_drives), u(host.bad_messages()), u(c.bodies_added),
+      u(c.requests_refused), u(c.unsendable), (long long)cpu_us, u(robot_cycles), p50, p99,
       u(iws_world_hash(world)));
   return buf;
 }

@@ -59,13 +59,26 @@ void Server::add_body(const Agent& viewer, const char* data, size_t n) {
   send_to(viewer.fd, viewer.addr, "<BodyAdded Id=\"" + std::to_string(id) + "\"/>\n");
 }
 
+void Server::send_lab(const Agent& viewer) {
+  std::string xml = iwsd::lab_xml(map);
+  if (xml.size() + 1 > kMaxReply) xml = iwsd::lab_xml(map, true);
+  if (xml.size() + 1 > kMaxReply) {
+    ++c.unsendable;
+    const std::string why = "the lab is " + std::to_string(xml.size() + 1) +
+                            " bytes, over one datagram's " + std::to_string(kMaxReply);
+    std::fprintf(stderr, "iwsimd: LabReq not answered: %s\n", why.c_str());
+    return send_to(viewer.fd, viewer.addr, iwsd::lab_refused(why));
+  }
+  send_to(viewer.fd, viewer.addr, xml);
+}
+
 void Server::on_viewer(Agent& a, const char* data, size_t n) {
   std::string root;
   if (!iwsd::parse_root(data, n, &root)) {
     ++c.malformed;
     return;
   }
-  if (root == "LabReq") send_to(a.fd, a.addr, iwsd::lab_xml(map));
+  if (root == "LabReq") send_lab(a);
   else if (root == "GridReq") send_to(a.fd, a.addr, iwsd::grid_xml(grid));
   else if (root == "Start") running = !finished;  // after SimTime, as Ciber-Rato: no restart
   else if (root == "Stop") running = false;

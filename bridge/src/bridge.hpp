@@ -105,7 +105,12 @@ struct Bridge {
   void flush_pty();
   short pty_events() const { return (short)(POLLIN | (tx.empty() ? 0 : POLLOUT)); }
   bool report_due() const;
+  // A report set when one is due; with no control software connected, the pose and the status
+  // still go to LCM and the capture (no hole while a controller is away).
   void maybe_report();
+  uint16_t status_flags() const;
+  void publish_pose();   // the chair's pose on LCM (the world's, or augmented the odometry)
+  void publish_state();  // the pose and the status, without a report set
   void report_set();
   void handle(const iwp_msg& m);
   // The watchdog: true while the control software is silent (or not there). Raising the fault

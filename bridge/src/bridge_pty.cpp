@@ -49,6 +49,26 @@ bool Bridge::report_due() const {
 
 void Bridge::maybe_report() {
   if (connected && report_due()) report_set();
+  else if (!connected) publish_state();  // no one on the pty: LCM and the capture still hear
+}
+
+uint16_t Bridge::status_flags() const {
+  return (uint16_t)((faults & IWP_FAULT_WATCHDOG ? 0 : IWP_STATUS_MOTORS_ENABLED) |
+                    (lockstep ? IWP_STATUS_LOCKSTEP : 0) |
+                    (rd.stale && !real_only ? IWP_STATUS_VIRTUAL_STALE : 0));
+}
+
+void Bridge::publish_pose() {
+  if (server) return;  // the server publishes it
+  iws_robot_state o = *iws_world_robot_state(world, robot);
+  if (augmented) o.x = odo.x, o.y = odo.y, o.dir = odo.dir;  // the chair's pose is its odometry
+  out.pose(sim_us(), o);
+}
+
+void Bridge::publish_state() {
+  publish_pose();
+  out.status(sim_us(), real_only ? "real" : (augmented ? "augmented" : "virtual"), status_flags(),
+             faults, (int64_t)cycles);
 }
 
 void Bridge::report_set() {
@@ -106,17 +126,11 @@ void Bridge::report_set() {
   std::memset(&m, 0, sizeof m);
   m.type = IWP_STATUS;
   m.u.status.time_us = t;
-  m.u.status.flags = (uint16_t)((faults & IWP_FAULT_WATCHDOG ? 0 : IWP_STATUS_MOTORS_ENABLED) |
-                                (lockstep ? IWP_STATUS_LOCKSTEP : 0) |
-                                (rd.stale && !real_only ? IWP_STATUS_VIRTUAL_STALE : 0));
+  m.u.status.flags = status_flags();
   m.u.status.faults = faults;
   // The pose goes out before STATUS ends the set: a control software that stops after its
   // last cycle and hangs up must not race the last pose. With --server the server publishes it.
-  if (!server) {
-    iws_robot_state o = *iws_world_robot_state(world, robot);
-    if (augmented) o.x = odo.x, o.y = odo.y, o.dir = odo.dir;  // the chair's pose is its odometry
-    out.pose(sim_us(), o);
-  }
+  publish_pose();
   send(&m, true);  // STATUS ends a report set
   out.status(sim_us(), real_only ? "real" : (augmented ? "augmented" : "virtual"),
              m.u.status.flags, faults, (int64_t)cycles);

@@ -11,7 +11,7 @@
 //
 //   iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] [--seed N]
 //            [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL] [--capture FILE]
-//            [--json]
+//            [--capture-limit-mb N] [--json]
 //
 // --server CHAIR.xml (virtual or augmented): the world is the world server's (iwsimd --lcm), joined
 // over LCM (world_link.hpp) instead of a scenario in this process; its reports pace real time.
@@ -60,7 +60,7 @@ int usage() {
   std::fprintf(stderr,
                "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] "
                "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
-               "       [--capture FILE.lcmlog] [--json]\n"
+               "       [--capture FILE.lcmlog [--capture-limit-mb N]] [--json]\n"
                "       iwbridge --mode virtual|augmented --server CHAIR.xml --lcm URL --pty LINK ... "
                "[--server-timeout-ms 2000]\n"
                "       iwbridge --mode augmented|real --boards TTY [--baud 115200] ... [--lockstep]\n"
@@ -191,6 +191,7 @@ int main(int argc, char** argv) {
   bool lockstep = false, json = false, exit_on_hangup = false;
   std::string lcm_url, capture, boards_path, chair_path;
   long watchdog_ms = 250, server_timeout_ms = 2000, baud = 115200;
+  double capture_limit_mb = 0;
   iwh_run_options opts{0, 0, -1, 0, 0};
   int robot = 1;
   for (int i = 1; i < argc; ++i) {
@@ -206,6 +207,7 @@ int main(int argc, char** argv) {
     else if (a == "--exit-on-hangup") exit_on_hangup = true;
     else if (a == "--lcm" && i + 1 < argc) lcm_url = value();
     else if (a == "--capture" && i + 1 < argc) capture = value();
+    else if (a == "--capture-limit-mb" && i + 1 < argc) capture_limit_mb = std::atof(value());
     else if (a == "--boards" && i + 1 < argc) boards_path = value();
     else if (a == "--watchdog-ms" && i + 1 < argc) watchdog_ms = std::atol(value());
     else if (a == "--server" && i + 1 < argc) chair_path = value();
@@ -220,7 +222,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (world_path.empty() == chair_path.empty() || link.empty()) return usage();
-  if (watchdog_ms <= 0 || server_timeout_ms <= 0) return usage();
+  if (watchdog_ms <= 0 || server_timeout_ms <= 0 || !(capture_limit_mb >= 0 && capture_limit_mb <= 1e7))
+    return usage();
   if (!iwb::is_standard_baud(baud)) {
     std::fprintf(stderr, "iwbridge: --baud %ld is not a standard rate (9600, 19200, 38400, 57600, "
                          "115200, ...)\n", baud);
@@ -241,6 +244,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "iwbridge: %s\n", perr.c_str());
     return 1;
   }
+  b.out.set_capture_limit((uint64_t)(capture_limit_mb * 1048576.0));
   const int status = b.server ? join_server(b, chair_path) : load_world(b, world_path, opts);
   if (status) return status;
   if (b.augmented) {
@@ -335,12 +339,13 @@ int main(int argc, char** argv) {
   if (json)
     std::printf("{\"cycles\":%llu,\"frames\":%llu,\"garbage_bytes\":%llu,\"crc_errors\":%llu,"
                 "\"watchdog_trips\":%llu,\"hangups\":%llu,\"tx_coalesced\":%llu,\"tx_dropped\":%llu,"
+                "\"capture_dropped\":%llu,"
                 "\"collisions\":%u,\"x\":%.17g,\"y\":%.17g,\"hash\":%s}\n",
                 (unsigned long long)b.cycles, (unsigned long long)c.frames,
                 (unsigned long long)c.garbage_bytes, (unsigned long long)c.crc_errors,
                 (unsigned long long)b.watchdog_trips, (unsigned long long)b.hangups,
                 (unsigned long long)b.tx.coalesced(), (unsigned long long)b.tx.dropped(),
-                collisions, x, y, hash);
+                (unsigned long long)b.out.capture_dropped(), collisions, x, y, hash);
   else
     std::printf("iwbridge: %llu cycles, %llu frames in (%llu garbage bytes, %llu CRC errors), "
                 "%llu watchdog trips, %llu hang-ups, %llu report frames coalesced and %llu dropped "

@@ -80,6 +80,14 @@ void LcmOut::record(const std::string& ch, int64_t utime, const void* data, size
 
 void LcmOut::write_event(const std::string& ch, int64_t utime, const void* data, size_t n) {
   if (!log_) return;
+  const uint64_t bytes = 28 + ch.size() + n;  // the record's header, channel and data
+  if (capture_limit_ > 0 && captured_ + bytes > capture_limit_) {
+    if (capture_dropped_++ == 0)
+      std::fprintf(stderr, "iwbridge: the capture reached its limit of %llu bytes: later records "
+                           "are dropped (counted)\n", (unsigned long long)capture_limit_);
+    return;
+  }
+  captured_ += bytes;
   lcm_eventlog_event_t ev;
   std::memset(&ev, 0, sizeof ev);
   ev.eventnum = event_++;

@@ -26,6 +26,10 @@ class LcmOut {
   bool open(const std::string& url, const std::string& capture, int robot, std::string* err);
   void close();
   bool active() const { return lcm_ || log_; }
+  // The capture stops growing at `bytes` (0: no limit): later records are dropped and counted, so
+  // a controller flooding the pty cannot fill the disk. The capture stays whole and readable.
+  void set_capture_limit(uint64_t bytes) { capture_limit_ = bytes; }
+  uint64_t capture_dropped() const { return capture_dropped_; }
 
   void pose(int64_t utime, const iws_robot_state& s);
   void motors(int64_t utime, double left, double right, int enable);
@@ -56,6 +60,7 @@ class LcmOut {
   lcm_eventlog_t* log_ = nullptr;
   int robot_ = 0;
   int64_t event_ = 0;
+  uint64_t capture_limit_ = 0, captured_ = 0, capture_dropped_ = 0;
 };
 
 // Encodes a generated type into bytes (the same for publishing and for the capture).

@@ -19,11 +19,29 @@ constexpr double kRowWallHeight = 4.0;
 constexpr double kDefaultWallHeight = 4.0;    // Ciber-Rato's default for <Wall>
 constexpr double kDefaultTargetRadius = 2.0;  // Ciber-Rato's default for <Target>
 
-void add_rect(iws_map* m, double x0, double y0, double x1, double y1, double h) {
+// Every corner lies within the lab grown by its own size on each side (a wall far outside a lab
+// is a typo or an attack: it would stretch the indexes over empty space), and the map's corners
+// together stay within IWS_MAX_MAP_CORNERS. Returns a reason, or nullptr.
+const char* corner_problem(const iws_map* m, double x, double y) {
+  const double margin = std::fmax(m->width, m->height);
+  if (!(x >= -margin && x <= m->width + margin && y >= -margin && y <= m->height + margin))
+    return "lies farther from the lab than the lab's size";
+  return nullptr;
+}
+
+// Adds a wall unless the map's corners would exceed IWS_MAX_MAP_CORNERS.
+bool push_wall(iws_map* m, iws_map::Wall&& w) {
+  if (m->corners + w.corners.size() > IWS_MAX_MAP_CORNERS) return false;
+  m->corners += w.corners.size();
+  m->walls.push_back(std::move(w));
+  return true;
+}
+
+bool add_rect(iws_map* m, double x0, double y0, double x1, double y1, double h) {
   iws_map::Wall w;
   w.height = h;
   w.corners = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-  m->walls.push_back(std::move(w));
+  return push_wall(m, std::move(w));
 }
 
 // Decodes UTF-8 into code points, so Pattern columns count characters (PathFinder labs use '·').
@@ -39,20 +57,33 @@ std::vector<unsigned> code_points(const char* s) {
   return out;
 }
 
+iws_status too_many_corners(const XmlDoc& doc, pugi::xml_node n, iws_error* err) {
+  return doc.fail_at(err, IWS_ERR_LIMIT, n, nullptr, "the lab's walls have more than %d corners",
+                     IWS_MAX_MAP_CORNERS);
+}
+
 iws_status parse_row(const XmlDoc& doc, pugi::xml_node row, iws_map* m, iws_error* err) {
   int pos = 0;
   if (!doc.integer(row, "Pos", true, &pos, err)) return IWS_ERR_VALUE;
-  if (pos < 0) return doc.fail_at(err, IWS_ERR_VALUE, row, "Pos", "<Row> Pos=%d is negative", pos);
+  if (pos < 0 || pos > m->height + 2)
+    return doc.fail_at(err, IWS_ERR_VALUE, row, "Pos", "<Row> Pos=%d is outside [0, the lab's Height + 2]",
+                       pos);
   pugi::xml_attribute pat = row.attribute("Pattern");
   if (!pat)
     return doc.fail_at(err, IWS_ERR_VALUE, row, nullptr, "<Row> is missing the attribute Pattern");
   std::vector<unsigned> cols = code_points(pat.value());
+  // A pattern's columns are a third of a 2 m cell each: no more than the lab is wide.
+  if ((double)cols.size() > 1.5 * m->width + 3)
+    return doc.fail_at(err, IWS_ERR_LIMIT, row, "Pattern",
+                       "<Row> Pattern has %zu columns; a lab %g m wide has at most %.0f", cols.size(),
+                       m->width, std::floor(1.5 * m->width + 3));
   const double r = pos;
   if (pos % 2 == 0) {  // vertical walls between cells, spanning y in [r, r+2]
     for (size_t c = 0; c < cols.size(); ++c)
       if (cols[c] == '|') {
         double x = 2.0 * (double)(c + 1) / 3.0;
-        add_rect(m, x - kRowWallHalf, r, x + kRowWallHalf, r + 2.0, kRowWallHeight);
+        if (!add_rect(m, x - kRowWallHalf, r, x + kRowWallHalf, r + 2.0, kRowWallHeight))
+          return too_many_corners(doc, row, err);
       }
   } else {  // horizontal runs of '-' at cell starts (col % 3 == 0), centred at y = r + 1
     // A run that reaches the end of the pattern ends there (Ciber-Rato: at column 39).
@@ -62,8 +93,9 @@ iws_status parse_row(const XmlDoc& doc, pugi::xml_node row, iws_map* m, iws_erro
       bool wall = cell < cells && cols[cell * 3] == '-';
       if (wall && start < 0) start = (long)cell;
       if (!wall && start >= 0) {
-        add_rect(m, 2.0 * (double)start, r + 1.0 - kRowWallHalf, 2.0 * (double)cell,
-                 r + 1.0 + kRowWallHalf, kRowWallHeight);
+        if (!add_rect(m, 2.0 * (double)start, r + 1.0 - kRowWallHalf, 2.0 * (double)cell,
+                      r + 1.0 + kRowWallHalf, kRowWallHeight))
+          return too_many_corners(doc, row, err);
         start = -1;
       }
     }
@@ -118,12 +150,14 @@ iws_status parse_lab(const XmlDoc& doc, iws_map* m, iws_error* err) {
         if (w.corners.size() >= IWS_MAX_CORNERS)
           return doc.fail_at(err, IWS_ERR_LIMIT, c, nullptr, "<Wall> has more than %d corners",
                              IWS_MAX_CORNERS);
+        if (const char* why = corner_problem(m, p.x, p.y))
+          return doc.fail_at(err, IWS_ERR_VALUE, c, nullptr, "<Corner X=\"%g\" Y=\"%g\"> %s", p.x, p.y, why);
         w.corners.push_back(p);
       }
       if (w.corners.size() < 3)
         return doc.fail_at(err, IWS_ERR_VALUE, n, nullptr,
                            "<Wall> has %zu corner(s); a wall needs at least 3", w.corners.size());
-      m->walls.push_back(std::move(w));
+      if (!push_wall(m, std::move(w))) return too_many_corners(doc, n, err);
     } else if (!std::strcmp(tag, "Row")) {
       iws_status st = parse_row(doc, n, m, err);
       if (st != IWS_OK) return st;
@@ -294,12 +328,14 @@ iws_status iws_map_add_wall(iws_map* map, double height, const iws_vec2* corners
   if (!(height >= 0) || !std::isfinite(height))
     return fail(err, IWS_ERR_VALUE, "wall height %g must be finite and >= 0", height);
   for (int i = 0; i < n; ++i)
-    if (!std::isfinite(corners[i].x) || !std::isfinite(corners[i].y))
-      return fail(err, IWS_ERR_VALUE, "wall corner %d is not finite", i);
+    if (const char* why = corner_problem(map, corners[i].x, corners[i].y))
+      return fail(err, IWS_ERR_VALUE, "wall corner %d (%g, %g) %s", i, corners[i].x, corners[i].y, why);
   iws_map::Wall w;
   w.height = height;
   w.corners.assign(corners, corners + n);
-  map->walls.push_back(std::move(w));
+  if (!push_wall(map, std::move(w)))
+    return fail(err, IWS_ERR_LIMIT, "the map's walls would have more than %d corners",
+                IWS_MAX_MAP_CORNERS);
   return IWS_OK;
 }
 

@@ -14,6 +14,7 @@ struct iws_map {
   std::string name;
   double width = 0, height = 0;  // m
   std::vector<Wall> walls;       // excluding the outer limits
+  size_t corners = 0;            // of all walls together, kept with walls (<= IWS_MAX_MAP_CORNERS)
   std::vector<iws_beacon> beacons;
   std::vector<iws_target> targets;
 };

@@ -191,3 +191,49 @@ def test_replay_of_damaged_captures_never_crashes_and_says_where(root, tmp_path)
     r = subprocess.run([bridge, "replay", str(copy)], capture_output=True, text=True, timeout=60)
     assert r.returncode == 1
     assert f"damaged: byte {at}: no record starts here" in r.stdout and "from 100 events" in r.stdout
+
+
+def test_a_capture_limit_stops_a_flood_from_filling_the_disk(root, tmp_path):
+    lcm, types = lcm_types()
+    _, bridge, _ = tools()
+    link, cap = tmp_path / "boards", tmp_path / "limited.lcmlog"
+    b = launch([bridge, "--mode", "virtual", "--world", fast_world(root, tmp_path), "--pty", link,
+                "--lockstep", "--capture", cap, "--capture-limit-mb", "1", "--json"], link)
+    c = Client(link)
+    c.send(iwproto.HELLO, major=1, minor=0, board=0)
+    c.read_until_status()
+    noise = bytes((k % 255) + 1 for k in range(1 << 16))
+    for _ in range(64):  # 4 MiB
+        os.write(c.fd, noise)
+    c.close()
+    out, err = b.communicate(timeout=30)
+    assert b.returncode == 0, err
+    assert json.loads(out)["capture_dropped"] > 1000 and "reached its limit" in err
+    assert cap.stat().st_size <= 1 << 20
+    assert sum(1 for _ in lcm.EventLog(str(cap), "r")) > 100  # whole and readable
+
+
+def test_pose_and_status_go_on_while_no_controller_is_connected(root, tmp_path):
+    lcm, types = lcm_types()
+    _, bridge, _ = tools()
+    link, cap = tmp_path / "boards", tmp_path / "gap.lcmlog"
+    b = launch([bridge, "--mode", "virtual", "--world", fast_world(root, tmp_path), "--pty", link,
+                "--capture", cap, "--json"], link)
+    c = Client(link)
+    c.send(iwproto.HELLO, major=1, minor=0, board=0)
+    for _ in range(20):
+        c.send(iwproto.MOTORS, left=3000, right=3000, enable=1)
+        c.read_until_status()
+    c.close()
+    time.sleep(1.0)  # the controller is gone: before the fix the capture had a hole here
+    b.send_signal(signal.SIGTERM)
+    out, err = b.communicate(timeout=10)
+    assert b.returncode == 0, err
+    poses = [types.pose_t.decode(e.data).utime for e in lcm.EventLog(str(cap), "r")
+             if e.channel == "IWSIM/1/POSE"]
+    statuses = [types.status_t.decode(e.data).utime for e in lcm.EventLog(str(cap), "r")
+                if e.channel == "IWSIM/1/STATUS"]
+    assert poses[-1] - poses[0] > 1000000
+    gaps = [b2 - a for a, b2 in zip(poses, poses[1:])]
+    assert max(gaps) <= 10000, max(gaps)  # every 10 ms cycle has its pose
+    assert len(statuses) >= len(poses) - 2

@@ -105,3 +105,27 @@ def test_out_of_range_parameters_are_refused_at_their_position(root, tmp_path, i
                        timeout=10)
     assert r.returncode == 2
     assert r.stderr.startswith(f"{params}:2:3: ") and f"{name}=" in r.stderr and "outside" in r.stderr
+
+
+def test_a_labreq_for_a_lab_over_one_datagram_is_refused_with_the_reason(root, tmp_path):
+    import os
+    import subprocess
+    from iwsimd_harness import GRID, free_port, spawn
+    walls = "".join(
+        f'<Wall Height="1"><Corner X="{x + 0.123:.3f}" Y="{y + 0.123:.3f}"/>'
+        f'<Corner X="{x + 0.623:.3f}" Y="{y + 0.123:.3f}"/><Corner X="{x + 0.623:.3f}" Y="{y + 0.623:.3f}"/>'
+        f'</Wall>\n' for x in range(2, 100, 2) for y in range(2, 40, 2))  # 931 walls
+    lab = tmp_path / "big.xml"
+    lab.write_text(f'<Lab Name="big" Width="100" Height="50">\n{walls}</Lab>\n')
+    port = free_port()
+    p = spawn([os.environ["IWSIMD"], "--lab", lab, "--grid", root / GRID, "--port", port, "--json"])
+    assert "listening" in p.stderr.readline()
+    v = iwclient.Agent.viewer(("127.0.0.1", port))
+    v.send("<LabReq/>")
+    refused = v.receive_root("LabRefused")
+    assert "over one datagram's 65507" in refused.get("Reason")
+    p.send_signal(15)
+    out, err = p.communicate(timeout=20)
+    assert "LabReq not answered" in err
+    import json
+    assert json.loads(out)["unsendable"] == 1

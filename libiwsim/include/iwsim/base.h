@@ -66,8 +66,10 @@ typedef struct iws_vec2 {
 #define IWS_MAX_SENSORS 32          /* proximity sensors per robot */
 #define IWS_MAX_NAME 20             /* robot and map name length, characters, excluding the NUL */
 #define IWS_MAX_CORNERS 4096        /* corners of one wall */
+#define IWS_MAX_MAP_CORNERS 262144  /* corners of all a map's walls together */
 #define IWS_MAX_LAB_SIZE 1e6        /* m: largest lab width or height */
-#define IWS_MAX_COORD 1e7           /* m: largest |coordinate| of a wall corner, a pose, a body */
+#define IWS_MAX_COORD 1e7           /* m: largest |coordinate| of a pose, a beacon, a target; a
+                                       wall corner lies within its lab's size of the lab */
 #define IWS_MAX_BODY_SIZE 1e3       /* m: largest body Width or Height, or sensor offset */
 #define IWS_MAX_RANGE 1e4           /* m: largest proximity sensor MaxRange */
 #define IWS_MAX_SPEED 100.0         /* m/s: largest MaxSpeed */
