@@ -158,3 +158,26 @@ TEST_CASE("limits: labs are bounded: far walls, huge rows, too many corners", "[
   MapPtr small = empty_map(10, 10);
   CHECK(iws_map_add_wall(small.get(), 1, far, 3, &err) == IWS_ERR_VALUE);
 }
+
+TEST_CASE("limits: a Real robot teleported back and forth saturates its encoders, never overflows",
+          "[limits][encoder]") {
+  MapPtr map = empty_map(IWS_MAX_LAB_SIZE, 10);
+  WorldPtr world = make_world(map.get());
+  iws_robot_def r = iws_robot_def_default();
+  r.type = IWS_ROBOT_REAL;
+  r.x = 5, r.y = 5;
+  r.encoder.wheel_radius = IWS_MIN_WHEEL_RADIUS;
+  r.encoder.ticks_per_rev = 1000000000;
+  int id = 0;
+  iws_error err;
+  REQUIRE(iws_world_add_robot(world.get(), &r, &id, &err) == IWS_OK);
+  // Forward along its heading every step, turned about at each end: 1e6 m, 1.6e17 ticks a step.
+  for (int k = 0; k < 100; ++k) {
+    const bool out = k % 2 == 0;
+    REQUIRE(iws_world_set_pose(world.get(), id, out ? IWS_MAX_LAB_SIZE - 5 : 5, 5, out ? kPi : 0) == IWS_OK);
+    iws_world_step(world.get());
+    if (k == 0) CHECK(iws_world_robot_state(world.get(), id)->encoder_ticks[0] > 1e17);
+  }
+  const iws_robot_state* s = iws_world_robot_state(world.get(), id);
+  CHECK(s->encoder_ticks[0] == INT64_MAX);  // saturated; the old conversion gave INT64_MIN
+}

@@ -59,12 +59,19 @@ bool parse_actions(const char* data, size_t n, Actions* out) {
   if (!load(&doc, data, n)) return false;
   pugi::xml_node a = doc.root();
   if (std::strcmp(a.name(), "Actions") != 0) return false;
+  // A motor or pose value that is there but not a finite number (NaN, inf, text) makes the whole
+  // Actions malformed: counted as such, not as an action quietly ignored.
+  double scratch;
+  for (const char* name : {"LeftMotor", "RightMotor", "X", "Y", "DIR"})
+    if (a.attribute(name) && !number(doc, a, name, &scratch)) return false;
   double l, r;
   if (number(doc, a, "LeftMotor", &l) && number(doc, a, "RightMotor", &r))
     out->has_motors = true, out->left = l, out->right = r;
   double x, y, dir;
-  if (number(doc, a, "X", &x) && number(doc, a, "Y", &y) && number(doc, a, "DIR", &dir))
+  if (number(doc, a, "X", &x) && number(doc, a, "Y", &y) && number(doc, a, "DIR", &dir)) {
+    if (!(std::fabs(x) <= IWS_MAX_COORD && std::fabs(y) <= IWS_MAX_COORD)) return false;
     out->has_pose = true, out->x = x, out->y = y, out->dir = dir;
+  }
   const char* leds[3] = {"EndLed", "ReturningLed", "VisitingLed"};
   for (int k = 0; k < 3; ++k)
     if (pugi::xml_attribute led = a.attribute(leds[k])) {

@@ -2,6 +2,7 @@
 // One step of the world: motors, next poses, simultaneous collision decisions, commit, sensors,
 // messages. Nothing here allocates: every buffer was sized when robots were added.
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "collide.hpp"
@@ -146,7 +147,12 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
   rs.wheel_travel[0] += dl;
   rs.wheel_travel[1] += dr;
   const double per_tick = kTwoPi * m.encoder.wheel_radius / m.encoder.ticks_per_rev;
-  for (int k = 0; k < 2; ++k) s.encoder_ticks[k] = (int64_t)std::floor(rs.wheel_travel[k] / per_tick);
+  for (int k = 0; k < 2; ++k) {
+    // A counter saturates rather than overflow (a Real robot teleported back and forth by its
+    // agent can pile up travel; the conversion of a double beyond int64 would be undefined).
+    const double ticks = std::floor(rs.wheel_travel[k] / per_tick);
+    s.encoder_ticks[k] = ticks >= 9.2e18 ? INT64_MAX : ticks <= -9.2e18 ? INT64_MIN : ticks == ticks ? (int64_t)ticks : 0;
+  }
   s.path_length += std::hypot(sc.nx - s.x, sc.ny - s.y);
   s.x = sc.nx;
   s.y = sc.ny;

@@ -129,3 +129,17 @@ def test_a_labreq_for_a_lab_over_one_datagram_is_refused_with_the_reason(root, t
     assert "LabReq not answered" in err
     import json
     assert json.loads(out)["unsendable"] == 1
+
+
+def test_nan_or_far_actions_are_malformed_and_move_nothing(root):
+    sv = Server(root, "--lockstep", "--autostart", "--cycles", 8, "--no-noise")
+    real = iwclient.Agent.robot(sv.addr, '<Robot Name="chair" Id="2" Type="Real" X="20" Y="2"/>')
+    for actions in ('<Actions X="1e308" Y="2" DIR="0"/>', '<Actions X="nan" Y="2" DIR="0"/>',
+                    '<Actions LeftMotor="nan" RightMotor="0.1"/>', '<Actions LeftMotor="inf" RightMotor="0"/>'):
+        m = real.measures()
+        real.send(actions)
+        real.actions(0, 0)
+    real.measures()
+    real.actions(0, 0)
+    s = sv.finish()
+    assert s["malformed"] == 4 and s["actions"] == 5
