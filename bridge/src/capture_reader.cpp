@@ -32,6 +32,15 @@ bool CaptureReader::open(const std::string& path, std::string* err) {
   return true;
 }
 
+bool CaptureReader::open_memory(const void* data, size_t n) {
+  static const char empty = 0;
+  // fmemopen refuses a size of 0; an empty capture reads as one byte past its end.
+  f_ = fmemopen(const_cast<void*>(n ? data : &empty), n ? n : 1, "rb");
+  offset_ = 0;
+  if (f_ && n == 0) std::fgetc(f_);
+  return f_ != nullptr;
+}
+
 CaptureReader::Result CaptureReader::next(CaptureRecord* r, std::string* why) {
   uint8_t head[28];  // sync, event number, timestamp, channel length, data length
   const size_t got = std::fread(head, 1, sizeof head, f_);

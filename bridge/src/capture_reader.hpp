@@ -28,6 +28,8 @@ class CaptureReader {
   ~CaptureReader();
   // False with *err when the file cannot be opened.
   bool open(const std::string& path, std::string* err);
+  // Reads a capture held in memory (tests, fuzzing); the bytes must outlive the reader.
+  bool open_memory(const void* data, size_t n);
   // The next record into *r (kRecord); kEnd at a clean end; kCut when the file ends inside a
   // record; kDamaged when a record is malformed (no sync word, a length out of bounds). For kCut
   // and kDamaged *why says what and where ("byte 1234: ...").

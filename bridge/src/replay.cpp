@@ -35,6 +35,8 @@ struct State {
   long merged = 0;
   bool diverged = false;
   int64_t event = 0, utime = 0;
+  std::FILE* out = stdout;  // the verdict and divergences
+  std::FILE* err = stderr;  // what was dropped
 };
 
 void on_boards(void* user, const iwp_msg* m) {
@@ -56,7 +58,7 @@ void on_pty(void* user, const iwp_msg* m) {
     const iwp_channel virt = vk ? s->virt[k] : iwp_channel{got.kind, IWP_PROX_INVALID, 0};
     const iwp_channel want = iwp_merge(real, s->real_fresh, virt, vk);
     if (want.status != got.status || want.value != got.value) {
-      std::printf("divergence at merged frame %ld (event %lld, t=%.3f s), channel %d: recorded "
+      std::fprintf(s->out, "divergence at merged frame %ld (event %lld, t=%.3f s), channel %d: recorded "
                   "status %d value %u; real status %d value %u, virtual status %d value %u merge "
                   "to status %d value %u\n",
                   s->merged, (long long)s->event, (double)s->utime * 1e-6, k, got.status, got.value,
@@ -76,7 +78,13 @@ int replay_main(const char* path, int robot) {
     std::fprintf(stderr, "%s\n", why.c_str());
     return 2;
   }
+  return replay(log, path, robot, stdout, stderr);
+}
+
+int replay(CaptureReader& log, const char* path, int robot, std::FILE* out, std::FILE* err) {
+  std::string why;
   State s;
+  s.out = out, s.err = err;
   iwp_decoder_init(&s.boards);
   iwp_decoder_init(&s.pty);
   const std::string prefix = "IWSIM/" + std::to_string(robot) + "/";
@@ -85,7 +93,7 @@ int replay_main(const char* path, int robot) {
   CaptureReader::Result end = CaptureReader::kEnd;
   auto drop = [&](const std::string& reason) {
     if (++bad <= 5)
-      std::fprintf(stderr, "%s: record at byte %llu dropped: %s\n", path,
+      std::fprintf(err, "%s: record at byte %llu dropped: %s\n", path,
                    (unsigned long long)ev.offset, reason.c_str());
   };
   while (!s.diverged && (end = log.next(&ev, &why)) == CaptureReader::kRecord) {
@@ -120,21 +128,21 @@ int replay_main(const char* path, int robot) {
     }
   }
   if (end == CaptureReader::kCut)  // a power cut: what was whole replays
-    std::fprintf(stderr, "%s: %s; replayed up to it\n", path, why.c_str());
+    std::fprintf(err, "%s: %s; replayed up to it\n", path, why.c_str());
   if (end == CaptureReader::kDamaged || bad > 0) {
-    if (end == CaptureReader::kDamaged) std::printf("%s: damaged: %s\n", path, why.c_str());
-    std::printf("%s: %ld merged readings replayed from %ld events before the damage, %ld bad "
+    if (end == CaptureReader::kDamaged) std::fprintf(out, "%s: damaged: %s\n", path, why.c_str());
+    std::fprintf(out, "%s: %ld merged readings replayed from %ld events before the damage, %ld bad "
                 "messages dropped: not verified\n",
                 path, s.merged, events, bad);
     return 1;
   }
   if (s.diverged) return 1;
   if (s.merged == 0) {
-    std::printf("%s: no merged readings to replay (%ld events): not an augmented capture\n", path,
+    std::fprintf(out, "%s: no merged readings to replay (%ld events): not an augmented capture\n", path,
                 events);
     return 1;
   }
-  std::printf("replayed %ld merged readings from %ld events: identical\n", s.merged, events);
+  std::fprintf(out, "replayed %ld merged readings from %ld events: identical\n", s.merged, events);
   return 0;
 }
 

@@ -1,0 +1,1 @@
+<Lab Name="c" Width="28" Height="14"><Wall><Corner X="1e300" Y="1"/><Corner X="1" Y="2"/><Corner X="2" Y="2"/></Wall></Lab>

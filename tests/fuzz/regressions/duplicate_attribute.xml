@@ -1,0 +1,1 @@
+<Lab Name="d" Width="28" Width="50" Height="14"/>

@@ -1,0 +1,1 @@
+<Lab Name="far" Width="28" Height="14"><Wall><Corner X="2.8e6" Y="1"/><Corner X="2.8e6" Y="2"/><Corner X="2.9e6" Y="2"/></Wall></Lab>

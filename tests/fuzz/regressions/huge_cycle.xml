@@ -1,0 +1,1 @@
+<Parameters CycleTime="2147483647"/>

@@ -1,0 +1,1 @@
+<Robot Name="h" Id="2" Height="1e308"/>

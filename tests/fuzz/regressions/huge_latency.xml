@@ -1,0 +1,1 @@
+<Parameters ObstacleLatency="100000000" CycleTime="50"/>

@@ -1,0 +1,1 @@
+<Robot Name="s" Id="2"><IRSensor Id="0" X="1e308" Y="0" Angle="0"/></Robot>

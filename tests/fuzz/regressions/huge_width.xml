@@ -1,0 +1,1 @@
+<Robot Name="w" Id="2" Width="1e308"/>

@@ -1,0 +1,1 @@
+<Lab Name="r" Width="28" Height="14"><Row Pos="2147483647" Pattern="|"/></Lab>

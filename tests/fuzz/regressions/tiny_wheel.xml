@@ -1,0 +1,1 @@
+<Robot Id="1"><Encoder WheelRadius="1e-300"/></Robot>
