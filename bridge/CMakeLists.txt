@@ -35,7 +35,11 @@ add_custom_command(
 add_library(iwsim_lcmtypes STATIC ${LCM_C_SOURCES})
 target_include_directories(iwsim_lcmtypes PUBLIC ${LCMGEN_DIR}/c)
 target_link_libraries(iwsim_lcmtypes PUBLIC PkgConfig::LCM)
-target_compile_options(iwsim_lcmtypes PRIVATE -w)  # generated code
+# Generated code. lcm-gen's decoders copy a zero-length array with memcpy(NULL, src, 0) (its
+# lcm_malloc(0) returns NULL): undefined by the letter of C, harmless in fact, and reached by every
+# well-formed message with a count of 0. Under UBSan that one check is off for this code only;
+# every length is bounded before it gets here (src/lcm_checked.hpp).
+target_compile_options(iwsim_lcmtypes PRIVATE -w -fno-sanitize=nonnull-attribute)
 add_custom_target(iwsim_lcmtypes_python ALL DEPENDS ${LCMGEN_DIR}/python/iwsim/__init__.py)
 set(IWSIM_LCM_PYTHONPATH ${LCMGEN_DIR}/python PARENT_SCOPE)
 

@@ -59,7 +59,7 @@ struct Agent {
 struct Counters {
   uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
            spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0,
-           bodies_added = 0, requests_refused = 0, unsendable = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
+           bodies_added = 0, requests_refused = 0, unsendable = 0, viewers_gone = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
 };
 
 struct Server {
@@ -108,7 +108,9 @@ struct Server {
   bool finished = false;  // SimTime reached: no more steps, Start is ignored, Measures go on
   // --- registrations (server_register.cpp) ---
 
-  void send_to(int fd, const sockaddr_in& to, const std::string& xml);
+  // False when the datagram was not sent; errno says why (ECONNREFUSED on an agent's connected
+  // socket: the agent's port is closed, it is gone).
+  bool send_to(int fd, const sockaddr_in& to, const std::string& xml);
   int new_socket();
   // An agent's own socket, connected to the agent's address: the kernel drops whatever any other
   // source sends to it, so a spoofing flood cannot fill the buffer the agent's Actions need.

@@ -61,13 +61,13 @@ std::string Server::status_json() {
       "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
       "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
       "\"stray_drives\":%llu,\"lcm_malformed\":%llu,\"bodies_added\":%llu,\"requests_refused\":%llu,"
-      "\"unsendable\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
+      "\"unsendable\":%llu,\"viewers_gone\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
       "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld,\"hash\":\"%016llx\"}",
       time, finished ? "true" : "false", iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
       u(c.malformed), u(c.unknown_root), u(c.oversize), u(c.spoofed), u(c.flooded), u(c.actions),
       u(c.lockstep_timeouts), u(c.vanished), u(c.lcm_registrations), u(c.lcm_drives),
       u(c.lcm_resends), u(c.stray_drives), u(host.bad_messages()), u(c.bodies_added),
-      u(c.requests_refused), u(c.unsendable), (long long)cpu_us, u(robot_cycles), p50, p99,
+      u(c.requests_refused), u(c.unsendable), u(c.viewers_gone), (long long)cpu_us, u(robot_cycles), p50, p99,
       u(iws_world_hash(world)));
   return buf;
 }
@@ -113,6 +113,7 @@ void Server::cycle(bool step) {
   }
   ciber_ids.clear(), ciber_known = false;  // the Ciber-Rato robots, gathered at the first viewer
   for (Agent& a : agents) {
+    if (a.unbound) continue;  // forgotten at the next reading
     if (a.answered) a.asked_us = now_us();  // the first Measures it has not answered yet
     a.answered = false;
     a.budget = max_per_cycle;
@@ -155,7 +156,15 @@ void Server::cycle(bool step) {
           const iws_robot_state* s = std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i])
                                          ? ciber_view(world, ids[i], &scratch)
                                          : iws_world_robot_state(world, ids[i]);
-          send_to(a.fd, a.addr, iwsd::robot_status(*s, *iws_world_robot_def(world, ids[i]), time, *st));
+          if (!send_to(a.fd, a.addr, iwsd::robot_status(*s, *iws_world_robot_def(world, ids[i]), time, *st)) &&
+              errno == ECONNREFUSED) {
+            // The viewer's port is closed (its socket is connected to it, so the kernel says so):
+            // it left without a word. Forgotten, so viewers that come and go never pile up.
+            a.unbound = true;
+            ++c.viewers_gone;
+            std::fprintf(stderr, "iwsimd: a viewer left (its port is closed)\n");
+            break;
+          }
         }
     }
   }

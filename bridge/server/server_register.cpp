@@ -33,9 +33,9 @@ std::string straight_quotes(const std::string& s) {
 }
 
 
-void Server::send_to(int fd, const sockaddr_in& to, const std::string& xml) {
+bool Server::send_to(int fd, const sockaddr_in& to, const std::string& xml) {
   // Every server datagram ends with a NUL (libRobSock relies on it).
-  sendto(fd, xml.c_str(), xml.size() + 1, 0, (const sockaddr*)&to, sizeof to);
+  return sendto(fd, xml.c_str(), xml.size() + 1, 0, (const sockaddr*)&to, sizeof to) >= 0;
 }
 
 int Server::new_socket() {

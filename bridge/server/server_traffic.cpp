@@ -53,7 +53,8 @@ void Server::add_body(const Agent& viewer, const char* data, size_t n) {
     id = add_robot(xml.data(), xml.size(), 0, &ciber, &why);
   if (!id) {
     ++c.refused;
-    return send_to(viewer.fd, viewer.addr, iwsd::body_refused(why));
+    send_to(viewer.fd, viewer.addr, iwsd::body_refused(why));
+    return;
   }
   ++c.bodies_added;
   send_to(viewer.fd, viewer.addr, "<BodyAdded Id=\"" + std::to_string(id) + "\"/>\n");
@@ -67,7 +68,8 @@ void Server::send_lab(const Agent& viewer) {
     const std::string why = "the lab is " + std::to_string(xml.size() + 1) +
                             " bytes, over one datagram's " + std::to_string(kMaxReply);
     std::fprintf(stderr, "iwsimd: LabReq not answered: %s\n", why.c_str());
-    return send_to(viewer.fd, viewer.addr, iwsd::lab_refused(why));
+    send_to(viewer.fd, viewer.addr, iwsd::lab_refused(why));
+    return;
   }
   send_to(viewer.fd, viewer.addr, xml);
 }

@@ -143,3 +143,23 @@ def test_nan_or_far_actions_are_malformed_and_move_nothing(root):
     real.actions(0, 0)
     s = sv.finish()
     assert s["malformed"] == 4 and s["actions"] == 5
+
+
+def test_the_soak_tool_runs_briefly_and_the_server_stays_whole(root):
+    """tools/soak.py for a few seconds (its figures are not judged here: a soak, not a test): the
+    server survives the hostile agent, every registration and viewer is answered, viewers that
+    leave are forgotten and abandoned robots dropped."""
+    import json
+    import os
+    import subprocess
+    import sys
+    r = subprocess.run([sys.executable, str(root / "tools/soak.py"), "--iwsimd", os.environ["IWSIMD"],
+                        "--seconds", "8", "--agents", "10", "--sample-s", "2", "--json"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-3000:]
+    report = json.loads(r.stdout)
+    assert report["server_alive"] and report["client"]["answers"] > 500
+    assert report["client"]["hostile_datagrams"] > 100 and report["server"]["malformed"] > 10
+    assert report["client"]["viewers_joined"] >= 2 and report["server"]["bodies_added"] >= 1
+    assert report["server"]["viewers_gone"] >= 1 or report["client"]["viewers_left"] == 0
+    assert len(report["samples"]) >= 3 and all(s["rss_kb"] > 0 for s in report["samples"])
