@@ -279,3 +279,15 @@ TEST_CASE("referee: ways back are bounded: a huge lab has none, a flood of sizes
   const iwsd::PathGraph direct(lab.get(), 0.3);
   CHECK(ways.distance(99, {15, 3}) == direct.distance(direct.field_to({5, 3}), {15, 3}));
 }
+
+TEST_CASE("referee: a way back being built survives its map going (the builders read a copy)",
+          "[referee][limits]") {
+  MapPtr lab = block_lab();
+  const iwsd::PathGraph direct(lab.get(), 0.4);
+  const double want = direct.distance(direct.field_to({5, 3}), {15, 3});
+  auto ways = std::make_unique<iwsd::WayBacks>(lab.get());
+  ways->enter(1, 0.4, {5, 3});
+  lab.reset();  // iwsimd's exit destroyed its map while a builder ran (a hang at SIGTERM)
+  CHECK(ways->distance(1, {15, 3}) == want);
+  ways.reset();
+}

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "way_backs.hpp"
 
+#include <pthread.h>
+#include <signal.h>
+
 #include <algorithm>
 #include <cmath>
 #include <chrono>
@@ -9,14 +12,26 @@
 
 namespace iwsd {
 
-WayBacks::WayBacks(const iws_map* map) : map_(map) {
+WayBacks::WayBacks(const iws_map* map) {
   int corners = 0;
   for (int i = 0; i < iws_map_wall_count(map); ++i) corners += iws_map_wall(map, i, nullptr, nullptr, 0);
   if (corners > kMaxCorners) {
     enabled_ = false;
     std::fprintf(stderr, "iwsimd: the lab has %d wall corners, over %d: no way-back graph (the "
                          "score's way-back term counts 0)\n", corners, kMaxCorners);
+    return;
   }
+  // A graph reads the lab's size and walls only.
+  iws_error err;
+  map_.reset(iws_map_create(iws_map_name(map), iws_map_width(map), iws_map_height(map), &err));
+  std::vector<iws_vec2> pts;
+  for (int i = 0; map_ && i < iws_map_wall_count(map); ++i) {
+    double h = 0;
+    pts.resize((size_t)iws_map_wall(map, i, &h, nullptr, 0));
+    iws_map_wall(map, i, &h, pts.data(), (int)pts.size());
+    if (iws_map_add_wall(map_.get(), h, pts.data(), (int)pts.size(), &err) != IWS_OK) map_.reset();
+  }
+  enabled_ = map_ != nullptr;
 }
 
 WayBacks::~WayBacks() {
@@ -40,9 +55,15 @@ std::shared_future<WayBacks::Graph> WayBacks::graph_for(double clearance) {
       ++i;
     }
   }
-  std::packaged_task<Graph()> build([map = map_, c] { return std::make_shared<const PathGraph>(map, c); });
+  std::packaged_task<Graph()> build([map = map_.get(), c] { return std::make_shared<const PathGraph>(map, c); });
   std::shared_future<Graph> f = build.get_future().share();
+  // The builder takes no signals: SIGTERM must reach the server's own thread, whose poll it
+  // interrupts (a thread inherits the signal mask it is created with).
+  sigset_t all, old;
+  sigfillset(&all);
+  pthread_sigmask(SIG_BLOCK, &all, &old);
   builders_.push_back(Builder{std::thread(std::move(build)), f});
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
   if ((int)cache_order_.size() >= kMaxCached) {
     cache_.erase(cache_order_.front());
     cache_order_.erase(cache_order_.begin());

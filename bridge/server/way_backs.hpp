@@ -27,7 +27,9 @@ class WayBacks {
   static constexpr int kMaxCorners = 4096;
   static constexpr int kMaxCached = 8;
 
-  explicit WayBacks(const iws_map* map);  // the map must outlive this
+  // The map's walls are copied here, on the caller's thread: builders read only the copy, so the
+  // map may change or go while they run.
+  explicit WayBacks(const iws_map* map);
   ~WayBacks();                            // waits for the builders
   WayBacks(const WayBacks&) = delete;
   WayBacks& operator=(const WayBacks&) = delete;
@@ -52,7 +54,10 @@ class WayBacks {
   };
   std::shared_future<Graph> graph_for(double clearance);
 
-  const iws_map* map_;
+  struct MapDeleter {
+    void operator()(iws_map* m) const { iws_map_destroy(m); }
+  };
+  std::unique_ptr<iws_map, MapDeleter> map_;  // the copy the builders read
   bool enabled_ = true;
   std::map<int, Robot> robots_;
   std::map<double, std::shared_future<Graph>> cache_;  // by clearance
