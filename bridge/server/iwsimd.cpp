@@ -241,18 +241,7 @@ int main(int argc, char** argv) {
   if (sv.log) {
     std::fprintf(sv.log, "end %s\n", summary.c_str());
     std::fclose(sv.log);
+    sv.log = nullptr;
   }
-  sv.host.close();
-  sv.out.close();
-  for (const Agent& a : sv.agents)
-    if (a.fd >= 0) close(a.fd);
-  close(sv.reception);
-  if (sv.sim) {
-    iwh_sim_destroy(sv.sim);  // and its world
-    iwh_scenario_destroy(sv.sc);
-  } else {
-    iws_world_destroy(sv.world);
-  }
-  iws_map_destroy(sv.own_map);
-  return 0;
+  return 0;  // ~Server releases everything
 }

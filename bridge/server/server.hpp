@@ -106,6 +106,9 @@ struct Server {
   std::unique_ptr<Referee> referee;  // Ciber-Rato's states and scores (referee.hpp)
   int sim_time = 0;       // cycles; 0: untimed. At sim_time the simulation is Finished
   bool finished = false;  // SimTime reached: no more steps, Start is ignored, Measures go on
+  // Everything the server holds goes with it, on every path out (an early error included): the
+  // referee first (it waits for its builders), then the sockets, the world and the maps.
+  ~Server();
   // --- registrations (server_register.cpp) ---
 
   // False when the datagram was not sent; errno says why (ECONNREFUSED on an agent's connected

@@ -33,6 +33,20 @@ std::string straight_quotes(const std::string& s) {
 }
 
 
+Server::~Server() {
+  referee.reset();
+  host.close();
+  out.close();
+  for (const Agent& a : agents)
+    if (a.fd >= 0) close(a.fd);
+  if (reception >= 0) close(reception);
+  if (log) std::fclose(log);
+  if (sim) iwh_sim_destroy(sim);  // and its world
+  else if (world) iws_world_destroy(world);
+  if (sc) iwh_scenario_destroy(sc);
+  iws_map_destroy(own_map);
+}
+
 bool Server::send_to(int fd, const sockaddr_in& to, const std::string& xml) {
   // Every server datagram ends with a NUL (libRobSock relies on it).
   return sendto(fd, xml.c_str(), xml.size() + 1, 0, (const sockaddr*)&to, sizeof to) >= 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "enum_value.hpp"
 #include "error.hpp"
 #include "iwsim/robot.h"
 #include "robot_xml.hpp"
@@ -90,16 +91,18 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
     return fail(err, IWS_ERR_VALUE, "Name is longer than %d characters", IWS_MAX_NAME);
   if (d->id < 0 || d->id > 65535)
     return fail(err, IWS_ERR_VALUE, "Id %d is outside [0, 65535]", d->id);
-  if (d->type != IWS_ROBOT_SIMULATED && d->type != IWS_ROBOT_REAL && d->type != IWS_ROBOT_DOOR)
-    return fail(err, IWS_ERR_VALUE, "Type %d is none of Simulated, Real, Door", (int)d->type);
+  const int type = iws::enum_value(d->type);
+  if (type != IWS_ROBOT_SIMULATED && type != IWS_ROBOT_REAL && type != IWS_ROBOT_DOOR)
+    return fail(err, IWS_ERR_VALUE, "Type %d is none of Simulated, Real, Door", type);
   if (!(d->width > 0 && d->width <= IWS_MAX_BODY_SIZE))
     return fail(err, IWS_ERR_VALUE, "Width %g is outside ]0, %g] m", d->width, IWS_MAX_BODY_SIZE);
   if (!(d->height > 0 && d->height <= IWS_MAX_BODY_SIZE))
     return fail(err, IWS_ERR_VALUE, "Height %g is outside ]0, %g] m", d->height, IWS_MAX_BODY_SIZE);
   if (!(d->com > 0 && d->com < 1))
     return fail(err, IWS_ERR_VALUE, "COM %g is outside ]0, 1[", d->com);
-  if (d->shape != IWS_BODY_RECTANGLE && d->shape != IWS_BODY_DISC)
-    return fail(err, IWS_ERR_VALUE, "body shape %d is neither a rectangle nor a disc", (int)d->shape);
+  const int shape = iws::enum_value(d->shape);
+  if (shape != IWS_BODY_RECTANGLE && shape != IWS_BODY_DISC)
+    return fail(err, IWS_ERR_VALUE, "body shape %d is neither a rectangle nor a disc", shape);
   if (!(std::fabs(d->x) <= IWS_MAX_COORD && std::fabs(d->y) <= IWS_MAX_COORD) ||
       !std::isfinite(d->dir))
     return fail(err, IWS_ERR_VALUE, "start pose (%g, %g, %g) is not finite or beyond %g m", d->x,
@@ -128,9 +131,10 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
     if (!(s.cone > 0 && s.cone < kPi))
       return fail(err, IWS_ERR_VALUE, "sensor %d: Cone %g deg is outside ]0, 180[", s.id,
                   iws::rad2deg(s.cone));
-    if (s.geometry != IWS_GEOMETRY_CONE && s.geometry != IWS_GEOMETRY_CIBERRATO)
+    const int geometry = iws::enum_value(s.geometry);
+    if (geometry != IWS_GEOMETRY_CONE && geometry != IWS_GEOMETRY_CIBERRATO)
       return fail(err, IWS_ERR_VALUE, "sensor %d: geometry %d is neither the cone nor Ciber-Rato's",
-                  s.id, (int)s.geometry);
+                  s.id, geometry);
     iws_error e;
     if (iws_proximity_model_check(&s.model, &e) != IWS_OK)
       return fail(err, IWS_ERR_VALUE, "sensor %d: %s", s.id, e.message);
@@ -149,9 +153,9 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
   for (double v : nav)
     if (!(v >= 0) || !std::isfinite(v))
       return fail(err, IWS_ERR_VALUE, "a navigation noise (%g) must be finite and >= 0", v);
-  if (d->nav.ground_rule != IWS_GROUND_CENTRE && d->nav.ground_rule != IWS_GROUND_WHOLE_BODY)
-    return fail(err, IWS_ERR_VALUE, "ground rule %d is neither centre nor whole body",
-                (int)d->nav.ground_rule);
+  const int ground = iws::enum_value(d->nav.ground_rule);
+  if (ground != IWS_GROUND_CENTRE && ground != IWS_GROUND_WHOLE_BODY)
+    return fail(err, IWS_ERR_VALUE, "ground rule %d is neither centre nor whole body", ground);
   if (d->nav.sensors & ~IWS_SENSE_ALL)
     return fail(err, IWS_ERR_VALUE, "unknown sensor bits 0x%x", d->nav.sensors & ~IWS_SENSE_ALL);
   if (!(d->nav.beacon_aperture >= 0 && d->nav.beacon_aperture <= kPi))

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "enum_value.hpp"
 #include "error.hpp"
 #include "iwsim/sensor.h"
 
@@ -117,9 +118,9 @@ double iws_proximity_model_output(const iws_proximity_model* m, double d) {
 
 iws_status iws_proximity_model_check(const iws_proximity_model* m, iws_error* err) {
   if (!m) return fail(err, IWS_ERR_ARGUMENT, "sensor model is NULL");
-  if (m->kind != IWS_OUTPUT_DISTANCE && m->kind != IWS_OUTPUT_CIBERRATO &&
-      m->kind != IWS_OUTPUT_CURVE)
-    return fail(err, IWS_ERR_VALUE, "sensor model kind %d is unknown", (int)m->kind);
+  const int kind = iws::enum_value(m->kind);
+  if (kind != IWS_OUTPUT_DISTANCE && kind != IWS_OUTPUT_CIBERRATO && kind != IWS_OUTPUT_CURVE)
+    return fail(err, IWS_ERR_VALUE, "sensor model kind %d is unknown", kind);
   if (!(m->min_range >= 0) || !std::isfinite(m->min_range))
     return fail(err, IWS_ERR_VALUE, "min_range %g must be finite and >= 0", m->min_range);
   if (!(m->max_range > m->min_range) || !std::isfinite(m->max_range))

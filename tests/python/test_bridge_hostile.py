@@ -116,16 +116,22 @@ def test_line_noise_without_a_delimiter_does_not_grow_memory_and_is_all_captured
     hello = iwproto.encode(iwproto.Message(iwproto.HELLO, 0, dict(major=1, minor=0, board=0)))
     os.write(fd.fd, hello)  # connected: its hang-up ends the run
     fd.read_until_status()
+
+    def rss_kb():
+        return int([ln for ln in open(f"/proc/{b.pid}/status") if ln.startswith("VmRSS")][0].split()[1])
+
+    before = rss_kb()
     noise = bytes((k % 255) + 1 for k in range(1 << 16))  # no 0x00: never a frame end
     for _ in range(160):  # 10 MiB
         os.write(fd.fd, noise)
-    rss_kb = int([ln for ln in open(f"/proc/{b.pid}/status") if ln.startswith("VmRSS")][0].split()[1])
+    grown_kb = rss_kb() - before
     fd.close()
     out, err = b.communicate(timeout=30)
     assert b.returncode == 0, err
     # Every noise byte is garbage, but for the last frame's worth the decoder still held at the end.
     assert (160 << 16) - 163 <= json.loads(out)["garbage_bytes"] <= 160 << 16
-    assert rss_kb < 30000, f"{rss_kb} kB resident after 10 MiB of noise"
+    # It kept all of it before the fix (and a 10 MiB record in the capture).
+    assert grown_kb < 4096, f"{grown_kb} kB more resident after 10 MiB of noise"
     frames_in = [types.frame_t.decode(e.data) for e in lcm.EventLog(str(cap), "r")
                  if e.channel == "IWSIM/1/FRAME"]
     sizes = [f.length for f in frames_in if f.direction == 0]
