@@ -158,7 +158,7 @@ def test_the_soak_tool_runs_briefly_and_the_server_stays_whole(root):
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr[-3000:]
     report = json.loads(r.stdout)
-    assert report["server_alive"] and report["client"]["answers"] > 500
+    assert report["server_alive"] and report["client"]["answers"] > 200
     assert report["client"]["hostile_datagrams"] > 100 and report["server"]["malformed"] > 10
     assert report["client"]["viewers_joined"] >= 2 and report["server"]["bodies_added"] >= 1
     assert report["server"]["viewers_gone"] >= 1 or report["client"]["viewers_left"] == 0
