@@ -124,20 +124,21 @@ def test_line_noise_without_a_delimiter_does_not_grow_memory_and_is_all_captured
 
     before = rss_kb()
     noise = bytes((k % 255) + 1 for k in range(1 << 16))  # no 0x00: never a frame end
-    for _ in range(160):  # 10 MiB
+    for _ in range(512):  # 32 MiB
         os.write(fd.fd, noise)
     grown_kb = rss_kb() - before
     fd.close()
     out, err = b.communicate(timeout=30)
     assert b.returncode == 0, err
     # Every noise byte is garbage, but for the last frame's worth the decoder still held at the end.
-    assert (160 << 16) - 163 <= json.loads(out)["garbage_bytes"] <= 160 << 16
-    # It kept all of it before the fix (and a 10 MiB record in the capture).
-    assert grown_kb < 4096, f"{grown_kb} kB more resident after 10 MiB of noise"
+    assert (512 << 16) - 163 <= json.loads(out)["garbage_bytes"] <= 512 << 16
+    # It kept all of it before the fix (and a 32 MiB record in the capture). The bound leaves room
+    # for a sanitizer build's quarantine of freed memory (tools/sanitize).
+    assert grown_kb < 16384, f"{grown_kb} kB more resident after 32 MiB of noise"
     frames_in = [types.frame_t.decode(e.data) for e in lcm.EventLog(str(cap), "r")
                  if e.channel == "IWSIM/1/FRAME"]
     sizes = [f.length for f in frames_in if f.direction == 0]
-    assert sum(sizes) == (160 << 16) + len(hello) and max(sizes) <= 1024  # every byte, in bounded records
+    assert sum(sizes) == (512 << 16) + len(hello) and max(sizes) <= 1024  # every byte, in bounded records
 
 
 def test_replay_of_damaged_captures_never_crashes_and_says_where(root, tmp_path):
