@@ -10,6 +10,7 @@ Every datagram the server sends ends with a NUL; it is stripped here. Registrati
 server's port, everything after to the port the reply came from.
 """
 import socket
+from xml.sax.saxutils import escape as xml_escape
 import xml.etree.ElementTree as ET
 
 
@@ -125,7 +126,7 @@ class Agent:
             attrs += ' LeftMotor="%g" RightMotor="%g"' % (left, right)
         if x is not None:
             attrs += ' X="%r" Y="%r" DIR="%r"' % (x, y, dir)
-        body = "<Say><![CDATA[%s]]></Say>" % say if say else ""
+        body = "<Say>%s</Say>" % xml_escape(say) if say else ""  # any text, "]]>" included
         self.send("<Actions%s>%s</Actions>" % (attrs, body))
 
     def close(self):

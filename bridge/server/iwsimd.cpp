@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   int min_agents = 1;
   long sim_time = -1;  // -1: the parameters' (a --lab world) or none (a --scenario world)
   bool started = false;  // lockstep: the first exact step has been taken
+  bool was_exact = false;  // lockstep: the last pass waited for every agent
   bool lockstep = false, json = false, seed_given = false, speed_given = false;
   iws_world_def wd = iws_world_def_default();
   for (int i = 1; i < argc; ++i) {
@@ -199,6 +200,12 @@ int main(int argc, char** argv) {
     // --agents N is the start condition; once started, the run goes on with whoever is left.
     const bool exact = lockstep && sv.running && (started || sv.robot_agents() >= min_agents);
     started = started || exact;
+    // Lockstep begins (the last agent came, or the run was started again): the agents get their
+    // whole timeout from now. The deadline until then was a cycle's period, and counting a late
+    // answer to a Measures sent before the start as a lockstep timeout forced a step on a busy
+    // machine.
+    if (exact && !was_exact) next = now + agent_timeout_ms * 1000;
+    was_exact = exact;
     if (exact && sv.all_answered() && now >= not_before) {
       sv.cycle(true);
       // Finished at SimTime: the Measures go on at the cycle's period, as while stopped.

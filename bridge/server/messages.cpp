@@ -140,6 +140,40 @@ std::string reply_ok(const iws_params& p, const std::string& lab, const std::str
   return s;
 }
 
+// Any text (a name an agent chose) as an attribute value, escaped so the document stays well
+// formed and reads back as the same text; characters XML cannot carry become '?'.
+static std::string escaped(const std::string& s) {
+  std::string w;
+  w.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '"': w += "&quot;"; break;
+      case '<': w += "&lt;"; break;
+      case '>': w += "&gt;"; break;
+      case '&': w += "&amp;"; break;
+      case '\'': w += "&apos;"; break;
+      default: w += (unsigned char)c < 0x20 && c != '\t' && c != '\n' && c != '\r' ? '?' : c;
+    }
+  }
+  return w;
+}
+
+// Text inside CDATA: a "]]>" in it (a hostile Say) would end the section and let the rest be
+// read as markup, so it is split across two sections; characters XML cannot carry become '?'.
+static std::string cdata_text(const std::string& s) {
+  std::string w;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == ']' && s.compare(i, 3, "]]>") == 0) {
+      w += "]]]]><![CDATA[>";
+      i += 2;
+    } else {
+      w += (unsigned char)c < 0x20 && c != '\t' && c != '\n' && c != '\r' ? '?' : c;
+    }
+  }
+  return w;
+}
+
 // A reason as an attribute value: no quotes or markup.
 static std::string attribute_text(const std::string& s) {
   std::string w;
@@ -228,7 +262,7 @@ void measures(const MeasureInput& m, TextOut* out) {
     o.put("\" VisitedMask=\"").put(st.visited).put("\" />\n");
   }
   for (const auto& h : m.heard)
-    o.put("\t\t<Message From=\"").put_int(h.first).put("\"><![CDATA[").put(h.second).put("]]></Message>\n");
+    o.put("\t\t<Message From=\"").put_int(h.first).put("\"><![CDATA[").put(cdata_text(h.second)).put("]]></Message>\n");
   o.put("\t</Sensors>\n\t<Leds EndLed=\"").put((m.leds & 1) ? "On" : "Off");
   o.put("\" ReturningLed=\"").put((m.leds & 2) ? "On" : "Off");
   o.put("\" VisitingLed=\"").put((m.leds & 4) ? "On" : "Off");
@@ -245,7 +279,7 @@ std::string measures(const MeasureInput& m) {
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
                          const Standing& st) {
   const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
-  std::string out = "<Robot Name=\"" + std::string(d.name) + "\" Id=\"" + std::to_string(s.id) +
+  std::string out = "<Robot Name=\"" + escaped(d.name) + "\" Id=\"" + std::to_string(s.id) +
                     "\" Height=\"" + g(d.height) + "\" Width=\"" + g(d.width) +
                     "\" CenterOfMovement=\"" + g(d.com) + "\" Type=\"" + type + "\" Time=\"" +
                     std::to_string(time) + "\" Score=\"" + std::to_string(st.score) + "\" ArrivalTime=\"" +
@@ -260,7 +294,7 @@ std::string lab_xml(const iws_map* map, bool compact) {
   const char* t1 = compact ? "" : "\t";
   const char* t2 = compact ? "" : "\t\t";
   const char* nl = compact ? "" : "\n";
-  std::string out = "<Lab Name=\"" + std::string(iws_map_name(map)) + "\" Height=\"" +
+  std::string out = "<Lab Name=\"" + escaped(iws_map_name(map)) + "\" Height=\"" +
                     g(iws_map_height(map)) + "\" Width=\"" + g(iws_map_width(map)) + "\">" + nl;
   for (int i = 0; i < iws_map_beacon_count(map); ++i) {
     const iws_beacon b = iws_map_beacon(map, i);

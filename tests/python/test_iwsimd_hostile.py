@@ -163,3 +163,48 @@ def test_the_soak_tool_runs_briefly_and_the_server_stays_whole(root):
     assert report["client"]["viewers_joined"] >= 2 and report["server"]["bodies_added"] >= 1
     assert report["server"]["viewers_gone"] >= 1 or report["client"]["viewers_left"] == 0
     assert len(report["samples"]) >= 3 and all(s["rss_kb"] > 0 for s in report["samples"])
+
+
+def test_hostile_names_and_messages_never_break_what_others_receive(root):
+    sv = Server(root, "--lockstep", "--autostart", "--cycles", 12, "--no-noise")
+    v = iwclient.Agent.viewer(sv.addr)
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1).replace('Name="c1"', 'Name="a&quot;b&lt;c&amp;"'))
+    b = iwclient.Agent.robot(sv.addr, CIBER.format(id=2))
+    heard = []
+    for n in range(11):
+        a.measures()  # each parses: ET.fromstring inside iwclient
+        if n == 3:  # the text x]]><Evil/>y, escaped as XML allows
+            a.send('<Actions LeftMotor="0" RightMotor="0"><Say>x]]&gt;&lt;Evil/&gt;y</Say></Actions>')
+        else:
+            a.actions(0, 0)
+        mb = b.measures()
+        heard += [e.text for e in mb.iter("Message")]
+        b.actions(0, 0)
+    names = set()
+    for _ in range(6):  # the viewer's status of every robot is well-formed XML
+        names.add(v.receive_root("Robot").get("Name"))
+    s = sv.finish()
+    assert heard == ["x]]><Evil/>y"]  # the same text, not markup
+    assert 'a"b<c&' in names
+
+
+def test_lockstep_starting_waits_for_an_answer_to_a_measures_sent_before_the_start(root):
+    """The cause of the door test's lockstep timeout on a busy machine: the first agent's answer to
+    a Measures sent before the last agent came was given a cycle's period, not the agent timeout."""
+    import time
+    sv = Server(root, "--lockstep", "--agents", 2, "--autostart", "--cycles", 10, "--no-noise",
+                "--cycle-ms", 50, "--agent-timeout-ms", 20000)
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1))
+    assert a.measures().get("Time") == "0"  # not started: Measures at the cycle's period
+    b = iwclient.Agent.robot(sv.addr, CIBER.format(id=2))
+    time.sleep(0.5)  # a busy machine: the first agent answers late
+    a.drain()
+    a.actions(0, 0)
+    b.actions(0, 0)
+    for _ in range(9):
+        a.latest_measures()
+        a.actions(0, 0)
+        b.latest_measures()
+        b.actions(0, 0)
+    s = sv.finish()
+    assert s["cycles"] == 10 and s["lockstep_timeouts"] == 0
