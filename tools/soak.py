@@ -89,9 +89,20 @@ class Soak:
         return s, None, False
 
     def start_agents(self):
+        """Every registration at once (the server answers them all at its next cycle), so no agent
+        waits unanswered for the others and vanishes."""
+        socks = []
         for i in range(self.args.agents):
-            s, peer, ok = self.register(ROBOT.format(id=i + 1))
-            assert ok, "agent %d was refused" % (i + 1)
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            s.sendto(ROBOT.format(id=i + 1).encode(), self.server)
+            socks.append(s)
+        for i, s in enumerate(socks):
+            s.settimeout(10)
+            while True:
+                data, peer = s.recvfrom(65536)
+                if data.startswith(b"<Reply"):
+                    break
+            assert b'Status="Ok"' in data, "agent %d was refused: %r" % (i + 1, data[:200])
             s.setblocking(False)
             self.agents[s.fileno()] = (s, peer)
 
@@ -215,7 +226,7 @@ def main():
             if now >= next_sample:
                 s = statuses[-1] if statuses else {}
                 samples.append({"t_s": round(now - t0, 1), "rss_kb": rss_kb(p.pid),
-                                "cycles": s.get("cycles"), "agents": s.get("agents"),
+                                "cycles": s.get("cycles"), "robots": s.get("robots"), "agents": s.get("agents"),
                                 "late_p50_us": s.get("period_error_p50_us"),
                                 "late_p99_us": s.get("period_error_p99_us")})
                 if not args.json:

@@ -44,6 +44,8 @@ struct Agent {
   bool legacy = false;  // Ciber-Rato's binary MicroRato robot (server_legacy.cpp)
   bool answered = false;
   bool unbound = false; // its robot was removed: it is forgotten at the end of the reading
+  bool gone = false;    // a viewer whose port is closed: what it sent before is still read, then
+                        // it is forgotten at the end of the reading
   int budget = 0;       // datagrams it may still send this cycle (a flood beyond is dropped)
   int leds = 0;
   int leds_heard = 0;   // the LEDs this cycle's Actions named (the referee's "received" flags)
@@ -157,8 +159,8 @@ struct Server {
   // A robot leaves the world (a viewer's removal, its agent vanished): the agents bound to it are
   // unbound, so a later robot with the same Id is never driven or told by them.
   void remove_robot(int id);
-  // Closes and forgets the unbound agents (between readings: indexes into agents stay valid
-  // while datagrams are handled).
+  // Closes and forgets the unbound and gone agents (between readings: indexes into agents stay
+  // valid while datagrams are handled).
   void forget_unbound();
 
   // --- robots over LCM (server_lcm.cpp) ---

@@ -113,7 +113,7 @@ void Server::cycle(bool step) {
   }
   ciber_ids.clear(), ciber_known = false;  // the Ciber-Rato robots, gathered at the first viewer
   for (Agent& a : agents) {
-    if (a.unbound) continue;  // forgotten at the next reading
+    if (a.unbound || a.gone) continue;  // forgotten at the next reading
     if (a.answered) a.asked_us = now_us();  // the first Measures it has not answered yet
     a.answered = false;
     a.budget = max_per_cycle;
@@ -159,8 +159,9 @@ void Server::cycle(bool step) {
           if (!send_to(a.fd, a.addr, iwsd::robot_status(*s, *iws_world_robot_def(world, ids[i]), time, *st)) &&
               errno == ECONNREFUSED) {
             // The viewer's port is closed (its socket is connected to it, so the kernel says so):
-            // it left without a word. Forgotten, so viewers that come and go never pile up.
-            a.unbound = true;
+            // it left without a word. Forgotten once what it sent is read (its last removal of a
+            // body), so viewers that come and go never pile up.
+            a.gone = true;
             ++c.viewers_gone;
             std::fprintf(stderr, "iwsimd: a viewer left (its port is closed)\n");
             break;

@@ -124,7 +124,10 @@ void Server::drain(int fd, long agent_index, int max) {
       b.msgs[k].msg_hdr.msg_iov = &b.iov[k];
       b.msgs[k].msg_hdr.msg_iovlen = 1;
     }
-    const int got = recvmmsg(fd, b.msgs, Batch::kSize, MSG_DONTWAIT, nullptr);
+    int got = recvmmsg(fd, b.msgs, Batch::kSize, MSG_DONTWAIT, nullptr);
+    // A connected socket reports a refused datagram it sent (the peer's port closed) on its next
+    // call, once: the datagrams behind it are still there.
+    if (got < 0 && errno == ECONNREFUSED) got = recvmmsg(fd, b.msgs, Batch::kSize, MSG_DONTWAIT, nullptr);
     if (got <= 0) return;
     for (int k = 0; k < got; ++k) on_datagram(b.buf[k], b.msgs[k].msg_len, b.from[k], agent_index);
     read += got;
@@ -162,7 +165,7 @@ void Server::remove_robot(int id) {
 
 void Server::forget_unbound() {
   for (size_t i = 0; i < agents.size();) {
-    if (!agents[i].unbound) {
+    if (!agents[i].unbound && !agents[i].gone) {
       ++i;
       continue;
     }
