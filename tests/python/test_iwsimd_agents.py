@@ -52,9 +52,15 @@ def test_a_door_agent_opens_for_a_chair_agent_and_closes_after_it(root, tmp_path
          "--id", "1", "--x", "5.08", "--y", "4.0", "--dir", "0", "--detect", "1.6", "--hold", "8"])
     chair = iwclient.Agent.robot(("127.0.0.1", port), CHAIR)
     try:
-        for n in range(420):
-            chair.measures()
-            chair.actions(0.09, 0.09) if n < 180 else chair.actions(0, 0)
+        # By the simulation's time, not by Measures counted: before the door agent registers (later
+        # on a busy machine) the chair gets Measures at Time 0, and a loop of 420 Measures then
+        # stopped answering before the server's last cycle, which waited out the agent timeout
+        # (the lockstep timeout this test saw under load). The newest Measures is answered once
+        # (bridge/server/README.md, Time).
+        t = 0
+        while t < 419:
+            t = int(chair.latest_measures().get("Time"))
+            chair.actions(0.09, 0.09) if t < 180 else chair.actions(0, 0)
     except socket.timeout:
         pass
     summary = json.loads(sv.communicate(timeout=30)[0])
