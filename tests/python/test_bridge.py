@@ -16,8 +16,8 @@ def tools():
 
 def launch(args, link):
     """Starts a process that makes a pty link, and waits for the link."""
-    p = subprocess.Popen([str(a) for a in args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True)
+    import iwsimd_harness  # conftest.py stops what a failed test left running
+    p = iwsimd_harness.spawn(args)
     for _ in range(100):
         if link.exists():
             return p
