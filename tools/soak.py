@@ -17,8 +17,10 @@ its datagrams are refused). The exit status is 0 when the server ran to the end 
 every registration and viewer; the figures are printed either way.
 """
 import argparse
+import collections
 import json
 import pathlib
+import queue
 import random
 import select
 import socket
@@ -198,15 +200,15 @@ def main():
         samples, statuses = [], []
         t0 = time.monotonic()
         next_sample = next_viewer = next_hostile = t0
-        lines = []  # the server's stderr, read by a thread of its own
+        lines = queue.Queue()  # the server's stderr, read by a thread of its own
+        tail = collections.deque(maxlen=50)  # its last lines, shown if the run fails
 
         def read_stderr():
             for line in p.stderr:
-                lines.append(line)
+                lines.put(line)
 
         reader = threading.Thread(target=read_stderr, daemon=True)
         reader.start()
-        seen = 0
         while time.monotonic() - t0 < seconds and p.poll() is None:
             now = time.monotonic()
             soak.serve_agents(0.01)
@@ -217,12 +219,12 @@ def main():
             if now >= next_hostile:
                 soak.be_hostile()
                 next_hostile = now + 0.5
-            for line in lines[seen:]:
+            while not lines.empty():
+                line = lines.get_nowait()
+                tail.append(line)
                 if "iwsimd: status {" in line:
                     statuses.append(json.loads(line.split("status ", 1)[1]))
-            seen = len(lines)
-            del lines[:max(0, len(lines) - 1000)]  # keep the tail only
-            seen = min(seen, len(lines))
+                    del statuses[:-2]  # only the newest is sampled
             if now >= next_sample:
                 s = statuses[-1] if statuses else {}
                 samples.append({"t_s": round(now - t0, 1), "rss_kb": rss_kb(p.pid),
@@ -248,7 +250,9 @@ def main():
     print(json.dumps(report) if args.json else json.dumps({k: v for k, v in report.items() if k != "samples"}, indent=1))
     ok = alive and summary and soak.counts["unanswered"] == 0
     if not ok:
-        sys.stderr.write("".join(lines[-50:]))
+        while not lines.empty():
+            tail.append(lines.get_nowait())
+        sys.stderr.write("".join(tail))
     return 0 if ok else 1
 
 
