@@ -97,7 +97,7 @@ TEST_CASE("referee: Ciber-Rato's competitive score, times, visits and states", "
   ref.sync(w.get());
   const iwsd::Standing& s = *ref.standing(real);
   CHECK(s.phase == Phase::Stopped);
-  CHECK(s.score == 200);  // 100 for the one target, 100 for coming back
+  CHECK(s.score == 0);  // Ciber-Rato's before the first step (then 100 a target and 100 home)
   CHECK(s.visited == "0");
   int time = 0;
   // One cycle: the agent's pose and LEDs, the step, the score, then the state.

@@ -206,6 +206,13 @@ int main(int argc, char** argv) {
     // machine.
     if (exact && !was_exact) next = now + agent_timeout_ms * 1000;
     was_exact = exact;
+    if (lockstep && sv.start_pending) {
+      // The Start: at once, the Measures of time 0 with Start="On" (no step), whose answers
+      // step 1 waits for.
+      sv.cycle(true);
+      next = now + (exact ? agent_timeout_ms * 1000 : period_us);
+      continue;
+    }
     if (exact && sv.all_answered() && now >= not_before) {
       sv.cycle(true);
       // Finished at SimTime: the Measures go on at the cycle's period, as while stopped.

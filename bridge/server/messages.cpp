@@ -109,11 +109,14 @@ int parse_removal(const char* data, size_t n) {
   return r.attribute("Id").as_int(0);
 }
 
-std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid, int robot) {
+std::string reply_ok(const iws_params& p, int beacons, const std::string& lab, const std::string& grid,
+                     int robot) {
   char buf[1024];
   auto onoff = [](int v) { return v ? "On" : "Off"; };
   char id[24] = "";
   if (robot > 0) std::snprintf(id, sizeof id, " Id=\"%d\"", robot);
+  // Ciber-Rato's attributes in its order. ShowActions is its GUI's echo of each Actions, which
+  // iwsimd has not: always False.
   std::snprintf(buf, sizeof buf,
                 "<Reply Status=\"Ok\"%s>\n\t<Parameters SimTime=\"%d\" CycleTime=\"%d\" "
                 "CompassNoise=\"%g\" BeaconNoise=\"%g\" ObstacleNoise=\"%g\" MotorsNoise=\"%g\" "
@@ -122,14 +125,18 @@ std::string reply_ok(const iws_params& p, const std::string& lab, const std::str
                 "NRequestsPerCycle=\"%d\" ObstacleRequestable=\"%s\" BeaconRequestable=\"%s\" "
                 "GroundRequestable=\"%s\" CompassRequestable=\"%s\" CollisionRequestable=\"%s\" "
                 "ObstacleLatency=\"%d\" BeaconLatency=\"%d\" GroundLatency=\"%d\" "
-                "CompassLatency=\"%d\" CollisionLatency=\"%d\" BeaconAperture=\"%f\"",
+                "CompassLatency=\"%d\" CollisionLatency=\"%d\" BeaconAperture=\"%f\" "
+                "ReturnTimePenalty=\"%d\" ArrivalTimePenalty=\"%d\" CollisionWallPenalty=\"%d\" "
+                "CollisionRobotPenalty=\"%d\" TargetReward=\"%d\" HomeReward=\"%d\"",
                 id, p.sim_time, p.cycle_time_ms, p.compass_noise, p.beacon_noise, p.obstacle_noise,
                 p.motors_noise, p.key_time, onoff(p.gps), p.gps_lin_noise, p.gps_dir_noise,
-                onoff(p.beacon_sensor), onoff(p.compass_sensor), onoff(p.score_sensor), 0,
+                onoff(p.beacon_sensor), onoff(p.compass_sensor), onoff(p.score_sensor), beacons,
                 p.n_requests_per_cycle, onoff(p.obstacle_requestable), onoff(p.beacon_requestable),
                 onoff(p.ground_requestable), onoff(p.compass_requestable),
                 onoff(p.collision_requestable), p.obstacle_latency, p.beacon_latency,
-                p.ground_latency, p.compass_latency, p.collision_latency, p.beacon_aperture);
+                p.ground_latency, p.compass_latency, p.collision_latency, p.beacon_aperture,
+                p.return_time_penalty, p.arrival_time_penalty, p.collision_wall_penalty,
+                p.collision_robot_penalty, p.target_reward, p.home_reward);
   std::string s = buf;
   // Paths only while the Reply stays under 1024 bytes (pClient reads it with recvfrom(1024)).
   std::string paths;
@@ -310,6 +317,14 @@ std::string lab_xml(const iws_map* map, bool compact) {
     const int n = iws_map_wall(map, i, &h, nullptr, 0);
     pts.resize((size_t)n);
     iws_map_wall(map, i, &h, pts.data(), n);
+    // Counter-clockwise, as Ciber-Rato sends a wall it read clockwise: the corners reversed.
+    double area2 = 0;
+    for (int k = 0; k < n; ++k) {
+      const iws_vec2& a = pts[(size_t)k];
+      const iws_vec2& b = pts[(size_t)((k + 1) % n)];
+      area2 += a.x * b.y - b.x * a.y;
+    }
+    if (area2 < 0) std::reverse(pts.begin(), pts.end());
     out += t1 + std::string("<Wall Height=\"") + g(h) + "\">" + nl;
     for (const iws_vec2& p : pts) out += t2 + std::string("<Corner X=\"") + g(p.x) + "\" Y=\"" + g(p.y) + "\"/>" + nl;
     out += t1 + std::string("</Wall>") + nl;

@@ -36,9 +36,10 @@ bool parse_add_body(const char* data, size_t n, std::string* robot_xml);
 // A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
 int parse_removal(const char* data, size_t n);
 
-// robot: the Id the registration got (an attribute of <Reply>: Ciber-Rato clients ignore it),
-// 0 for a viewer.
-std::string reply_ok(const iws_params& p, const std::string& lab, const std::string& grid, int robot);
+// beacons: the lab's (NBeacons: libRobSock sizes its beacon arrays from it). robot: the Id the
+// registration got (an attribute of <Reply>: Ciber-Rato clients ignore it), 0 for a viewer.
+std::string reply_ok(const iws_params& p, int beacons, const std::string& lab, const std::string& grid,
+                     int robot);
 std::string reply_refused(const std::string& why);
 std::string body_refused(const std::string& why);  // to a viewer whose <AddBody> failed
 

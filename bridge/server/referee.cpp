@@ -90,7 +90,7 @@ void Referee::sync(const iws_world* world) {
     s.radius = extent(*iws_world_robot_def(world, ids[i]));
     s.visited.assign((size_t)targets, '0');
     s.penalties = kVisitReward * targets + kReturnReward;
-    s.score = s.penalties;
+    s.score = 0;  // Ciber-Rato's, until the first step scores it
     s.collided = st->collision != 0;
     // The way back's graph starts building now, off the cycle (way_backs.hpp): on a large map it
     // takes a while (0.9 s for the 394-wall generated world).

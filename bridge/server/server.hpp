@@ -107,6 +107,9 @@ struct Server {
   int cycle_ms = 0;
   std::unique_ptr<Referee> referee;  // Ciber-Rato's states and scores (referee.hpp)
   int sim_time = 0;       // cycles; 0: untimed. At sim_time the simulation is Finished
+  // A Start was read while stopped: the next cycle does not step but tells the agents Start="On"
+  // with the time still 0, and their answers move the robots in step 1 (Ciber-Rato's timing).
+  bool start_pending = false;
   bool finished = false;  // SimTime reached: no more steps, Start is ignored, Measures go on
   // Everything the server holds goes with it, on every path out (an early error included): the
   // referee first (it waits for its builders), then the sockets, the world and the maps.
@@ -126,6 +129,9 @@ struct Server {
   // A <Robot> registration (the seed's body and sensors, or Ciber-Rato's name, id and IR angles)
   // put into the world: its id, or 0 with *why. forced_id (LCM agents) overrides the XML's Id.
   int add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why);
+  // Makes a parsed Ciber-Rato registration Ciber-Rato's robot: its body, motion, default IR
+  // sensors (those the registration names turned to their angles) and the parameters' noise.
+  bool ciber_robot(iws_robot_def* d, std::string* why) const;
   void register_robot(const char* data, size_t n, const sockaddr_in& from);
   // Ciber-Rato's <RobotBeacon Name Id Height/>: a robot meant to be a beacon, refused when the lab
   // has beacons. It is registered as a Ciber-Rato robot; other robots' beacon sensors do not see

@@ -89,6 +89,7 @@ bool Server::all_answered() const {
 }
 
 void Server::cycle(bool step) {
+  if (start_pending) step = start_pending = false;  // the cycle that reads Start does not step
   robot_cycles += (uint64_t)iws_world_robot_count(world);
   if (status_every > 0 && time > 0 && time % status_every == 0 && step) {
     const std::string s = status_json();
@@ -103,6 +104,8 @@ void Server::cycle(bool step) {
   } else if (step) {
     iws_world_step(world);
     ++time;
+  } else {
+    iws_world_sense(world);  // stopped, the agents still read their surroundings
   }
   if (step) referee_pass(true);
   if (out.active()) {

@@ -95,8 +95,60 @@ void Server::accept_agent(const sockaddr_in& from, int robot, bool ciber, bool p
   a.answered = true;  // ready for its first Measures
   a.budget = max_per_cycle;
   ++c.registrations;
-  send_to(a.fd, from, iwsd::reply_ok(params, lab_path, grid_path, robot));
+  send_to(a.fd, from, iwsd::reply_ok(params, iws_map_beacon_count(map), lab_path, grid_path, robot));
   agents.push_back(a);
+}
+
+bool Server::ciber_robot(iws_robot_def* out, std::string* why) const {
+  iws_robot_def& d = *out;
+  // A disc of diameter 1 moving as Ciber-Rato's does: a wheel at power p moves p units a cycle
+  // (so full power, 0.15, is 0.15 / dt m/s), the filter is out = 0.5 in + 0.5 out_prev, the turn
+  // (r - l) / 1 rad a cycle, and motor noise is the parameters' MotorsNoise percent.
+  d.shape = IWS_BODY_DISC;
+  d.width = d.height = 1.0;
+  d.com = 0.5;
+  d.max_speed = IWS_MOTOR_MAX_POWER / iws_world_get_def(world)->dt;
+  d.acceleration_curve = 0.5;
+  d.nav.ground_rule = IWS_GROUND_WHOLE_BODY;  // Ground: the target that holds the whole robot
+  // Every noise figure is the parameters' (given in degrees where it is an angle).
+  d.nav.motor_noise = params.motors_noise / 100.0;
+  d.nav.compass_noise = params.compass_noise * M_PI / 180.0;
+  d.nav.beacon_noise = params.beacon_noise * M_PI / 180.0;
+  d.nav.gps_noise = params.gps_lin_noise;
+  d.nav.gps_dir_noise = params.gps_dir_noise * M_PI / 180.0;
+  d.nav.beacon_aperture = params.beacon_aperture;
+  // Its four IR sensors at 0, +60, -60 and 180 degrees on the rim; an <IRSensor Id="i"
+  // Angle="a"/> of the registration turns sensor i to a. (Ciber-Rato writes an Id past 3 out
+  // of its array; here a sensor with another Id is one more, up to IWS_MAX_SENSORS.)
+  iws_proximity_def given[IWS_MAX_SENSORS];
+  const int n_given = d.sensor_count;
+  std::copy(d.sensors, d.sensors + n_given, given);
+  const double kDefault[4] = {0.0, 60.0, -60.0, 180.0};
+  d.sensor_count = 4;
+  for (int k = 0; k < 4; ++k) {
+    d.sensors[k] = iws_proximity_def_preset(k, 0, 0, kDefault[k] * M_PI / 180.0, IWS_PRESET_CIBERRATO_IR);
+    d.sensors[k].cone = M_PI / 3;
+  }
+  for (int g = 0; g < n_given; ++g) {
+    int k = 0;
+    while (k < d.sensor_count && d.sensors[k].id != given[g].id) ++k;
+    if (k == d.sensor_count) {
+      if (k >= IWS_MAX_SENSORS)
+        return *why = "more than " + std::to_string(IWS_MAX_SENSORS) + " IR sensors", false;
+      d.sensors[k] = iws_proximity_def_preset(given[g].id, 0, 0, 0, IWS_PRESET_CIBERRATO_IR);
+      d.sensors[k].cone = M_PI / 3;
+      ++d.sensor_count;
+    }
+    d.sensors[k].angle = given[g].angle;
+  }
+  for (int k = 0; k < d.sensor_count; ++k) {
+    iws_proximity_def& s = d.sensors[k];
+    s.x = 0.5 * std::cos(s.angle);
+    s.y = 0.5 * std::sin(s.angle);
+    s.geometry = IWS_GEOMETRY_CIBERRATO;
+    s.model.noise_sd = params.obstacle_noise;
+  }
+  return true;
 }
 
 int Server::add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why) {
@@ -106,29 +158,9 @@ int Server::add_robot(const char* data, size_t n, int forced_id, bool* ciber_for
   if (iws_robot_def_parse(data, n, "registration", &d, &has_pose, &err) != IWS_OK)
     return *why = err.message, 0;
   if (forced_id) d.id = forced_id;
-  // Ciber-Rato's form names no body: it gets Ciber-Rato's robot, a disc of diameter 1 moving as
-  // Ciber-Rato's does, whose IR sensors sit on its rim at their angle, see by Ciber-Rato's three
-  // rays and carry the parameters' ObstacleNoise; its Measures keep Ciber-Rato's fields only.
+  // Ciber-Rato's form names no body: it gets Ciber-Rato's robot (ciber_robot).
   const bool ciber = std::strstr(std::string(data, n).c_str(), "Width=") == nullptr;
-  if (ciber) {
-    d.shape = IWS_BODY_DISC;
-    d.width = d.height = 1.0;
-    d.com = 0.5;
-    // Ciber-Rato's kinematics: a wheel at power p moves p units a cycle (so full power, 0.15,
-    // is 0.15 / dt m/s), the filter is out = 0.5 in + 0.5 out_prev, the turn (r - l) / 1 rad a
-    // cycle, and motor noise is the parameters' MotorsNoise percent.
-    d.max_speed = IWS_MOTOR_MAX_POWER / iws_world_get_def(world)->dt;
-    d.acceleration_curve = 0.5;
-    d.nav.motor_noise = params.motors_noise / 100.0;
-    d.nav.ground_rule = IWS_GROUND_WHOLE_BODY;  // Ground: the target that holds the whole robot
-    for (int k = 0; k < d.sensor_count; ++k) {
-      iws_proximity_def& s = d.sensors[k];
-      s.x = 0.5 * std::cos(s.angle);
-      s.y = 0.5 * std::sin(s.angle);
-      s.geometry = IWS_GEOMETRY_CIBERRATO;
-      s.model.noise_sd = params.obstacle_noise;
-    }
-  }
+  if (ciber && !ciber_robot(&d, why)) return 0;
   // No Id: the first free one (a grid position's, unless the robot brings its own pose).
   if (d.id == 0)
     for (int id = 1; id <= (has_pose ? IWS_MAX_GRID_POSITIONS : grid.count) && d.id == 0; ++id)

@@ -82,8 +82,10 @@ void Server::on_viewer(Agent& a, const char* data, size_t n) {
   }
   if (root == "LabReq") send_lab(a);
   else if (root == "GridReq") send_to(a.fd, a.addr, iwsd::grid_xml(grid));
-  else if (root == "Start") running = !finished;  // after SimTime, as Ciber-Rato: no restart
-  else if (root == "Stop") running = false;
+  else if (root == "Start") {
+    if (!running && !finished) running = start_pending = true;  // after SimTime, as Ciber-Rato: no restart
+  }
+  else if (root == "Stop") running = start_pending = false;
   else if (root == "AddBody") add_body(a, data, n);
   else if (const int id = iwsd::parse_removal(data, n)) remove_robot(id);
   else ++c.unknown_root;

@@ -116,6 +116,7 @@ struct iws_world {
   // scratch[i].next holds each robot's body at its current pose (the last step's result). Any
   // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.
   bool bodies_valid = false;
+  std::vector<iws::Rng> sense_rngs;  // iws_world_sense: the noise streams as they were
   // What the robot whose sensors are being read might see. Sized once to every static edge plus
   // four per robot, the most one robot can gather.
   iws::NearSet near;

@@ -284,6 +284,33 @@ void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs, const Ob
   }
 }
 
+// Every robot's readings from its body in scratch.next and the views.
+void sense_all(iws_world& w) {
+  const size_t n = w.models.size();
+  for (size_t i = 0; i < n; ++i) {
+    RobotState& rs = w.state.robots[i];
+    const RobotModel& m = w.models[i];
+    const Vec pos(rs.pub.x, rs.pub.y);
+    const Vec& u = w.scratch[i].next.u;  // (cos dir, sin dir) of the final pose
+    const Vec& v = w.scratch[i].next.v;
+    if (m.sensor_count > 0) {
+      double dist2[IWS_MAX_SENSORS];
+      sensor_distances(w, i, m, pos, u, v, dist2);
+      read_proximity(w, m, rs, dist2);
+    }
+    read_navigation(w, m, rs, w.scratch[i].next);
+  }
+}
+
+void set_view(iws_world& w, size_t i) {
+  const Obb& body = w.scratch[i].next;
+  BodyView& view = w.views[i];
+  view.box = body.box;
+  for (int k = 0; k < 4; ++k) body.edge(k, &view.ring[k], &view.ring[(k + 1) & 3]);
+  view.centre = body.centre;
+  view.radius = body.radius;
+}
+
 // --- messages ------------------------------------------------------------------------------
 
 void deliver_messages(iws_world& w) {
@@ -351,29 +378,35 @@ extern "C" void iws_world_step(iws_world* w) {
   }
   for (size_t i = 0; i < n; ++i) {
     commit(*w, w->models[i], w->state.robots[i], w->scratch[i]);
-    const Obb& body = w->scratch[i].next;
-    BodyView& view = w->views[i];
-    view.box = body.box;
-    for (int k = 0; k < 4; ++k) body.edge(k, &view.ring[k], &view.ring[(k + 1) & 3]);
-    view.centre = body.centre;
-    view.radius = body.radius;
+    set_view(*w, i);
   }
   // Sensors see the committed bodies (scratch.next now holds each robot's final body).
-  for (size_t i = 0; i < n; ++i) {
-    RobotState& rs = w->state.robots[i];
-    const RobotModel& m = w->models[i];
-    const Vec pos(rs.pub.x, rs.pub.y);
-    const Vec& u = w->scratch[i].next.u;  // (cos dir, sin dir) of the final pose
-    const Vec& v = w->scratch[i].next.v;
-    if (m.sensor_count > 0) {
-      double dist2[IWS_MAX_SENSORS];
-      sensor_distances(*w, i, m, pos, u, v, dist2);
-      read_proximity(*w, m, rs, dist2);
-    }
-    read_navigation(*w, m, rs, w->scratch[i].next);
-  }
+  sense_all(*w);
   deliver_messages(*w);
   w->bodies_valid = true;
   ++w->state.steps;
   ++w->state.counters.steps;
+}
+
+extern "C" void iws_world_sense(iws_world* w) {
+  using namespace iws;
+  if (!w) return;
+  const size_t n = w->models.size();
+  for (size_t i = 0; i < n; ++i) {
+    const RobotModel& d = w->models[i];
+    RobotScratch& sc = w->scratch[i];
+    const iws_robot_state& s = w->state.robots[i].pub;
+    if (!w->bodies_valid) sc.next = body_at(s.x, s.y, s.dir, d.width, d.height, d.com, d.shape);
+    sc.cur = sc.next;
+  }
+  index_bodies(*w, n);
+  for (size_t i = 0; i < n; ++i) set_view(*w, i);
+  // The noise comes from copies of the streams: the run that follows is the same however many
+  // times the world was sensed before it (a server waiting for Start senses every cycle).
+  std::vector<Rng>& saved = w->sense_rngs;
+  saved.resize(n);
+  for (size_t i = 0; i < n; ++i) saved[i] = w->state.robots[i].rng;
+  sense_all(*w);
+  for (size_t i = 0; i < n; ++i) w->state.robots[i].rng = saved[i];
+  w->bodies_valid = true;
 }

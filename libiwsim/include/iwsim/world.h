@@ -79,6 +79,11 @@ IWS_API iws_status iws_world_say(iws_world* world, int id, const void* text, siz
 
 /** Advances the world by def.dt. Never fails, never allocates. */
 IWS_API void iws_world_step(iws_world* world);
+/** Reads every robot's sensors at its current pose without a step: nothing moves, time does not
+ *  advance, motors are untouched (a server sends live readings while stopped, as Ciber-Rato's
+ *  does). The noise is drawn from copies of the robots' streams, so what follows is the same
+ *  whether or not, and however often, the world was sensed: two senses in a row read alike. */
+IWS_API void iws_world_sense(iws_world* world);
 
 typedef enum iws_proximity_status {
   IWS_PROX_OK = 0,
