@@ -204,11 +204,16 @@ TEST_CASE("referee: Ciber-Rato flags a robot contact on the robot moving towards
   // The world flags both bodies of each contact.
   for (int id : {rammer, parked, chaser, leader, post, backer})
     REQUIRE(state(w.get(), id).contact == IWS_CONTACT_BODY);
+  iwsd::CiberViews views;  // the cycle's cache must answer as ciber_view does
   auto flagged = [&](int id) {
-    iws_robot_state scratch;
+    iws_robot_state scratch, scratch2;
     const iws_robot_state& v = *iwsd::ciber_view(w.get(), id, &scratch);
     CHECK(v.collision == (v.contact != 0));
     CHECK(v.x == state(w.get(), id).x);  // a copy: nothing else changes
+    const iws_robot_state& kept = *views.view(w.get(), id, &scratch2);
+    CHECK(kept.collision == v.collision);
+    CHECK(kept.contact == v.contact);
+    CHECK(views.view(w.get(), id, &scratch2)->collision == v.collision);  // asked again
     return v.collision != 0;
   };
   CHECK(flagged(rammer));

@@ -91,10 +91,15 @@ TEST_CASE("TextOut: appends, keeps its buffer across clears", "[text]") {
   iwsd::TextOut t;
   t.put("<A V=\"").put_g(0.7000000000000001).put("\" N=\"").put_int(-42).put("\"/>");
   CHECK(t.str() == "<A V=\"0.7\" N=\"-42\"/>");
-  const size_t cap = t.str().capacity();
+  const size_t cap = t.capacity();
   t.clear();
   CHECK(t.str().empty());
-  CHECK(t.str().capacity() == cap);
+  CHECK(t.capacity() == cap);
+  CHECK(std::string(t.c_str()).empty());
   t.put(std::string("x")).put_g(-1e-5).put_g(1e6).put_g(NAN);
   CHECK(t.str() == "x-1e-051e+06nan");
+  const std::string big(5000, 'a');  // longer than any before: it grows, keeping what it had
+  t.put(big);
+  CHECK(t.size() == 15 + 5000);
+  CHECK(std::string(t.c_str()) == "x-1e-051e+06nan" + big);
 }

@@ -53,12 +53,21 @@ def grid_file(n, directory):
     return path
 
 
-def drive(cmd, n, directory, status_prefix):
-    """Runs a server command with N agents answering every Measures; its figures over the part
-    after its first status line, and the mean size of the Measures it sent."""
+def drive(cmd, n, directory, status_prefix, viewers=0):
+    """Runs a server command with N agents answering every Measures (and `viewers` viewers reading
+    every status); its figures over the part after its first status line, and the mean size of
+    the Measures it sent."""
     port = free_port()
     p = subprocess.Popen(cmd(port), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert "listening" in p.stderr.readline()
+    watchers = []
+    for _ in range(viewers):
+        v = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        v.sendto(b"<View/>", ("127.0.0.1", port))
+        v.settimeout(5)
+        assert b'Status="Ok"' in v.recvfrom(4096)[0]
+        v.setblocking(False)
+        watchers.append(v)
     # All registrations at once: the server takes them at its next cycle (as Ciber-Rato does).
     socks, peers = [], {}
     for i in range(n):
@@ -73,8 +82,15 @@ def drive(cmd, n, directory, status_prefix):
         peers[s.fileno()] = (s, peer)
     answers, measures_bytes = 0, 0
     while p.poll() is None:
-        ready = select.select(socks, [], [], 0.2)[0]
+        ready = select.select(socks + watchers, [], [], 0.2)[0]
         for s in ready:
+            if s in watchers:
+                try:
+                    while s.recv(4096):
+                        pass
+                except BlockingIOError:
+                    pass
+                continue
             try:
                 while True:
                     data = s.recv(4096)
@@ -89,14 +105,14 @@ def drive(cmd, n, directory, status_prefix):
     start = [json.loads(line.split("status ", 1)[1]) for line in err.splitlines()
              if status_prefix + "status {" in line][0]
     robot_cycles = end["robot_cycles"] - start["robot_cycles"]
-    for s in socks:
+    for s in socks + watchers:
         s.close()
     return {"cpu_us_per_robot_cycle": (end["cpu_us"] - start["cpu_us"]) / max(1, robot_cycles),
             "late_p50_us": end["period_error_p50_us"], "late_p99_us": end["period_error_p99_us"],
             "answers": answers, "measures_bytes": measures_bytes // max(1, answers)}
 
 
-def one_run(iwsimd, floor, n, cycle_ms, seconds, directory):
+def one_run(iwsimd, floor, n, cycle_ms, seconds, directory, viewers=0):
     """iwsimd with N agents, then the floor with the same agents, cycle and datagram size."""
     cycles = max(20, int(seconds * 1000 / cycle_ms))
     warm = max(5, cycles // 10)
@@ -104,7 +120,7 @@ def one_run(iwsimd, floor, n, cycle_ms, seconds, directory):
     server = drive(lambda port: [iwsimd, "--lab", str(LAB), "--grid", str(grid), "--port", str(port),
                                  "--cycle-ms", str(cycle_ms), "--autostart", "--cycles", str(cycles),
                                  "--status-every", str(warm), "--json", "--no-noise", "--sim-time", "0"],
-                   n, directory, "iwsimd: ")
+                   n, directory, "iwsimd: ", viewers)
     base = drive(lambda port: [floor, "--port", str(port), "--cycle-ms", str(cycle_ms), "--cycles",
                                str(cycles), "--status-every", str(warm), "--bytes",
                                str(server["measures_bytes"])],
@@ -142,13 +158,15 @@ def main():
     ap.add_argument("--seconds", type=float, default=3.0)
     ap.add_argument("--repeat", type=int, default=1,
                     help="pairs (iwsimd, floor) per case; the figures are their medians")
+    ap.add_argument("--viewers", type=int, default=0,
+                    help="viewers attached to iwsimd, each reading every robot's status")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as d:
         for cycle_ms in [int(x) for x in a.cycles_ms.split(",")]:
             for n in [int(x) for x in a.agents.split(",")]:
-                r = medians([one_run(a.iwsimd, a.floor, n, cycle_ms, a.seconds, d)
+                r = medians([one_run(a.iwsimd, a.floor, n, cycle_ms, a.seconds, d, a.viewers)
                              for _ in range(max(1, a.repeat))])
                 rows.append(r)
                 if a.json:

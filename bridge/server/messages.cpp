@@ -54,7 +54,88 @@ bool parse_root(const char* data, size_t n, std::string* root) {
   return true;
 }
 
+bool parse_simple_actions(const char* data, size_t n, Actions* out) {
+  n = datagram_length(data, n);
+  static const char kOpen[] = "<Actions";
+  const size_t open = sizeof kOpen - 1;
+  if (n < open + 2 || std::memcmp(data, kOpen, open) != 0) return false;
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  auto name_char = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  };
+  constexpr int kMaxAttributes = 16;
+  constexpr size_t kMaxValue = 64;
+  struct Attribute { const char* name; size_t name_len; char value[kMaxValue + 1]; };
+  Attribute attrs[kMaxAttributes];
+  int count = 0;
+  size_t i = open;
+  for (;;) {
+    const size_t before = i;
+    while (i < n && space(data[i])) ++i;
+    if (i + 1 < n && data[i] == '/' && data[i + 1] == '>') {
+      for (i += 2; i < n; ++i)
+        if (!space(data[i])) return false;  // anything after the element: the full parse decides
+      break;
+    }
+    if (i == before || count == kMaxAttributes || i >= n || !name_char(data[i]) ||
+        (data[i] >= '0' && data[i] <= '9'))
+      return false;
+    Attribute& a = attrs[count++];
+    a.name = data + i;
+    while (i < n && name_char(data[i])) ++i;
+    a.name_len = (size_t)(data + i - a.name);
+    if (i + 1 >= n || data[i] != '=' || data[i + 1] != '"') return false;
+    i += 2;
+    size_t len = 0;
+    for (; i < n && data[i] != '"'; ++i) {
+      const unsigned char c = (unsigned char)data[i];
+      // No entity, markup or character that XML rewrites in attribute values (tabs, line ends).
+      if (c < 0x20 || c == '<' || c == '&' || len == kMaxValue) return false;
+      a.value[len++] = (char)c;
+    }
+    if (i >= n) return false;
+    a.value[len] = '\0';
+    ++i;  // the closing quote
+    for (int k = 0; k + 1 < count; ++k)
+      if (attrs[k].name_len == a.name_len && std::memcmp(attrs[k].name, a.name, a.name_len) == 0)
+        return false;  // twice: refused by the full parse
+  }
+  auto find = [&](const char* name) -> const char* {
+    const size_t len = std::strlen(name);
+    for (int k = 0; k < count; ++k)
+      if (attrs[k].name_len == len && std::memcmp(attrs[k].name, name, len) == 0) return attrs[k].value;
+    return nullptr;
+  };
+  // The same meaning as the full parse below; a value that is not a number is left to it.
+  double v[5];
+  bool has[5];
+  const char* names[5] = {"LeftMotor", "RightMotor", "X", "Y", "DIR"};
+  for (int k = 0; k < 5; ++k) {
+    const char* text = find(names[k]);
+    has[k] = text != nullptr;
+    if (has[k] && !iws::parse_number(text, &v[k])) return false;
+  }
+  if (has[2] && has[3] && has[4] && !(std::fabs(v[2]) <= IWS_MAX_COORD && std::fabs(v[3]) <= IWS_MAX_COORD))
+    return false;
+  Actions act;
+  if (has[0] && has[1]) act.has_motors = true, act.left = v[0], act.right = v[1];
+  if (has[2] && has[3] && has[4]) act.has_pose = true, act.x = v[2], act.y = v[3], act.dir = v[4];
+  const char* leds[3] = {"EndLed", "ReturningLed", "VisitingLed"};
+  for (int k = 0; k < 3; ++k)
+    if (const char* led = find(leds[k])) {
+      if (act.leds < 0) act.leds = 0;
+      act.led_mask |= 1 << k;
+      if (!std::strcmp(led, "On")) act.leds |= 1 << k;  // any other value: off
+    }
+  *out = std::move(act);
+  return true;
+}
+
 bool parse_actions(const char* data, size_t n, Actions* out) {
+  return parse_simple_actions(data, n, out) || parse_actions_document(data, n, out);
+}
+
+bool parse_actions_document(const char* data, size_t n, Actions* out) {
   iws::XmlDoc doc;
   if (!load(&doc, data, n)) return false;
   pugi::xml_node a = doc.root();
@@ -148,21 +229,35 @@ std::string reply_ok(const iws_params& p, int beacons, const std::string& lab, c
 }
 
 // Any text (a name an agent chose) as an attribute value, escaped so the document stays well
-// formed and reads back as the same text; characters XML cannot carry become '?'.
-static std::string escaped(const std::string& s) {
-  std::string w;
-  w.reserve(s.size());
-  for (char c : s) {
+// formed and reads back as the same text (tabs and line ends as character references, which a
+// reader's attribute normalisation keeps); characters XML cannot carry become '?'.
+static void put_escaped(TextOut& o, const char* s, size_t n) {
+  size_t plain = 0;  // the start of the run of characters that go out as they are
+  for (size_t i = 0; i < n; ++i) {
+    const char c = s[i];
+    const char* with = nullptr;
     switch (c) {
-      case '"': w += "&quot;"; break;
-      case '<': w += "&lt;"; break;
-      case '>': w += "&gt;"; break;
-      case '&': w += "&amp;"; break;
-      case '\'': w += "&apos;"; break;
-      default: w += (unsigned char)c < 0x20 && c != '\t' && c != '\n' && c != '\r' ? '?' : c;
+      case '"': with = "&quot;"; break;
+      case '<': with = "&lt;"; break;
+      case '>': with = "&gt;"; break;
+      case '&': with = "&amp;"; break;
+      case '\'': with = "&apos;"; break;
+      case '\t': with = "&#9;"; break;
+      case '\n': with = "&#10;"; break;
+      case '\r': with = "&#13;"; break;
+      default: with = (unsigned char)c < 0x20 ? "?" : nullptr;
     }
+    if (!with) continue;
+    o.put(s + plain, i - plain).put(with);
+    plain = i + 1;
   }
-  return w;
+  o.put(s + plain, n - plain);
+}
+
+static std::string escaped(const std::string& s) {
+  TextOut o;
+  put_escaped(o, s.data(), s.size());
+  return o.str();
 }
 
 // Text inside CDATA: a "]]>" in it (a hostile Say) would end the section and let the rest be
@@ -283,18 +378,28 @@ std::string measures(const MeasureInput& m) {
   return out.str();
 }
 
+void robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, const Standing& st,
+                  TextOut* out) {
+  TextOut& o = *out;
+  const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
+  o.put("<Robot Name=\"");
+  put_escaped(o, d.name, strnlen(d.name, sizeof d.name));
+  o.put("\" Id=\"").put_int(s.id);
+  o.put("\" Height=\"").put_g(d.height).put("\" Width=\"").put_g(d.width);
+  o.put("\" CenterOfMovement=\"").put_g(d.com).put("\" Type=\"").put(type);
+  o.put("\" Time=\"").put_int(time).put("\" Score=\"").put_int(st.score);
+  o.put("\" ArrivalTime=\"").put_int(st.arrival_time).put("\" ReturningTime=\"").put_int(st.returning_time);
+  o.put("\" VisitedMask=\"").put(st.visited).put("\" Collisions=\"").put_int(st.collisions);
+  o.put("\" Collision=\"").put(s.collision ? "True" : "False").put("\" State=\"").put(phase_name(st.phase));
+  o.put("\">\n\t<Position X=\"").put_g(s.x).put("\" Y=\"").put_g(s.y).put("\" Dir=\"").put_g(s.dir * kDeg);
+  o.put("\"/>\n</Robot>\n");
+}
+
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
                          const Standing& st) {
-  const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
-  std::string out = "<Robot Name=\"" + escaped(d.name) + "\" Id=\"" + std::to_string(s.id) +
-                    "\" Height=\"" + g(d.height) + "\" Width=\"" + g(d.width) +
-                    "\" CenterOfMovement=\"" + g(d.com) + "\" Type=\"" + type + "\" Time=\"" +
-                    std::to_string(time) + "\" Score=\"" + std::to_string(st.score) + "\" ArrivalTime=\"" +
-                    std::to_string(st.arrival_time) + "\" ReturningTime=\"" + std::to_string(st.returning_time) +
-                    "\" VisitedMask=\"" + st.visited + "\" Collisions=\"" + std::to_string(st.collisions) +
-                    "\" Collision=\"" + (s.collision ? "True" : "False") + "\" State=\"" + phase_name(st.phase) + "\">\n";
-  out += "\t<Position X=\"" + g(s.x) + "\" Y=\"" + g(s.y) + "\" Dir=\"" + g(s.dir * kDeg) + "\"/>\n</Robot>\n";
-  return out;
+  TextOut out;
+  robot_status(s, d, time, st, &out);
+  return out.str();
 }
 
 std::string lab_xml(const iws_map* map, bool compact) {

@@ -30,7 +30,15 @@ size_t datagram_length(const char* data, size_t n);
 // Parses an agent's datagram. The root names the kind: "Actions", "Robot", "View", "Start",
 // "Stop", "LabReq", "GridReq", ... (returned in *root); false for malformed XML.
 bool parse_root(const char* data, size_t n, std::string* root);
+// An agent's <Actions>: false when it is malformed (not XML, not Actions, a motor or pose value
+// that is not a finite number, a pose beyond IWS_MAX_COORD).
 bool parse_actions(const char* data, size_t n, Actions* out);
+// The two ways parse_actions reads: the plain form nearly every agent sends (<Actions
+// Name="value" .../> with short plain values, no children), read without building a document
+// (false: not of that form, *out untouched); and the full XML parse for everything else. Both give
+// the same Actions for whatever the first accepts (the fuzz target checks it).
+bool parse_simple_actions(const char* data, size_t n, Actions* out);
+bool parse_actions_document(const char* data, size_t n, Actions* out);
 // A viewer's <AddBody><Robot .../></AddBody>: the <Robot> (a registration with its pose) as text.
 bool parse_add_body(const char* data, size_t n, std::string* robot_xml);
 // A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
@@ -71,6 +79,8 @@ std::string measures(const MeasureInput& m);
 // (For a Ciber-Rato robot, pass ciber_view's state: its Collision as Ciber-Rato flags it.)
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
                          const Standing& standing);
+void robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, const Standing& standing,
+                  TextOut* out);  // appended
 // The lab for a viewer's LabReq; compact: without indentation and line breaks (for a lab whose
 // indented form does not fit in one datagram).
 std::string lab_xml(const iws_map* map, bool compact = false);

@@ -52,13 +52,63 @@ CiberContact ciber_contact(const iws_robot_state& s) {
   return c;
 }
 
-const iws_robot_state* ciber_view(const iws_world* world, int id, iws_robot_state* scratch) {
-  const iws_robot_state* s = iws_world_robot_state(world, id);
-  if (!(s->contact & IWS_CONTACT_BODY) || moving_towards_a_body(world, *s)) return s;  // as it is
-  *scratch = *s;
+namespace {
+
+const iws_robot_state* excused(const iws_robot_state& s, iws_robot_state* scratch) {
+  *scratch = s;
   scratch->contact &= ~IWS_CONTACT_BODY;
   scratch->collision = scratch->contact != 0;
   return scratch;
+}
+
+}  // namespace
+
+const iws_robot_state* ciber_view(const iws_world* world, int id, iws_robot_state* scratch) {
+  const iws_robot_state* s = iws_world_robot_state(world, id);
+  if (!(s->contact & IWS_CONTACT_BODY) || moving_towards_a_body(world, *s)) return s;  // as it is
+  return excused(*s, scratch);
+}
+
+const iws_robot_state* CiberViews::view(const iws_world* world, int id, iws_robot_state* scratch) {
+  const iws_robot_state* s = iws_world_robot_state(world, id);
+  if (!(s->contact & IWS_CONTACT_BODY)) return s;
+  const uint64_t steps = iws_world_get_counters(world).steps;
+  const int n = iws_world_robot_count(world);
+  // The robots and their poses change only with a step, or when robots come or go: then every
+  // robot's pose and reach are copied once, side by side.
+  if (steps != steps_ || (size_t)n != bodies_.size()) {
+    ids_.resize((size_t)n);
+    iws_world_robot_ids(world, ids_.data(), n);
+    bodies_.resize((size_t)n);
+    for (int i = 0; i < n; ++i) {
+      const iws_robot_state& o = *iws_world_robot_state(world, ids_[(size_t)i]);
+      const iws_robot_def& od = *iws_world_robot_def(world, ids_[(size_t)i]);
+      bodies_[(size_t)i] = Body{o.x, o.y, extent(od), od.max_speed, -1};
+    }
+    steps_ = steps;
+  }
+  auto at = std::lower_bound(ids_.begin(), ids_.end(), id);
+  if (at == ids_.end() || *at != id) return ciber_view(world, id, scratch);  // robots were swapped
+  const size_t me = (size_t)(at - ids_.begin());
+  Body& b = bodies_[me];
+  if (b.toward < 0) {
+    // moving_towards_a_body, over the copies (the same expressions, so the same answers).
+    b.toward = 0;
+    const double dt = iws_world_get_def(world)->dt;
+    for (size_t j = 0; j < bodies_.size() && s->v != 0; ++j) {
+      if (j == me) continue;
+      const Body& o = bodies_[j];
+      const double reach = b.extent + o.extent + (b.max_speed + o.max_speed) * dt + 1e-6;
+      const double dx = o.x - s->x, dy = o.y - s->y;
+      if (dx * dx + dy * dy > reach * reach) continue;
+      const double off = std::fabs(std::remainder(std::atan2(dy, dx) - s->dir, 2 * kPi));  // [0, pi]
+      if (s->v > 0 ? off < kPi / 2 : off > kPi / 2) {
+        b.toward = 1;
+        break;
+      }
+    }
+  }
+  return b.toward ? s : excused(*s, scratch);
 }
 
 const char* phase_name(Phase p) {
@@ -133,7 +183,7 @@ void Referee::score(const iws_world* world, int id, int leds, bool returning_hea
   if (s.phase == Phase::Stopped) s.phase = s.resume;
   if (s.phase != Phase::Running && s.phase != Phase::Returning) return;
   iws_robot_state scratch;
-  const CiberContact hit = ciber_contact(*ciber_view(world, id, &scratch));
+  const CiberContact hit = ciber_contact(*views_.view(world, id, &scratch));
   const bool wall = hit.wall, body = hit.body;
   if ((wall || body) && !s.collided) {
     s.penalties += (wall ? params_.collision_wall_penalty : 0) + (body ? params_.collision_robot_penalty : 0);

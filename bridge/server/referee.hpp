@@ -59,6 +59,23 @@ CiberContact ciber_contact(const iws_robot_state& s);
 // `collision` follows.
 const iws_robot_state* ciber_view(const iws_world* world, int id, iws_robot_state* scratch);
 
+// ciber_view over a cycle: each robot in a body contact is tested against the others once per
+// world step, however many readers (its Measures, every viewer's status, the referee) ask.
+class CiberViews {
+ public:
+  // As ciber_view(world, id, scratch).
+  const iws_robot_state* view(const iws_world* world, int id, iws_robot_state* scratch);
+
+ private:
+  struct Body {
+    double x, y, extent, max_speed;  // m, m, m, m/s
+    int toward;                      // 1 moving towards a body, 0 not, -1 not asked yet
+  };
+  uint64_t steps_ = UINT64_MAX;  // the world's step counter when the copies were made
+  std::vector<int> ids_;         // the world's robots then, ascending
+  std::vector<Body> bodies_;     // theirs, in the same order
+};
+
 struct Standing {
   Phase phase = Phase::Stopped;
   Phase resume = Phase::Running;  // the phase a stopped robot takes again
@@ -95,6 +112,12 @@ class Referee {
   // The robot's standing, or null; valid until the next sync.
   const Standing* standing(int id) const;
 
+  // ciber_view, kept for the cycle (CiberViews): what the referee scores by, and what the server
+  // tells the robot and the viewers.
+  const iws_robot_state* ciber_view(const iws_world* world, int id, iws_robot_state* scratch) {
+    return views_.view(world, id, scratch);
+  }
+
  private:
   int target_at(const Standing& s, double x, double y) const;  // first target holding it, or -1
   bool all_visited(const Standing& s) const;
@@ -109,6 +132,7 @@ class Referee {
   std::vector<int> ids_;
   std::vector<Standing> standings_;
   WayBacks ways_;  // per robot: the way back to its start, built off the cycle
+  CiberViews views_;
 };
 
 }  // namespace iwsd

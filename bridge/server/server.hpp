@@ -93,8 +93,12 @@ struct Server {
   std::vector<int64_t> period_error_us;
   std::vector<pollfd> pollfds;
   iwsd::TextOut measures_text;  // each agent's Measures in turn, its buffer kept
-  std::vector<int> ciber_ids;  // a cycle's Ciber-Rato robots, sorted, for viewers
-  bool ciber_known = false;     // ciber_ids gathered this cycle
+  // Every robot's status, made once a cycle at the first viewer: the texts one after another,
+  // each with its NUL, and where each ends.
+  iwsd::TextOut statuses;
+  std::vector<size_t> status_ends;
+  std::vector<int> status_scratch_ids;
+  bool statuses_made = false;
   // recvmmsg's buffers, set up once.
   struct Batch {
     static constexpr int kSize = 16;
@@ -119,6 +123,10 @@ struct Server {
   // False when the datagram was not sent; errno says why (ECONNREFUSED on an agent's connected
   // socket: the agent's port is closed, it is gone).
   bool send_to(int fd, const sockaddr_in& to, const std::string& xml);
+  void make_statuses();
+  // This cycle's statuses to a viewer; false when its port is closed (it left).
+  bool send_statuses(const Agent& viewer);
+  bool send_to(int fd, const sockaddr_in& to, TextOut& xml);
   int new_socket();
   // An agent's own socket, connected to the agent's address: the kernel drops whatever any other
   // source sends to it, so a spoofing flood cannot fill the buffer the agent's Actions need.
@@ -128,10 +136,12 @@ struct Server {
   void accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel = false);
   // A <Robot> registration (the seed's body and sensors, or Ciber-Rato's name, id and IR angles)
   // put into the world: its id, or 0 with *why. forced_id (LCM agents) overrides the XML's Id.
-  int add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why);
+  int add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why,
+                bool legacy = false);
   // Makes a parsed Ciber-Rato registration Ciber-Rato's robot: its body, motion, default IR
-  // sensors (those the registration names turned to their angles) and the parameters' noise.
-  bool ciber_robot(iws_robot_def* d, std::string* why) const;
+  // sensors (those the registration names turned to their angles), the parameters' noise, and the
+  // navigation sensors the parameters switch on (all for the legacy binary robot).
+  bool ciber_robot(iws_robot_def* d, bool legacy, std::string* why) const;
   void register_robot(const char* data, size_t n, const sockaddr_in& from);
   // Ciber-Rato's <RobotBeacon Name Id Height/>: a robot meant to be a beacon, refused when the lab
   // has beacons. It is registered as a Ciber-Rato robot; other robots' beacon sensors do not see

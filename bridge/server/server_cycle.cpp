@@ -88,6 +88,52 @@ bool Server::all_answered() const {
   return any;
 }
 
+void Server::make_statuses() {
+  // The Ciber-Rato robots' collisions as Ciber-Rato flags them (ciber_view).
+  std::vector<int>& ciber_ids = status_scratch_ids;
+  ciber_ids.clear();
+  for (const Agent& b : agents)
+    if (b.robot && b.ciber) ciber_ids.push_back(b.robot);
+  std::sort(ciber_ids.begin(), ciber_ids.end());
+  statuses.clear();
+  status_ends.clear();
+  int ids[IWS_MAX_GRID_POSITIONS];
+  const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
+  for (int i = 0; i < k; ++i)
+    if (const Standing* st = referee->standing(ids[i])) {
+      iws_robot_state scratch;
+      const iws_robot_state* s = std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i])
+                                     ? referee->ciber_view(world, ids[i], &scratch)
+                                     : iws_world_robot_state(world, ids[i]);
+      iwsd::robot_status(*s, *iws_world_robot_def(world, ids[i]), time, *st, &statuses);
+      statuses.put("", 1);  // each datagram's NUL
+      status_ends.push_back(statuses.size());
+    }
+}
+
+bool Server::send_statuses(const Agent& viewer) {
+  // Batches of datagrams through one call (the viewer's socket is connected to it).
+  constexpr size_t kBatch = 64;
+  mmsghdr msgs[kBatch];
+  iovec iov[kBatch];
+  const char* text = statuses.c_str();
+  for (size_t done = 0; done < status_ends.size();) {
+    const size_t n = std::min(kBatch, status_ends.size() - done);
+    for (size_t k = 0; k < n; ++k) {
+      const size_t begin = done + k == 0 ? 0 : status_ends[done + k - 1];
+      iov[k].iov_base = const_cast<char*>(text + begin);
+      iov[k].iov_len = status_ends[done + k] - begin;
+      std::memset(&msgs[k], 0, sizeof msgs[k]);
+      msgs[k].msg_hdr.msg_iov = &iov[k];
+      msgs[k].msg_hdr.msg_iovlen = 1;
+    }
+    const int sent = sendmmsg(viewer.fd, msgs, (unsigned)n, 0);
+    if (sent < 0) return errno != ECONNREFUSED;  // a full buffer: the rest waits for a cycle
+    done += (size_t)sent;
+  }
+  return true;
+}
+
 void Server::cycle(bool step) {
   if (start_pending) step = start_pending = false;  // the cycle that reads Start does not step
   robot_cycles += (uint64_t)iws_world_robot_count(world);
@@ -114,7 +160,7 @@ void Server::cycle(bool step) {
     const int64_t utime = std::llround(iws_world_time(world) * 1e6);
     for (int i = 0; i < k; ++i) out.pose(utime, *iws_world_robot_state(world, ids[i]));
   }
-  ciber_ids.clear(), ciber_known = false;  // the Ciber-Rato robots, gathered at the first viewer
+  statuses_made = false;
   for (Agent& a : agents) {
     if (a.unbound || a.gone) continue;  // forgotten at the next reading
     if (a.answered) a.asked_us = now_us();  // the first Measures it has not answered yet
@@ -125,13 +171,13 @@ void Server::cycle(bool step) {
     } else if (a.legacy) {  // a Ciber-Rato robot
       iws_robot_state scratch;
       if (iws_world_robot_state(world, a.robot))
-        send_raw(a.fd, a.addr, legacy_sense(a, *ciber_view(world, a.robot, &scratch)));
+        send_raw(a.fd, a.addr, legacy_sense(a, *referee->ciber_view(world, a.robot, &scratch)));
     } else if (a.robot) {
       const iws_robot_state* s = iws_world_robot_state(world, a.robot);
       if (!s) continue;
       // A Ciber-Rato robot is told of a collision as Ciber-Rato flags it (its history too).
       iws_robot_state scratch;
-      if (a.ciber) s = ciber_view(world, a.robot, &scratch);
+      if (a.ciber) s = referee->ciber_view(world, a.robot, &scratch);
       iwsd::MeasureInput m{time, s, iws_world_robot_def(world, a.robot), a.ciber, running, a.leds, {}};
       m.params = &params;
       m.requested = &a.requests;
@@ -142,34 +188,18 @@ void Server::cycle(bool step) {
       for (int i = 0; i < k && i < 8; ++i)
         m.heard.emplace_back(msgs[i].from, std::string(msgs[i].text, msgs[i].length));
       iwsd::measures(m, &measures_text);
-      send_to(a.fd, a.addr, measures_text.str());
+      send_to(a.fd, a.addr, measures_text);
       a.requests.clear();  // requests last one cycle
     } else if (!a.panel) {
-      int ids[IWS_MAX_GRID_POSITIONS];
-      const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
-      if (!ciber_known) {  // once a cycle, for every viewer
-        for (const Agent& b : agents)
-          if (b.robot && b.ciber) ciber_ids.push_back(b.robot);
-        std::sort(ciber_ids.begin(), ciber_ids.end());
-        ciber_known = true;
+      if (!statuses_made) make_statuses(), statuses_made = true;  // once a cycle, for every viewer
+      if (!send_statuses(a)) {
+        // The viewer's port is closed (its socket is connected to it, so the kernel says so):
+        // it left without a word. Forgotten once what it sent is read (its last removal of a
+        // body), so viewers that come and go never pile up.
+        a.gone = true;
+        ++c.viewers_gone;
+        std::fprintf(stderr, "iwsimd: a viewer left (its port is closed)\n");
       }
-      for (int i = 0; i < k; ++i)
-        if (const Standing* st = referee->standing(ids[i])) {
-          iws_robot_state scratch;
-          const iws_robot_state* s = std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i])
-                                         ? ciber_view(world, ids[i], &scratch)
-                                         : iws_world_robot_state(world, ids[i]);
-          if (!send_to(a.fd, a.addr, iwsd::robot_status(*s, *iws_world_robot_def(world, ids[i]), time, *st)) &&
-              errno == ECONNREFUSED) {
-            // The viewer's port is closed (its socket is connected to it, so the kernel says so):
-            // it left without a word. Forgotten once what it sent is read (its last removal of a
-            // body), so viewers that come and go never pile up.
-            a.gone = true;
-            ++c.viewers_gone;
-            std::fprintf(stderr, "iwsimd: a viewer left (its port is closed)\n");
-            break;
-          }
-        }
     }
   }
   referee_pass(false);

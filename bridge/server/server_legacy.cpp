@@ -52,7 +52,7 @@ void Server::register_legacy(const char* data, const sockaddr_in& from) {
   const std::string xml = "<Robot Name=\"" + clean + "\"/>";
   bool ciber = false;
   std::string why;
-  const int id = (int)agents.size() < max_agents ? add_robot(xml.data(), xml.size(), 0, &ciber, &why) : 0;
+  const int id = (int)agents.size() < max_agents ? add_robot(xml.data(), xml.size(), 0, &ciber, &why, true) : 0;
   std::string reply;
   if (!id) {
     ++c.refused;

@@ -52,6 +52,10 @@ bool Server::send_to(int fd, const sockaddr_in& to, const std::string& xml) {
   return sendto(fd, xml.c_str(), xml.size() + 1, 0, (const sockaddr*)&to, sizeof to) >= 0;
 }
 
+bool Server::send_to(int fd, const sockaddr_in& to, TextOut& xml) {
+  return sendto(fd, xml.c_str(), xml.size() + 1, 0, (const sockaddr*)&to, sizeof to) >= 0;
+}
+
 int Server::new_socket() {
   const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   sockaddr_in a = bind_addr;
@@ -99,7 +103,7 @@ void Server::accept_agent(const sockaddr_in& from, int robot, bool ciber, bool p
   agents.push_back(a);
 }
 
-bool Server::ciber_robot(iws_robot_def* out, std::string* why) const {
+bool Server::ciber_robot(iws_robot_def* out, bool legacy, std::string* why) const {
   iws_robot_def& d = *out;
   // A disc of diameter 1 moving as Ciber-Rato's does: a wheel at power p moves p units a cycle
   // (so full power, 0.15, is 0.15 / dt m/s), the filter is out = 0.5 in + 0.5 out_prev, the turn
@@ -117,6 +121,10 @@ bool Server::ciber_robot(iws_robot_def* out, std::string* why) const {
   d.nav.gps_noise = params.gps_lin_noise;
   d.nav.gps_dir_noise = params.gps_dir_noise * M_PI / 180.0;
   d.nav.beacon_aperture = params.beacon_aperture;
+  // Only the sensors its Measures carry are read (a beacon's sight line is tested against every
+  // wall). The legacy robot's sense packet always has the compass and beacon 0.
+  d.nav.sensors = IWS_SENSE_GROUND | (legacy || params.compass_sensor ? IWS_SENSE_COMPASS : 0u) |
+                  (legacy || params.beacon_sensor ? IWS_SENSE_BEACON : 0u) | (params.gps ? IWS_SENSE_GPS : 0u);
   // Its four IR sensors at 0, +60, -60 and 180 degrees on the rim; an <IRSensor Id="i"
   // Angle="a"/> of the registration turns sensor i to a. (Ciber-Rato writes an Id past 3 out
   // of its array; here a sensor with another Id is one more, up to IWS_MAX_SENSORS.)
@@ -151,7 +159,8 @@ bool Server::ciber_robot(iws_robot_def* out, std::string* why) const {
   return true;
 }
 
-int Server::add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why) {
+int Server::add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why,
+                      bool legacy) {
   iws_robot_def d;
   int has_pose = 0;
   iws_error err;
@@ -160,7 +169,7 @@ int Server::add_robot(const char* data, size_t n, int forced_id, bool* ciber_for
   if (forced_id) d.id = forced_id;
   // Ciber-Rato's form names no body: it gets Ciber-Rato's robot (ciber_robot).
   const bool ciber = std::strstr(std::string(data, n).c_str(), "Width=") == nullptr;
-  if (ciber && !ciber_robot(&d, why)) return 0;
+  if (ciber && !ciber_robot(&d, legacy, why)) return 0;
   // No Id: the first free one (a grid position's, unless the robot brings its own pose).
   if (d.id == 0)
     for (int id = 1; id <= (has_pose ? IWS_MAX_GRID_POSITIONS : grid.count) && d.id == 0; ++id)

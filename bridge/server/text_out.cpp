@@ -69,6 +69,15 @@ char* format_g(double v, char* out) {
   return p;
 }
 
+void TextOut::grow(size_t more) {
+  size_t cap = cap_ < 256 ? 256 : cap_;
+  while (n_ + more >= cap) cap *= 2;
+  std::unique_ptr<char[]> bigger(new char[cap]);
+  if (n_) std::memcpy(bigger.get(), buf_.get(), n_);
+  buf_ = std::move(bigger);
+  cap_ = cap;
+}
+
 TextOut& TextOut::put_int(long long v) {
   char buf[24];
   return put(buf, (size_t)(std::to_chars(buf, buf + sizeof buf, v).ptr - buf));

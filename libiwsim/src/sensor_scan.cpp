@@ -35,8 +35,9 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
     pa[n] = a;
     pb[n] = b;
   };
-  // Walls: the one list of the sensing index's cell that holds the centre.
-  const SenseIndex& si = w.sensing;
+  // Walls: the one list of the cell that holds the centre, in the index of the nearest reach
+  // that covers the radius.
+  const SenseIndex& si = radius <= w.near_sensing.reach ? w.near_sensing : w.sensing;
   int cx, cy, cx1, cy1;
   si.shape.range(Aabb{centre.x(), centre.y(), centre.x(), centre.y()}, &cx, &cy, &cx1, &cy1);
   const int cell = cy * si.shape.nx + cx;
@@ -198,13 +199,15 @@ double nearest_segment2(const NearSet& ns, const SensorColumns& c, int k, const 
 }
 
 // Sensor k's squared distance to the nearest disc body inside its sector and range, or best2 if
-// that is nearer: exactly, in both geometries (Ciber-Rato's own formula is this one).
+// that is nearer: exactly, in both geometries (Ciber-Rato's own formula is this one). A disc's box
+// is no farther than the disc, so one whose box is not nearer than the best cannot change it.
 double nearest_disc2(const NearSet& ns, const SensorColumns& c, int k, double best2) {
   const Wedge wedge = c.wedge(k);
   const Aabb reach = c.reach(k);
   for (size_t d = 0; d < ns.disc_count; ++d) {
     const Aabb& box = ns.disc_box[d];
-    if (box.overlaps(reach) && box_distance2(wedge.p, box) <= c.range2[k])
+    const double bound2 = box_distance2(wedge.p, box);
+    if (box.overlaps(reach) && bound2 <= c.range2[k] && bound2 < best2)
       best2 = min2(best2, wedge_disc_distance2(wedge, ns.disc_c[d], ns.disc_r[d]));
   }
   return best2;

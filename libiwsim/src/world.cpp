@@ -115,6 +115,9 @@ void refit_indexes(iws_world* w, bool rebuild) {
       near = std::fmax(near, m.near_radius);
     }
     w->sensing.build(st, w->width, w->height, reach);
+    // The first pass of a scan gathers walls from lists of its own reach: in a lab that 20 m IRs
+    // see whole, the far reach's lists hold every wall.
+    w->near_sensing.build(st, w->width, w->height, near);
     w->near_reach = near;
     double cell = std::fmax(st.shape.cell, 2 * near);
     iws::GridShape dyn = iws::GridShape::over(w->width, w->height, cell);
@@ -312,8 +315,8 @@ int iws_world_robot_count(const iws_world* w) { return w ? (int)w->models.size()
 
 int iws_world_robot_ids(const iws_world* w, int* ids, int cap) {
   if (!w) return 0;
-  int n = (int)w->models.size();
-  for (int i = 0; ids && i < n && i < cap; ++i) ids[i] = w->models[(size_t)i].id;
+  const int n = (int)w->ids.size();
+  if (ids && cap > 0) std::copy(w->ids.begin(), w->ids.begin() + std::min(n, cap), ids);
   return n;
 }
 
@@ -383,7 +386,8 @@ const iws_robot_state* iws_world_robot_state(const iws_world* w, int id) {
 }
 
 int iws_world_messages(const iws_world* w, int id, iws_message* out, int cap) {
-  int i = w ? w->index_of(id) : -1;
+  if (!w || !w->state.any_inbox) return 0;  // the usual step: nobody spoke
+  int i = w->index_of(id);
   if (i < 0) return 0;
   const iws::Inbox& in = w->state.inboxes[(size_t)i];
   for (uint32_t k = 0; out && k < in.count && (int)k < cap; ++k) {

@@ -101,6 +101,7 @@ struct iws_world {
   std::vector<std::vector<int32_t>> beacon_occluders;  // edges tall enough to hide each beacon
   iws::StaticIndex statics;
   iws::SenseIndex sensing;              // wall edges per cell within the farthest sensor's reach
+  iws::SenseIndex near_sensing;         // the same within the largest first gathering radius
   double near_reach = -1;               // m: the largest near_radius the dynamic index is sized for
   std::vector<iws_robot_def> defs;      // ascending id: the definitions as added
   iws::BigVector<iws::RobotModel> models;  // parallel to defs: the step's compact copy

@@ -88,6 +88,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   iwsd::parse_root(text, size, &root);
   iwsd::Actions act;
   iwsd::parse_actions(text, size, &act);
+  // The quick reading of plain Actions must agree with the full parse on everything it takes.
+  iwsd::Actions quick, full;
+  if (iwsd::parse_simple_actions(text, size, &quick)) {
+    if (!iwsd::parse_actions_document(text, size, &full)) __builtin_trap();
+    const bool same =
+        quick.has_motors == full.has_motors && quick.has_pose == full.has_pose &&
+        std::memcmp(&quick.left, &full.left, sizeof(double)) == 0 &&
+        std::memcmp(&quick.right, &full.right, sizeof(double)) == 0 &&
+        std::memcmp(&quick.x, &full.x, sizeof(double)) == 0 && std::memcmp(&quick.y, &full.y, sizeof(double)) == 0 &&
+        std::memcmp(&quick.dir, &full.dir, sizeof(double)) == 0 && quick.has_say == full.has_say &&
+        quick.say == full.say && quick.leds == full.leds && quick.led_mask == full.led_mask &&
+        quick.requests == full.requests;
+    if (!same) __builtin_trap();
+  }
   iwsd::parse_add_body(text, size, &body);
   iwsd::parse_removal(text, size);
   iwsd::datagram_length(text, size);

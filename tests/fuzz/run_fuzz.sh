@@ -49,7 +49,7 @@ for t in $targets; do
   mkdir -p "$corpus"
   if [ "$t" = fuzz_parsers ]; then
     find "$src/tests/data" "$src/maps" -name '*.xml' -size -64k -exec cp -t "$corpus" {} +
-    find "$src/tests/fuzz/regressions" -maxdepth 1 -type f -exec cp -t "$corpus" {} +
+    find "$src/tests/fuzz/regressions" "$src/tests/fuzz/seeds/actions" -maxdepth 1 -type f -exec cp -t "$corpus" {} +
   else
     cp -t "$corpus" "$src"/tests/fuzz/seeds/lcm/* "$src"/tests/fuzz/regressions/lcm/*
   fi

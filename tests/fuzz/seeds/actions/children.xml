@@ -1,0 +1,1 @@
+<Actions LeftMotor="0.1" RightMotor="0.1"><Say>hi</Say><SensorRequests IRSensor0="Yes"/></Actions>

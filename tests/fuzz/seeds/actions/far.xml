@@ -1,0 +1,1 @@
+<Actions X="2e7" Y="1" DIR="0"/>

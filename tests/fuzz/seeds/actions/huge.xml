@@ -1,0 +1,1 @@
+<Actions LeftMotor="1e400" RightMotor="0"/>

@@ -1,0 +1,1 @@
+<Actions LeftMotor="0.05" RightMotor="0.04"/>

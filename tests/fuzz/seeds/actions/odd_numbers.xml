@@ -1,0 +1,1 @@
+<Actions LeftMotor=" 0.1" RightMotor="0x10"/>

@@ -1,0 +1,1 @@
+<Actions LeftMotor="0.1" LeftMotor="0.2" RightMotor="0"/>
