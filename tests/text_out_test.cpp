@@ -56,6 +56,14 @@ TEST_CASE("%g: the values messages carry", "[text]") {
   CHECK(mismatches(200000, [](long i) { return 0.0001 * (double)i * 1.000001; }) == "");
 }
 
+TEST_CASE("%g: every tenth and whole number below 10^5 and the doubles beside them", "[text]") {
+  // The quick path for k / 10 and k (|k| < 10^6), and its edges: the neighbours must fall through.
+  CHECK(mismatches(2000001, [](long i) { return (double)(i - 1000000) / 10.0; }) == "");
+  CHECK(mismatches(2000001, [](long i) { return std::nextafter((i - 1000000) / 10.0, 1e9); }) == "");
+  CHECK(mismatches(2000001, [](long i) { return std::nextafter((i - 1000000) / 10.0, -1e9); }) == "");
+  CHECK(mismatches(200001, [](long i) { return (double)(i - 100000); }) == "");
+}
+
 TEST_CASE("%g: random doubles over every magnitude, ties, powers of ten", "[text]") {
   // Log-uniform magnitudes from 1e-12 to 1e12, both signs.
   CHECK(mismatches(500000, [](long i) {

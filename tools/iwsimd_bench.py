@@ -18,10 +18,14 @@ What it costs is the machine's part (the kernel's UDP work and waking up on time
 the floor's is iwsimd's own. On a shared VM both move by tens of percent from run to run, which is
 why they are measured side by side, and why --repeat R runs each case R times (medians shown).
 
-The real Ciber-Rato server spends about 40-130 us per robot per cycle on this kind of machine
-(../shared/CIBERRATO-PROTOCOL.md); the target is at least ten times less: 4-13 us. A line per
+The real Ciber-Rato server (2.2.7, built from its public source, its message log and window off)
+costs 146-156 us of CPU per robot per cycle plus 335-341 us per cycle on this workload and kind of
+machine (measured for issue 16); the target is a tenth of that per robot: 10 us, 15 us with a
+viewer attached (--viewers 1: each viewer reads every robot's status every cycle). A line per
 cycle time splits the cost into a fixed part per cycle and the slope per robot, fitted over the
 agent counts, for iwsimd and for the floor.
+
+    tools/iwsimd_bench.py [...] [--viewers N]
 """
 import argparse
 import json

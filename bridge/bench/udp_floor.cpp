@@ -136,15 +136,16 @@ int main(int argc, char** argv) {
       while ((fds[0].revents & POLLIN) &&
              recvfrom(reception, buf, sizeof buf, MSG_DONTWAIT, (sockaddr*)&from, &len) >= 0) {
         Agent a{bound(0), from};
+        connect(a.fd, (const sockaddr*)&a.addr, sizeof a.addr);  // as iwsimd's agent sockets are
         static const char kOk[] = "<Reply Status=\"Ok\"/>";
-        sendto(a.fd, kOk, sizeof kOk, 0, (const sockaddr*)&a.addr, sizeof a.addr);
+        send(a.fd, kOk, sizeof kOk, 0);
         agents.push_back(a);
         len = sizeof from;
       }
     }
     if (status_every > 0 && cycle > 0 && cycle % status_every == 0) report(stderr, "iwsimd-floor: status ");
     for (const Agent& a : agents)
-      sendto(a.fd, measures.c_str(), measures.size() + 1, 0, (const sockaddr*)&a.addr, sizeof a.addr);
+      send(a.fd, measures.c_str(), measures.size() + 1, 0);
     robot_cycles += agents.size();
   }
   report(stdout, "");

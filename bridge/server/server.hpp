@@ -126,7 +126,8 @@ struct Server {
   void make_statuses();
   // This cycle's statuses to a viewer; false when its port is closed (it left).
   bool send_statuses(const Agent& viewer);
-  bool send_to(int fd, const sockaddr_in& to, TextOut& xml);
+  // On an agent's own socket, connected to it (no address to look up a route for).
+  bool send_connected(int fd, TextOut& xml);
   int new_socket();
   // An agent's own socket, connected to the agent's address: the kernel drops whatever any other
   // source sends to it, so a spoofing flood cannot fill the buffer the agent's Actions need.

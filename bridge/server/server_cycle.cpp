@@ -188,7 +188,7 @@ void Server::cycle(bool step) {
       for (int i = 0; i < k && i < 8; ++i)
         m.heard.emplace_back(msgs[i].from, std::string(msgs[i].text, msgs[i].length));
       iwsd::measures(m, &measures_text);
-      send_to(a.fd, a.addr, measures_text);
+      send_connected(a.fd, measures_text);
       a.requests.clear();  // requests last one cycle
     } else if (!a.panel) {
       if (!statuses_made) make_statuses(), statuses_made = true;  // once a cycle, for every viewer

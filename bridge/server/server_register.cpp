@@ -52,8 +52,8 @@ bool Server::send_to(int fd, const sockaddr_in& to, const std::string& xml) {
   return sendto(fd, xml.c_str(), xml.size() + 1, 0, (const sockaddr*)&to, sizeof to) >= 0;
 }
 
-bool Server::send_to(int fd, const sockaddr_in& to, TextOut& xml) {
-  return sendto(fd, xml.c_str(), xml.size() + 1, 0, (const sockaddr*)&to, sizeof to) >= 0;
+bool Server::send_connected(int fd, TextOut& xml) {
+  return send(fd, xml.c_str(), xml.size() + 1, 0) >= 0;
 }
 
 int Server::new_socket() {

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 
 namespace iwsd {
 namespace {
@@ -31,6 +32,23 @@ char* format_g(double v, char* out) {
     return p;
   }
   const double a = std::fabs(v);
+  // Whole numbers and tenths below 10^5 (compass degrees, IR readings to 0.1): k or k / 10 has at
+  // most six significant digits, and the double nearest it is far closer than the half digit
+  // that would round it elsewhere, so %g prints k's digits.
+  if (a < 1e5) {
+    const double tenths = a * 10;
+    const long k = (long)tenths;  // below 10^6
+    if ((double)k == tenths && (double)k / 10 == a) {
+      char digits[8];
+      char* end = std::to_chars(digits, digits + sizeof digits, k / 10).ptr;
+      char* p = out;
+      if (v < 0) *p++ = '-';
+      std::memcpy(p, digits, (size_t)(end - digits));
+      p += end - digits;
+      if (k % 10) *p++ = '.', *p++ = (char)('0' + k % 10);
+      return p;
+    }
+  }
   if (!(a >= 1e-4 && a < 999999.5)) return general_6(v, out);
   int e = 5;  // the decimal exponent of a, from 10^e <= a (a < 10^-4 and a >= 10^6 are out)
   if (a < 1.0) {

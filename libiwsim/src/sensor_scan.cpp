@@ -17,12 +17,13 @@ namespace {
 using namespace scan;
 
 // Gathers the wall edges and the edges of other bodies that any sensor of robot i could see:
-// everything whose box meets the square of side 2 * radius around its centre. Appends without
-// branches (write slot n, then n += keep), since whether a box meets the square is unpredictable.
-void gather_near(iws_world& w, size_t i, const Vec& centre, double radius) {
+// everything whose box meets the square of side 2 * radius around its centre, and `within` (the
+// sensors' sectors). Appends without branches (write slot n, then n += keep), since whether a
+// box meets the square is unpredictable.
+void gather_near(iws_world& w, size_t i, const Vec& centre, double radius, const Aabb& within) {
   NearSet& ns = w.near;
-  const Aabb box{centre.x() - radius, centre.y() - radius, centre.x() + radius,
-                 centre.y() + radius};
+  const Aabb box{max2(centre.x() - radius, within.x0), max2(centre.y() - radius, within.y0),
+                 min2(centre.x() + radius, within.x1), min2(centre.y() + radius, within.y1)};
   size_t n = 0, nd = 0;
   // Raw column pointers: the compiler would otherwise reload each vector's data every store.
   double *x0 = ns.x0.data(), *y0 = ns.y0.data(), *x1 = ns.x1.data(), *y1 = ns.y1.data();
@@ -315,8 +316,16 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
   place(m, w.near.width, pos, u, v, &c);
   bool settled[IWS_MAX_SENSORS];
   const bool two_pass = m.near_radius < m.sense_radius;
+  // What the sensors' sectors cover: nothing outside can be a candidate of any of them.
+  auto sectors = [&](const bool* skip) {
+    Aabb u{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (int k = 0; k < m.sensor_count; ++k)
+      if (!skip || !skip[k])
+        u = Aabb{min2(u.x0, c.x0[k]), min2(u.y0, c.y0[k]), max2(u.x1, c.x1[k]), max2(u.y1, c.y1[k])};
+    return u;
+  };
   if (two_pass) {
-    gather_near(w, i, pos, m.near_radius);
+    gather_near(w, i, pos, m.near_radius, sectors(nullptr));
     scan_all(w.near, m, c, u, v, nullptr, dist2);
     bool all = true;
     for (int k = 0; k < m.sensor_count; ++k) {
@@ -327,7 +336,8 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
     }
     if (all) return;
   }
-  gather_near(w, i, pos, m.sense_radius);
+  // The second pass gathers only what the sectors of the sensors still open reach.
+  gather_near(w, i, pos, m.sense_radius, sectors(two_pass ? settled : nullptr));
   scan_all(w.near, m, c, u, v, two_pass ? settled : nullptr, dist2);
 }
 

@@ -168,7 +168,7 @@ def test_the_soak_tool_runs_briefly_and_the_server_stays_whole(root):
 def test_hostile_names_and_messages_never_break_what_others_receive(root):
     sv = Server(root, "--lockstep", "--autostart", "--cycles", 12, "--no-noise")
     v = iwclient.Agent.viewer(sv.addr)
-    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1).replace('Name="c1"', 'Name="a&quot;b&lt;c&amp;"'))
+    a = iwclient.Agent.robot(sv.addr, CIBER.format(id=1).replace('Name="c1"', 'Name="a&quot;b&lt;c&amp;&#9;d&#10;"'))
     b = iwclient.Agent.robot(sv.addr, CIBER.format(id=2))
     heard = []
     for n in range(11):
@@ -185,7 +185,7 @@ def test_hostile_names_and_messages_never_break_what_others_receive(root):
         names.add(v.receive_root("Robot").get("Name"))
     s = sv.finish()
     assert heard == ["x]]><Evil/>y"]  # the same text, not markup
-    assert 'a"b<c&' in names
+    assert 'a"b<c&\td\n' in names  # a tab and a line end too (attribute normalisation keeps them)
 
 
 def test_lockstep_starting_waits_for_an_answer_to_a_measures_sent_before_the_start(root):
