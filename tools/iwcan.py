@@ -1,0 +1,219 @@
+# SPDX-License-Identifier: MIT
+"""iwcan: the chair's CAN bus through python-can (tools/IWCAN.md).
+
+    tools/iwcan pm --interface I --channel C (--world SCENARIO | --lcm URL --server CHAIR.xml)
+                   [--robot ID] [--lockstep] [--watchdog-ms 100] [--cycles N]
+                   [--capture FILE.log|.asc|.blf] [--json]
+    tools/iwcan capture --interface I --channel C --capture FILE [--seconds S]
+    tools/iwcan replay --capture FILE --world SCENARIO [--robot ID] [--json]
+
+pm: the simulated chair is the power module (iwcan_lib/gateway.py). replay: a capture's joystick
+frames driven again through the same gateway in lockstep, on python-can's virtual bus; its frames
+are compared with the captured ones (the first that differs is reported) and the final state hash
+printed. Exit codes: 0 done (replay: the same frames), 1 a replay that differs or a damaged
+capture, 2 bad usage, 3 an internal error."""
+import argparse
+import json
+import os
+import pathlib
+import signal
+import sys
+import tempfile
+import threading
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import can  # noqa: E402
+
+from iwcan_lib.codec import BadFrame, Codec  # noqa: E402
+from iwcan_lib.gateway import Gateway  # noqa: E402
+
+BUILD = HERE.parent / "build" / "bin"
+INPUT_NAMES = {"JoystickPosition", "JsmHeartbeat", "MaxSpeed", "HornStart", "HornStop"}
+
+
+def tools():
+    env = os.environ
+    return {"iwsim": env.get("IWSIM", str(BUILD / "iwsim")),
+            "iwbridge": env.get("IWBRIDGE", str(BUILD / "iwbridge")),
+            "iwfw_serial": env.get("IWFW_SERIAL", str(BUILD / "iwfw-serial"))}
+
+
+def positive(text):
+    try:
+        v = int(text, 10)
+    except ValueError:
+        raise argparse.ArgumentTypeError("%r is not a whole number" % text)
+    if v < 1:
+        raise argparse.ArgumentTypeError("%r is not positive" % text)
+    return v
+
+
+def parser():
+    ap = argparse.ArgumentParser(prog="iwcan", description="the chair's CAN bus through python-can")
+    ap.add_argument("--version", action="version", version="iwcan 1")
+    sub = ap.add_subparsers(dest="mode", required=True)
+    pm = sub.add_parser("pm", help="the simulated chair as the power module")
+    pm.add_argument("--interface", required=True)
+    pm.add_argument("--channel", required=True)
+    pm.add_argument("--world", help="a scenario, run in the bridge's process")
+    pm.add_argument("--server", help="a <Robot> registration file: the chair in iwsimd's world")
+    pm.add_argument("--lcm", help="the world server's LCM URL (with --server)")
+    pm.add_argument("--robot", type=positive, default=1)
+    pm.add_argument("--lockstep", action="store_true", help="each joystick frame is one cycle")
+    pm.add_argument("--watchdog-ms", type=positive, default=100)
+    pm.add_argument("--cycles", type=positive)
+    pm.add_argument("--capture", help="every frame in and out: .log (candump), .asc or .blf")
+    pm.add_argument("--json", action="store_true")
+    cap = sub.add_parser("capture", help="record a bus")
+    cap.add_argument("--interface", required=True)
+    cap.add_argument("--channel", required=True)
+    cap.add_argument("--capture", required=True)
+    cap.add_argument("--seconds", type=float, default=0, help="0: until SIGTERM or SIGINT")
+    rep = sub.add_parser("replay", help="a capture's joystick frames through the gateway again")
+    rep.add_argument("--capture", required=True)
+    rep.add_argument("--world", required=True)
+    rep.add_argument("--robot", type=positive, default=1)
+    rep.add_argument("--json", action="store_true")
+    return ap
+
+
+def stop_on_signals(event):
+    def handler(signum, frame):
+        event.set()
+    signal.signal(signal.SIGTERM, handler)
+    signal.signal(signal.SIGINT, handler)
+
+
+def run_pm(a):
+    if bool(a.world) == bool(a.server) or (a.server and not a.lcm):
+        print("iwcan pm: give --world SCENARIO, or --server CHAIR.xml with --lcm URL", file=sys.stderr)
+        return 2
+    bus = can.Bus(interface=a.interface, channel=a.channel, receive_own_messages=False)
+    with tempfile.TemporaryDirectory(prefix="iwcan") as d:
+        g = Gateway(bus, a.world, robot=a.robot, lockstep=a.lockstep, watchdog_ms=a.watchdog_ms,
+                    cycles=a.cycles, capture=a.capture, workdir=d, tools=tools(), server=a.server,
+                    lcm=a.lcm)
+        stop_on_signals(g.stop)
+        s = g.run()
+    bus.shutdown()
+    print(json.dumps(s) if a.json else "iwcan: %s" % json.dumps(s))
+    return 0
+
+
+def run_capture(a):
+    bus = can.Bus(interface=a.interface, channel=a.channel)
+    writer = can.Logger(a.capture)
+    stop = threading.Event()
+    stop_on_signals(stop)
+    if a.seconds > 0:
+        threading.Timer(a.seconds, stop.set).start()
+    n = 0
+    while not stop.is_set():
+        msg = bus.recv(timeout=0.05)
+        if msg is not None:
+            writer.on_message_received(msg)
+            n += 1
+    writer.stop()  # flushed and closed: the file stays readable
+    bus.shutdown()
+    print("iwcan: captured %d frames to %s" % (n, a.capture))
+    return 0
+
+
+def read_capture(path):
+    """The capture's frames, and a message when it is damaged (its whole frames before come)."""
+    frames, damage = [], None
+    try:
+        for msg in can.LogReader(path):
+            frames.append(msg)
+    except Exception as e:  # a cut or corrupted line: what came before is whole
+        damage = "%s: damaged after frame %d (%s: %s)" % (path, len(frames), type(e).__name__, e)
+    return frames, damage
+
+
+def run_replay(a):
+    codec = Codec()
+    frames, damage = read_capture(a.capture)
+    if not frames and damage:
+        print("iwcan replay: " + damage, file=sys.stderr)
+        return 1
+
+    def kind(msg):
+        try:
+            return codec.decode(msg)[0]
+        except BadFrame:
+            return None  # a bad frame came from outside: it is fed again, and refused again
+
+    inputs = [m for m in frames if kind(m) in INPUT_NAMES or kind(m) is None]
+    expected = [m for m in frames if m not in inputs]
+    # Each released report set ends with IwsimEncoders: the sets before the first cycle and after
+    # each of the run's cycles.
+    cycles = sum(1 for m in expected if kind(m) == "IwsimEncoders") - 1
+    if cycles < 1:
+        print("iwcan replay: %s holds no cycle of the gateway's" % a.capture, file=sys.stderr)
+        return 1
+    feed = can.Bus(interface="virtual", channel="iwcan-replay", receive_own_messages=False)
+    gw_bus = can.Bus(interface="virtual", channel="iwcan-replay", receive_own_messages=False)
+    got = []
+    cycle_done = threading.Semaphore(0)
+
+    def feeder(g):
+        listener = can.Bus(interface="virtual", channel="iwcan-replay", receive_own_messages=False)
+        for m in inputs:
+            feed.send(can.Message(arbitration_id=m.arbitration_id, is_extended_id=m.is_extended_id,
+                                  data=m.data, dlc=m.dlc, is_remote_frame=m.is_remote_frame,
+                                  is_error_frame=m.is_error_frame))
+            if kind(m) == "JoystickPosition":  # one cycle: wait for its end
+                while not g.stop.is_set():
+                    r = listener.recv(timeout=0.05)
+                    if r is None or kind(r) in INPUT_NAMES:  # the feeder's own frames
+                        continue
+                    got.append(r)
+                    if kind(r) == "IwsimEncoders":
+                        break
+        while not g.stop.is_set():  # what the last cycle still sends
+            r = listener.recv(timeout=0.2)
+            if r is None:
+                break
+            if kind(r) not in INPUT_NAMES:
+                got.append(r)
+        listener.shutdown()
+
+    with tempfile.TemporaryDirectory(prefix="iwcan") as d:
+        g = Gateway(gw_bus, a.world, robot=a.robot, lockstep=True, cycles=cycles, workdir=d,
+                    tools=tools())
+        stop_on_signals(g.stop)
+        t = threading.Thread(target=feeder, args=(g,), daemon=True)
+        t.start()
+        s = g.run()
+        t.join(timeout=5)
+    feed.shutdown()
+    gw_bus.shutdown()
+    first = None
+    for i in range(max(len(got), len(expected))):
+        e = expected[i] if i < len(expected) else None
+        o = got[i] if i < len(got) else None
+        if e is None or o is None or e.arbitration_id != o.arbitration_id or bytes(e.data) != bytes(o.data):
+            first = {"index": i, "captured": str(e) if e else None, "replayed": str(o) if o else None}
+            break
+    s["replay"] = {"frames": len(frames), "inputs": len(inputs), "compared": len(expected),
+                   "same": first is None and damage is None, "first_difference": first,
+                   "damage": damage}
+    print(json.dumps(s) if a.json else "iwcan replay: %s" % json.dumps(s["replay"]))
+    if damage:
+        print("iwcan replay: " + damage + "; replayed its whole frames", file=sys.stderr)
+    return 0 if first is None and damage is None else 1
+
+
+def main(argv=None):
+    a = parser().parse_args(argv)
+    try:
+        return {"pm": run_pm, "capture": run_capture, "replay": run_replay}[a.mode](a)
+    except (OSError, RuntimeError, ValueError, can.CanError) as e:
+        print("iwcan: %s" % e, file=sys.stderr)
+        return 3
+
+
+if __name__ == "__main__":
+    sys.exit(main())

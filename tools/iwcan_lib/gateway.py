@@ -1,0 +1,306 @@
+# SPDX-License-Identifier: MIT
+"""The simulated chair as the CAN bus's power module (iwcan pm).
+
+    CAN bus  --joystick-->  Gateway  --INPUTS (the stick)-->  iwfw-serial --firmware joystick
+                            (the boards to the firmware)  <--MOTORS--
+                            Gateway  --MOTORS-->  iwbridge --mode virtual (the world)
+                                     <--report set (proximity, encoders, inputs, status)--
+    CAN bus  <--PM frames (distance, current, battery) and iwsim's own (encoders, proximity)--
+
+The joystick firmware is the real one, linked against the HAL's serial backend, so the stick's
+mapping (speed range, acceleration limit) is exactly the in-process one's. The gateway only puts
+the bus's stick into the boards' INPUTS and holds the motors at 0 while the joystick is silent.
+
+Lockstep: each joystick frame is one control cycle (the report set waits for it), so a run is
+reproducible whatever the bus's timing. Real time: the latest stick goes into every report set,
+and no joystick frame or heartbeat for watchdog_ms zeroes the motors (a logged, counted fault).
+"""
+import collections
+import json
+import math
+import os
+import select
+import signal
+import subprocess
+import sys
+import threading
+import time
+import xml.etree.ElementTree as ET
+
+import can
+
+import iwproto
+from iwcan_lib import relay
+from iwcan_lib.codec import BadFrame, Codec
+
+# Power-module models (documented in tools/IWCAN.md): each motor draws 20 A at full power, the
+# electronics 0.5 A; a 50 Ah battery.
+AMPS_PER_MOTOR = 20.0
+IDLE_AMPS = 0.5
+CAPACITY_AH = 50.0
+MAX_QUEUE = 4096  # frames waiting to be read; beyond it the oldest go (counted)
+
+
+class Gateway:
+    def __init__(self, bus, world, robot=1, lockstep=False, watchdog_ms=100, cycles=None,
+                 capture=None, workdir=".", tools=None, server=None, lcm=None, log=sys.stderr):
+        self.bus, self.world, self.robot, self.lockstep = bus, world, robot, lockstep
+        self.watchdog_s = watchdog_ms / 1000.0
+        self.cycles, self.workdir, self.log = cycles, workdir, log
+        self.server, self.lcm = server, lcm
+        self.tools = tools or {}
+        self.codec = Codec()
+        self.capture = can.Logger(capture) if capture else None
+        self.queue = collections.deque()
+        self.queue_lock = threading.Lock()
+        self.stop = threading.Event()
+        self.counters = {"frames_in": 0, "frames_out": 0, "bad": collections.Counter(),
+                         "watchdog_trips": 0, "cycles": 0, "queue_dropped": 0, "bus_errors": 0}
+        self.joy_fifo = collections.deque(maxlen=MAX_QUEUE)
+        self.latest = (0, 0)
+        self.last_heard = None
+        self.tripped = False
+        self.sim_us = 0
+        self.motors = (0, 0)
+        self.travel = [0, 0]
+        self.last_ticks = None
+        self.charge_used_ah = 0.0
+        self.next_current_us = self.next_second_us = 0
+        self.faults = 0
+        # The watchdog's record: how long from the last word heard to the first zeroed command,
+        # one entry a trip.
+        self.trip_silent_since = None
+        self.zeroed_after_ms = []
+
+    # --- the bus -------------------------------------------------------------------------------
+
+    def _receive(self):
+        while not self.stop.is_set():
+            try:
+                msg = self.bus.recv(timeout=0.05)
+            except can.CanError as e:  # reported, not fatal
+                self.counters["bus_errors"] += 1
+                print("iwcan: bus error: %s" % e, file=self.log)
+                time.sleep(0.01)
+                continue
+            if msg is None:
+                continue
+            with self.queue_lock:
+                if len(self.queue) >= MAX_QUEUE:
+                    self.queue.popleft()
+                    self.counters["queue_dropped"] += 1
+                self.queue.append(msg)
+
+    def _send(self, name, **values):
+        msg = self.codec.encode(name, timestamp=self.sim_us / 1e6, **values)
+        try:
+            self.bus.send(msg)
+            self.counters["frames_out"] += 1
+        except can.CanError as e:
+            self.counters["bus_errors"] += 1
+            print("iwcan: bus error sending %s: %s" % (name, e), file=self.log)
+        if self.capture:
+            self.capture.on_message_received(msg)
+
+    def _take_frames(self, limit=2000):
+        """Acts on what came (at most `limit` a pass, so a flood never starves the cycle)."""
+        with self.queue_lock:
+            batch = [self.queue.popleft() for _ in range(min(limit, len(self.queue)))]
+        for msg in batch:
+            self.counters["frames_in"] += 1
+            if self.capture:
+                msg.timestamp = self.sim_us / 1e6
+                self.capture.on_message_received(msg)
+            try:
+                name, values = self.codec.decode(msg)
+            except BadFrame as e:
+                self.counters["bad"][e.kind] += 1
+                continue
+            if name == "JoystickPosition":
+                self.latest = (int(values["X"]), int(values["Y"]))
+                self.joy_fifo.append(self.latest)
+                self.last_heard = time.monotonic()
+            elif name == "JsmHeartbeat":
+                self.last_heard = time.monotonic()
+
+    # --- the watchdog --------------------------------------------------------------------------
+
+    def _watch(self):
+        if self.lockstep:
+            return
+        silent = self.last_heard is None or time.monotonic() - self.last_heard > self.watchdog_s
+        if silent and not self.tripped:
+            self.tripped = True
+            self.trip_silent_since = self.last_heard if self.last_heard is not None else self.started
+            self.counters["watchdog_trips"] += 1
+            self.faults |= 1
+            print("iwcan: fault: no joystick frame or heartbeat for %d ms: motors 0"
+                  % round(self.watchdog_s * 1000), file=self.log)
+            self._send("IwsimFault", Faults=self.faults, Cycle=self.counters["cycles"])
+        elif not silent and self.tripped:
+            self.tripped = False
+            self.faults &= ~1
+            print("iwcan: the joystick is back", file=self.log)
+            self._send("IwsimFault", Faults=self.faults, Cycle=self.counters["cycles"])
+
+    # --- the power module's frames -------------------------------------------------------------
+
+    def _pm_frames(self, report):
+        enc, prox = report.get(iwproto.ENCODERS), report.get(iwproto.PROXIMITY)
+        if enc:
+            ticks = (enc.fields["left"], enc.fields["right"])
+            if self.last_ticks is not None:
+                for k in range(2):
+                    self.travel[k] += abs(ticks[k] - self.last_ticks[k])
+            self.last_ticks = ticks
+        l, r = (abs(m) / 10000.0 for m in self.motors)
+        amps = IDLE_AMPS + AMPS_PER_MOTOR * (l + r)
+        self.charge_used_ah += amps * self.cycle_s / 3600.0
+        if prox:
+            for k, (kind, status, value) in enumerate(prox.channels):
+                self._send("IwsimProximity", Channel=k, Count=len(prox.channels),
+                           Status=min(status, 2), Distance=value if kind == 0 else 0)
+        if self.sim_us >= self.next_current_us:
+            self.next_current_us = self.sim_us + 200000
+            self._send("MotorCurrent", Current=min(6553.5, round(amps, 1)))
+        if self.sim_us >= self.next_second_us:
+            self.next_second_us = self.sim_us + 1000000
+            level = max(0, min(100, round(100 * (1 - self.charge_used_ah / CAPACITY_AH))))
+            self._send("BatteryLevel", Level=level)
+            mm = [int(round(t * self.mm_per_tick)) % (1 << 32) for t in self.travel]
+            self._send("DistanceCounter", Left=mm[0], Right=mm[1])
+        if enc:  # last: it marks the cycle's end
+            self._send("IwsimEncoders", LeftTicks=enc.fields["left"], RightTicks=enc.fields["right"])
+
+    # --- the boards' protocol ------------------------------------------------------------------
+
+    def _release(self, frames, stick):
+        """A report set to the firmware, with the bus's stick in INPUTS."""
+        report = {}
+        for m in frames:
+            if m.type == iwproto.INPUTS:
+                m.fields["jx"], m.fields["jy"] = stick[0] * 100, stick[1] * 100
+            if m.type == iwproto.STATUS:
+                self.sim_us = m.fields["time"]
+            report[m.type] = m
+            self.fw.send(m)
+        self.counters["cycles"] += 1
+        self._pm_frames(report)
+
+    def _setup(self):
+        t = self.tools
+        self.bridge_link = os.path.join(self.workdir, "iwcan-bridge")
+        self.fw_link = os.path.join(self.workdir, "iwcan-boards")
+        params = ""
+        if self.world:
+            params = subprocess.run([t["iwsim"], "params", str(self.world), str(self.robot)],
+                                    capture_output=True, text=True, check=True).stdout.strip()
+            root = ET.parse(self.world).getroot()
+            self.cycle_s = float(root.get("CycleTime", "100")) / 1000.0
+        else:  # a chair of the world server's
+            self.cycle_s = 0.05
+        p = dict(item.split("=", 1) for item in params.split(",") if "=" in item)
+        radius, ticks = float(p.get("wheel_radius", "0.17")), float(p.get("ticks_per_rev", "1024"))
+        self.mm_per_tick = 2 * math.pi * radius / ticks * 1000.0
+        args = [t["iwbridge"], "--mode", "virtual", "--pty", self.bridge_link, "--robot", str(self.robot),
+                "--json", "--exit-on-hangup"]
+        args += ["--world", str(self.world)] if self.world else ["--server", str(self.server), "--lcm", self.lcm]
+        if self.lockstep:
+            args.append("--lockstep")
+        self.bridge = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        for _ in range(200):
+            if os.path.exists(self.bridge_link) or self.bridge.poll() is not None:
+                break
+            time.sleep(0.025)
+        if not os.path.exists(self.bridge_link):
+            raise RuntimeError("iwbridge made no pty: " + self.bridge.communicate()[1])
+        self.boards = relay.open_tty(self.bridge_link)
+        self.fw, self.fw_slave = relay.new_pty(self.fw_link)
+        fw_args = [t["iwfw_serial"], "--tty", self.fw_link, "--firmware", "joystick",
+                   "--cycle-ms", str(round(self.cycle_s * 1000))]
+        if params:
+            fw_args += ["--params", params]
+        if self.cycles:
+            fw_args += ["--cycles", str(self.cycles)]
+        self.firmware = subprocess.Popen(fw_args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+    def run(self):
+        """Until the firmware ends (--cycles) or stop is set; the summary."""
+        self._setup()
+        self.started = time.monotonic()
+        reader = threading.Thread(target=self._receive, daemon=True)
+        reader.start()
+        held, current = [], []
+        try:
+            while not self.stop.is_set():
+                select.select([self.boards.fd, self.fw.fd], [], [], 0.005)
+                self._take_frames()
+                self._watch()
+                for m in self.fw.read():
+                    if m.type == iwproto.MOTORS:
+                        if self.tripped:
+                            m.fields["left"] = m.fields["right"] = 0
+                            if self.trip_silent_since is not None:
+                                self.zeroed_after_ms.append(round((time.monotonic() - self.trip_silent_since) * 1000))
+                                self.trip_silent_since = None
+                        self.motors = (m.fields["left"], m.fields["right"])
+                    self.boards.send(m)
+                for m in self.boards.read():
+                    if m.type == iwproto.HELLO:
+                        self.fw.send(m)
+                        continue
+                    current.append(m)
+                    if m.type == iwproto.STATUS:  # a report set is complete
+                        held.append(current)
+                        current = []
+                while held and (not self.lockstep or self.joy_fifo):
+                    stick = self.joy_fifo.popleft() if self.lockstep else ((0, 0) if self.tripped else self.latest)
+                    self._release(held.pop(0), stick)
+                self.fw.flush()
+                self.boards.flush()
+                if self.fw.closed or self.firmware.poll() is not None and not self.fw.read():
+                    if self.firmware.poll() is not None:
+                        break
+                if self.boards.closed:
+                    break
+        finally:
+            self.stop.set()
+            self._shutdown()
+            reader.join(timeout=1)
+        return self.summary()
+
+    def _shutdown(self):
+        # Motors off first (as the serial bridge does on exit), then the children, then the capture.
+        if not self.boards.closed:
+            self.boards.send(iwproto.Message(iwproto.MOTORS, 0, {"left": 0, "right": 0, "enable": 0}))
+            self.boards.flush()
+        if self.firmware.poll() is None:
+            self.firmware.send_signal(signal.SIGTERM)
+        try:
+            self.firmware.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.firmware.kill()
+            self.firmware.communicate()
+        os.close(self.boards.fd)
+        try:
+            out, err = self.bridge.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.bridge.send_signal(signal.SIGTERM)
+            out, err = self.bridge.communicate(timeout=10)
+        self.bridge_summary = json.loads(out) if out.strip().startswith("{") else {"error": err[-500:]}
+        os.close(self.fw_slave)
+        os.close(self.fw.fd)
+        for link in (self.fw_link,):
+            if os.path.lexists(link):
+                os.unlink(link)
+        if self.capture:
+            self.capture.stop()
+
+    def summary(self):
+        c = dict(self.counters)
+        c["bad"] = dict(c["bad"])
+        c["zeroed_after_ms"] = self.zeroed_after_ms
+        b = self.bridge_summary
+        c["robot"] = {k: b.get(k) for k in ("x", "y", "dir", "hash", "collisions") if k in b}
+        c["bridge"] = b
+        return c
