@@ -4,10 +4,14 @@
     tools/iwcan pm --interface I --channel C (--world SCENARIO | --lcm URL --server CHAIR.xml)
                    [--robot ID] [--lockstep] [--watchdog-ms 100] [--cycles N]
                    [--capture FILE.log|.asc|.blf] [--json]
+    tools/iwcan jsm --interface I --channel C (--script SCENARIO [--robot ID] | --stdin)
+                    [--max-speed P] [--seconds S] [--json]
     tools/iwcan capture --interface I --channel C --capture FILE [--seconds S]
     tools/iwcan replay --capture FILE --world SCENARIO [--robot ID] [--json]
 
-pm: the simulated chair is the power module (iwcan_lib/gateway.py). replay: a capture's joystick
+pm: the simulated chair is the power module (iwcan_lib/gateway.py). jsm: the simulated joystick
+module (iwcan_lib/jsm.py), positions every 10 ms and the heartbeat, from a scenario's joystick
+script or from lines "X Y" on standard input. replay: a capture's joystick
 frames driven again through the same gateway in lockstep, on python-can's virtual bus; its frames
 are compared with the captured ones (the first that differs is reported) and the final state hash
 printed. Exit codes: 0 done (replay: the same frames), 1 a replay that differs or a damaged
@@ -28,6 +32,7 @@ import can  # noqa: E402
 
 from iwcan_lib.codec import BadFrame, Codec  # noqa: E402
 from iwcan_lib.gateway import Gateway  # noqa: E402
+from iwcan_lib.jsm import Joystick, script_timeline  # noqa: E402
 
 BUILD = HERE.parent / "build" / "bin"
 INPUT_NAMES = {"JoystickPosition", "JsmHeartbeat", "MaxSpeed", "HornStart", "HornStop"}
@@ -50,6 +55,13 @@ def positive(text):
     return v
 
 
+def percent(text):
+    v = positive(text) if text != "0" else 0
+    if v > 100:
+        raise argparse.ArgumentTypeError("%r is over 100" % text)
+    return v
+
+
 def parser():
     ap = argparse.ArgumentParser(prog="iwcan", description="the chair's CAN bus through python-can")
     ap.add_argument("--version", action="version", version="iwcan 1")
@@ -66,6 +78,17 @@ def parser():
     pm.add_argument("--cycles", type=positive)
     pm.add_argument("--capture", help="every frame in and out: .log (candump), .asc or .blf")
     pm.add_argument("--json", action="store_true")
+    js = sub.add_parser("jsm", help="the simulated joystick module")
+    js.add_argument("--interface", required=True)
+    js.add_argument("--channel", required=True)
+    src = js.add_mutually_exclusive_group(required=True)
+    src.add_argument("--script", help="a scenario whose <Joystick> script is played in real time")
+    src.add_argument("--stdin", action="store_true", help='lines "X Y", -100..100')
+    js.add_argument("--robot", type=positive, default=1)
+    js.add_argument("--max-speed", type=percent, help="a MaxSpeed frame first, 0..100 (%%)")
+    js.add_argument("--seconds", type=float, default=0,
+                    help="after the script's last event (or, with --stdin, in all; 0: until EOF)")
+    js.add_argument("--json", action="store_true")
     cap = sub.add_parser("capture", help="record a bus")
     cap.add_argument("--interface", required=True)
     cap.add_argument("--channel", required=True)
@@ -99,6 +122,33 @@ def run_pm(a):
         s = g.run()
     bus.shutdown()
     print(json.dumps(s) if a.json else "iwcan: %s" % json.dumps(s))
+    return 0
+
+
+def run_jsm(a):
+    bus = can.Bus(interface=a.interface, channel=a.channel)
+    j = Joystick(bus, max_speed=a.max_speed)
+    stop_on_signals(j.stop)
+    if a.script:
+        sent = j.run(timeline=script_timeline(a.script, a.robot), seconds=a.seconds)
+    else:
+        bad = 0
+
+        def read_lines():
+            nonlocal bad
+            for line in sys.stdin:
+                try:
+                    x, y = (int(v, 10) for v in line.split())
+                    j.set(x, y)
+                except ValueError:
+                    bad += 1
+                    print("iwcan jsm: not a position (X Y, -100..100): %r" % line.strip(), file=sys.stderr)
+            j.stop.set()
+        threading.Thread(target=read_lines, daemon=True).start()
+        sent = j.run(seconds=a.seconds or None)
+        sent["bad_lines"] = bad
+    bus.shutdown()
+    print(json.dumps(sent) if a.json else "iwcan: sent %s" % json.dumps(sent))
     return 0
 
 
@@ -209,7 +259,7 @@ def run_replay(a):
 def main(argv=None):
     a = parser().parse_args(argv)
     try:
-        return {"pm": run_pm, "capture": run_capture, "replay": run_replay}[a.mode](a)
+        return {"pm": run_pm, "jsm": run_jsm, "capture": run_capture, "replay": run_replay}[a.mode](a)
     except (OSError, RuntimeError, ValueError, can.CanError) as e:
         print("iwcan: %s" % e, file=sys.stderr)
         return 3

@@ -245,31 +245,12 @@ def test_capture_then_replay_gives_the_same_hash_and_a_damaged_capture_is_report
     assert first is not None and "1f400100" in first["captured"].lower()
 
 
-NETNS_JSM = r"""
-import sys, time
-sys.path.insert(0, sys.argv[1])
-import can
-from iwcan_lib.codec import Codec
-c = Codec()
-bus = can.Bus(interface="udp_multicast", channel=sys.argv[2])
-end = time.monotonic() + 1.5
-k = 0
-while time.monotonic() < end:
-    bus.send(c.encode("JoystickPosition", X=0, Y=100))
-    if k % 10 == 0:
-        bus.send(c.encode("JsmHeartbeat", Pattern=0x8787878787878787))
-    k += 1
-    time.sleep(0.01)
-bus.shutdown()
-print(k)
-"""
-
 NETNS_RUN = r"""
 set -e
 "$PY" "$IWCAN" pm --interface udp_multicast --channel 239.74.163.2 --world "$WORLD" --capture "$CAP" --json > "$OUT" 2> "$ERR" &
 gw=$!
 sleep 1
-"$PY" -c "$JSM" "$TOOLS" 239.74.163.2 > "$SENT"
+"$PY" "$IWCAN" jsm --interface udp_multicast --channel 239.74.163.2 --script "$SCRIPT" --json > "$SENT"
 sleep 0.5
 kill -TERM $gw
 wait $gw
@@ -279,16 +260,50 @@ wait $gw
 def test_the_gateway_and_a_joystick_in_two_processes_on_udp_multicast_in_a_private_netns(tmp_path):
     """Across processes on python-can's udp_multicast, in a network namespace of the test's own (the
     network rule); SIGTERM ends the gateway with its motors off and its capture readable."""
+    script = direct_scenario(tmp_path / "stick.xml", [(0, 100)] * 10 + [(40, 100)] * 5 + [(0, 100)])
     env = dict(os.environ, PY=sys.executable, IWCAN=str(ROOT / "tools/iwcan.py"), WORLD=str(CORRIDOR),
                CAP=str(tmp_path / "net.log"), OUT=str(tmp_path / "out.json"), ERR=str(tmp_path / "err.txt"),
-               SENT=str(tmp_path / "sent.txt"), JSM=NETNS_JSM, TOOLS=str(ROOT / "tools"))
+               SENT=str(tmp_path / "sent.txt"), SCRIPT=str(script))
     r = subprocess.run(["sh", str(ROOT / "tests/in_netns.sh"), "sh", "-c", NETNS_RUN], env=env,
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr + (tmp_path / "err.txt").read_text()
     s = json.loads((tmp_path / "out.json").read_text())
-    sent = int((tmp_path / "sent.txt").read_text())
-    assert sent > 50
-    assert s["frames_in"] >= sent  # every position and heartbeat came across
+    js = json.loads((tmp_path / "sent.txt").read_text())
+    sent = js["positions"] + js["heartbeats"]
+    assert js["positions"] > 100 and js["heartbeats"] >= 10  # 1.5 s at 10 ms and 100 ms
+    assert s["frames_in"] == sent  # every position and heartbeat came across, none lost
     assert s["robot"]["x"] > 10.05  # the stick drove it
     frames = list(can.LogReader(str(tmp_path / "net.log")))
-    assert sum(1 for m in frames if m.arbitration_id == 0x02000000) >= sent * 0.9
+    assert sum(1 for m in frames if m.arbitration_id == 0x02000000) == js["positions"]
+    assert s["watchdog_trips"] >= 1  # the joystick went silent before SIGTERM
+
+
+def test_the_joystick_module_plays_a_script_with_its_heartbeat_and_speed_setting(tmp_path):
+    """iwcan jsm's module on the virtual bus, in real time, drives the gateway: every frame arrives,
+    the MaxSpeed frame scales the stick, and the chair goes forward then turns left."""
+    from iwcan_lib.jsm import Joystick, script_timeline
+    script = direct_scenario(tmp_path / "stick.xml", [(0, 100)] * 8 + [(-60, 60)] * 6 + [(0, 0)])
+    timeline = script_timeline(script)
+    assert timeline[0] == (0.0, 0, 100) and timeline[1][1:] == (-60, 60)
+    gw_bus = can.Bus(interface="virtual", channel="jsm")
+    jsm_bus = can.Bus(interface="virtual", channel="jsm")
+    g = Gateway(gw_bus, CORRIDOR, lockstep=False, workdir=str(tmp_path), tools=tools(),
+                log=open(tmp_path / "gw.log", "w"))
+    j = Joystick(jsm_bus, max_speed=50)
+    sent = {}
+
+    def play():
+        time.sleep(0.3)  # the gateway's children start
+        sent.update(j.run(timeline=timeline, seconds=0.3))
+        time.sleep(0.3)
+        g.stop.set()
+    t = threading.Thread(target=play, daemon=True)
+    t.start()
+    s = g.run()
+    t.join()
+    gw_bus.shutdown()
+    jsm_bus.shutdown()
+    assert sent["positions"] > 100 and sent["heartbeats"] >= 10
+    assert s["frames_in"] == sent["positions"] + sent["heartbeats"] + 1  # and the MaxSpeed frame
+    assert g.max_speed == 50 and s["bad"] == {}
+    assert s["robot"]["x"] > 10.02 and s["robot"]["y"] > 6.1  # forward, then to the left

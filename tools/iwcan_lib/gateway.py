@@ -38,6 +38,8 @@ from iwcan_lib.codec import BadFrame, Codec
 AMPS_PER_MOTOR = 20.0
 IDLE_AMPS = 0.5
 CAPACITY_AH = 50.0
+OUTPUT_NAMES = ("BatteryLevel", "MotorCurrent", "DistanceCounter", "IwsimProximity", "IwsimEncoders",
+                "IwsimFault")
 MAX_QUEUE = 4096  # frames waiting to be read; beyond it the oldest go (counted)
 
 
@@ -55,7 +57,9 @@ class Gateway:
         self.queue_lock = threading.Lock()
         self.stop = threading.Event()
         self.counters = {"frames_in": 0, "frames_out": 0, "bad": collections.Counter(),
-                         "watchdog_trips": 0, "cycles": 0, "queue_dropped": 0, "bus_errors": 0}
+                         "watchdog_trips": 0, "cycles": 0, "queue_dropped": 0, "bus_errors": 0,
+                         "own_echoes": 0}
+        self.own_ids = {self.codec.db.get_message_by_name(n).frame_id for n in OUTPUT_NAMES}
         self.joy_fifo = collections.deque(maxlen=MAX_QUEUE)
         self.latest = (0, 0)
         self.last_heard = None
@@ -67,6 +71,7 @@ class Gateway:
         self.charge_used_ah = 0.0
         self.next_current_us = self.next_second_us = 0
         self.faults = 0
+        self.max_speed = 100  # %: MaxSpeed frames set it
         # The watchdog's record: how long from the last word heard to the first zeroed command,
         # one entry a trip.
         self.trip_silent_since = None
@@ -107,6 +112,10 @@ class Gateway:
         with self.queue_lock:
             batch = [self.queue.popleft() for _ in range(min(limit, len(self.queue)))]
         for msg in batch:
+            if msg.arbitration_id in self.own_ids and msg.is_extended_id:
+                # What this power module sent (udp_multicast loops a sender's frames back to it).
+                self.counters["own_echoes"] += 1
+                continue
             self.counters["frames_in"] += 1
             if self.capture:
                 msg.timestamp = self.sim_us / 1e6
@@ -122,6 +131,8 @@ class Gateway:
                 self.last_heard = time.monotonic()
             elif name == "JsmHeartbeat":
                 self.last_heard = time.monotonic()
+            elif name == "MaxSpeed":  # the power module scales the stick by it
+                self.max_speed = int(values["Speed"])
 
     # --- the watchdog --------------------------------------------------------------------------
 
@@ -178,8 +189,9 @@ class Gateway:
         """A report set to the firmware, with the bus's stick in INPUTS."""
         report = {}
         for m in frames:
-            if m.type == iwproto.INPUTS:
-                m.fields["jx"], m.fields["jy"] = stick[0] * 100, stick[1] * 100
+            if m.type == iwproto.INPUTS:  # % of the stick's travel -> 1/10000, at the speed setting
+                m.fields["jx"] = stick[0] * self.max_speed
+                m.fields["jy"] = stick[1] * self.max_speed
             if m.type == iwproto.STATUS:
                 self.sim_us = m.fields["time"]
             report[m.type] = m
