@@ -24,6 +24,7 @@ import signal
 import sys
 import tempfile
 import threading
+import time
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
@@ -205,30 +206,29 @@ def run_replay(a):
         return 1
     feed = can.Bus(interface="virtual", channel="iwcan-replay", receive_own_messages=False)
     gw_bus = can.Bus(interface="virtual", channel="iwcan-replay", receive_own_messages=False)
+    listener = can.Bus(interface="virtual", channel="iwcan-replay", receive_own_messages=False)
     got = []
-    cycle_done = threading.Semaphore(0)
+    ends = threading.Semaphore(0)
+
+    def collect(r):  # every frame the gateway sends, in order; a semaphore tick per cycle's end
+        if kind(r) in INPUT_NAMES:
+            return  # the feeder's own
+        got.append(r)
+        if kind(r) == "IwsimEncoders":
+            ends.release()
+    notifier = can.Notifier(listener, [collect], timeout=0.05)
 
     def feeder(g):
-        listener = can.Bus(interface="virtual", channel="iwcan-replay", receive_own_messages=False)
         for m in inputs:
+            if g.stop.is_set():
+                return
             feed.send(can.Message(arbitration_id=m.arbitration_id, is_extended_id=m.is_extended_id,
                                   data=m.data, dlc=m.dlc, is_remote_frame=m.is_remote_frame,
                                   is_error_frame=m.is_error_frame))
             if kind(m) == "JoystickPosition":  # one cycle: wait for its end
-                while not g.stop.is_set():
-                    r = listener.recv(timeout=0.05)
-                    if r is None or kind(r) in INPUT_NAMES:  # the feeder's own frames
-                        continue
-                    got.append(r)
-                    if kind(r) == "IwsimEncoders":
-                        break
-        while not g.stop.is_set():  # what the last cycle still sends
-            r = listener.recv(timeout=0.2)
-            if r is None:
-                break
-            if kind(r) not in INPUT_NAMES:
-                got.append(r)
-        listener.shutdown()
+                while not ends.acquire(timeout=0.1):
+                    if g.stop.is_set():
+                        return
 
     with tempfile.TemporaryDirectory(prefix="iwcan") as d:
         g = Gateway(gw_bus, a.world, robot=a.robot, lockstep=True, cycles=cycles, workdir=d,
@@ -238,8 +238,10 @@ def run_replay(a):
         t.start()
         s = g.run()
         t.join(timeout=5)
-    feed.shutdown()
-    gw_bus.shutdown()
+    time.sleep(0.3)  # the last frames still on their way to the listener
+    notifier.stop()
+    for b in (listener, feed, gw_bus):
+        b.shutdown()
     first = None
     for i in range(max(len(got), len(expected))):
         e = expected[i] if i < len(expected) else None

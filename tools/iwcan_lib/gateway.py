@@ -55,6 +55,9 @@ class Gateway:
         self.capture = can.Logger(capture) if capture else None
         self.queue = collections.deque()
         self.queue_lock = threading.Lock()
+        self.wake_r, self.wake_w = os.pipe()
+        os.set_blocking(self.wake_r, False)
+        os.set_blocking(self.wake_w, False)
         self.stop = threading.Event()
         self.counters = {"frames_in": 0, "frames_out": 0, "bad": collections.Counter(),
                          "watchdog_trips": 0, "cycles": 0, "queue_dropped": 0, "bus_errors": 0,
@@ -72,6 +75,10 @@ class Gateway:
         self.next_current_us = self.next_second_us = 0
         self.faults = 0
         self.max_speed = 100  # %: MaxSpeed frames set it
+        # Lockstep: when the joystick frame behind the report set in the firmware's hands came,
+        # and from each such frame to the command it caused (s).
+        self.answering = None
+        self.latency_s = collections.deque(maxlen=100000)
         # The watchdog's record: how long from the last word heard to the first zeroed command,
         # one entry a trip.
         self.trip_silent_since = None
@@ -94,7 +101,11 @@ class Gateway:
                 if len(self.queue) >= MAX_QUEUE:
                     self.queue.popleft()
                     self.counters["queue_dropped"] += 1
-                self.queue.append(msg)
+                self.queue.append((msg, time.monotonic()))
+            try:
+                os.write(self.wake_w, b"\0")  # the main loop sleeps in select: wake it
+            except BlockingIOError:
+                pass  # a wake-up is already waiting
 
     def _send(self, name, **values):
         msg = self.codec.encode(name, timestamp=self.sim_us / 1e6, **values)
@@ -111,7 +122,7 @@ class Gateway:
         """Acts on what came (at most `limit` a pass, so a flood never starves the cycle)."""
         with self.queue_lock:
             batch = [self.queue.popleft() for _ in range(min(limit, len(self.queue)))]
-        for msg in batch:
+        for msg, arrival in batch:
             if msg.arbitration_id in self.own_ids and msg.is_extended_id:
                 # What this power module sent (udp_multicast loops a sender's frames back to it).
                 self.counters["own_echoes"] += 1
@@ -127,7 +138,7 @@ class Gateway:
                 continue
             if name == "JoystickPosition":
                 self.latest = (int(values["X"]), int(values["Y"]))
-                self.joy_fifo.append(self.latest)
+                self.joy_fifo.append((self.latest, arrival))
                 self.last_heard = time.monotonic()
             elif name == "JsmHeartbeat":
                 self.last_heard = time.monotonic()
@@ -245,7 +256,12 @@ class Gateway:
         held, current = [], []
         try:
             while not self.stop.is_set():
-                select.select([self.boards.fd, self.fw.fd], [], [], 0.005)
+                ready = select.select([self.boards.fd, self.fw.fd, self.wake_r], [], [], 0.005)[0]
+                if self.wake_r in ready:
+                    try:
+                        os.read(self.wake_r, 4096)
+                    except BlockingIOError:
+                        pass
                 self._take_frames()
                 self._watch()
                 for m in self.fw.read():
@@ -256,6 +272,9 @@ class Gateway:
                                 self.zeroed_after_ms.append(round((time.monotonic() - self.trip_silent_since) * 1000))
                                 self.trip_silent_since = None
                         self.motors = (m.fields["left"], m.fields["right"])
+                        if self.answering is not None:  # lockstep: the command a frame caused
+                            self.latency_s.append(time.monotonic() - self.answering)
+                            self.answering = None
                     self.boards.send(m)
                 for m in self.boards.read():
                     if m.type == iwproto.HELLO:
@@ -266,7 +285,10 @@ class Gateway:
                         held.append(current)
                         current = []
                 while held and (not self.lockstep or self.joy_fifo):
-                    stick = self.joy_fifo.popleft() if self.lockstep else ((0, 0) if self.tripped else self.latest)
+                    if self.lockstep:
+                        stick, self.answering = self.joy_fifo.popleft()
+                    else:
+                        stick = (0, 0) if self.tripped else self.latest
                     self._release(held.pop(0), stick)
                 self.fw.flush()
                 self.boards.flush()
@@ -307,6 +329,8 @@ class Gateway:
                 os.unlink(link)
         if self.capture:
             self.capture.stop()
+        os.close(self.wake_r)
+        os.close(self.wake_w)
 
     def summary(self):
         c = dict(self.counters)
