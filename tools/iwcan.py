@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: MIT
 """iwcan: the chair's CAN bus through python-can (tools/IWCAN.md).
 
-    tools/iwcan pm --interface I --channel C (--world SCENARIO | --lcm URL --server CHAIR.xml)
-                   [--robot ID] [--lockstep] [--watchdog-ms 100] [--cycles N]
+    tools/iwcan pm --interface I --channel C (--world SCENARIO | --lcm URL --server CHAIR.xml
+                   [--cycle-ms 50]) [--robot ID] [--lockstep] [--watchdog-ms 100] [--cycles N]
                    [--capture FILE.log|.asc|.blf] [--json]
     tools/iwcan jsm --interface I --channel C (--script SCENARIO [--robot ID] | --stdin)
                     [--max-speed P] [--seconds S] [--json]
@@ -74,6 +74,7 @@ def parser():
     pm.add_argument("--server", help="a <Robot> registration file: the chair in iwsimd's world")
     pm.add_argument("--lcm", help="the world server's LCM URL (with --server)")
     pm.add_argument("--robot", type=positive, default=1)
+    pm.add_argument("--cycle-ms", type=positive, help="the world server's cycle (default 50)")
     pm.add_argument("--lockstep", action="store_true", help="each joystick frame is one cycle")
     pm.add_argument("--watchdog-ms", type=positive, default=100)
     pm.add_argument("--cycles", type=positive)
@@ -118,7 +119,7 @@ def run_pm(a):
     with tempfile.TemporaryDirectory(prefix="iwcan") as d:
         g = Gateway(bus, a.world, robot=a.robot, lockstep=a.lockstep, watchdog_ms=a.watchdog_ms,
                     cycles=a.cycles, capture=a.capture, workdir=d, tools=tools(), server=a.server,
-                    lcm=a.lcm)
+                    lcm=a.lcm, cycle_ms=a.cycle_ms)
         stop_on_signals(g.stop)
         s = g.run()
     bus.shutdown()

@@ -145,6 +145,15 @@ def test_a_joystick_on_the_virtual_bus_drives_the_chair_as_the_firmware_driven_d
     assert {p["Count"] for p in prox} == {2}  # the chair's two sonars
 
 
+@pytest.mark.parametrize("suffix", [".asc", ".blf"])
+def test_captures_in_asc_and_blf_hold_every_frame(tmp_path, suffix):
+    cap = str(tmp_path / ("run" + suffix))
+    s = lockstep_run(tmp_path, "fmt" + suffix[1:], stick=STICK[:10], capture=cap)
+    frames = list(can.LogReader(cap))
+    assert len(frames) == s["frames_in"] + s["frames_out"]
+    assert sum(1 for m in frames if m.arbitration_id == 0x1F400100) == 11  # each cycle's end
+
+
 def test_bad_frames_are_counted_and_change_nothing(tmp_path):
     """Wrong lengths, out-of-range values, unknown ids and a burst of 10,000 of them in the middle of
     a drive: counted by kind, and the run ends on the same hash as without them."""
@@ -307,3 +316,38 @@ def test_the_joystick_module_plays_a_script_with_its_heartbeat_and_speed_setting
     assert s["frames_in"] == sent["positions"] + sent["heartbeats"] + 1  # and the MaxSpeed frame
     assert g.max_speed == 50 and s["bad"] == {}
     assert s["robot"]["x"] > 10.02 and s["robot"]["y"] > 6.1  # forward, then to the left
+
+
+SERVER_RUN = r"""
+set -e
+trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
+"$IWSIMD" --lab "$LAB" --grid "$GRID" --lcm "$URL" --lockstep --autostart --no-noise --cycle-ms 100 \
+    --agent-timeout-ms 20000 --cycles 41 --json > "$TMP/server.json" 2> "$TMP/server.err" &
+S=$!
+"$PY" "$IWCAN" pm --interface udp_multicast --channel 239.74.163.4 --server "$CHAIR" --lcm "$URL" \
+    --lockstep --cycle-ms 100 --cycles 40 --json > "$TMP/pm.json" 2> "$TMP/pm.err" &
+P=$!
+sleep 1
+"$PY" "$IWCAN" jsm --interface udp_multicast --channel 239.74.163.4 --script "$SCRIPT" --seconds 1.5 --json > "$TMP/jsm.json"
+wait $P
+wait $S
+"""
+
+
+def test_the_power_module_drives_a_chair_of_the_world_server(tmp_path):
+    """--server CHAIR.xml --lcm URL: the chair lives in iwsimd's world (over LCM, in a private
+    netns with the CAN bus's udp_multicast); a joystick module's frames drive it there, one
+    lockstep cycle a frame."""
+    script = direct_scenario(tmp_path / "stick.xml", [(0, 100)] * 10 + [(0, 100)])
+    env = dict(os.environ, PY=sys.executable, IWCAN=str(ROOT / "tools/iwcan.py"), TMP=str(tmp_path),
+               LAB=str(ROOT / "maps/IW_LIACC.xml"), GRID=str(ROOT / "tests/data/server/liacc_grid.xml"),
+               URL="udpm://239.255.76.68:7668?ttl=0", CHAIR=str(ROOT / "tests/data/robots/prototype.xml"),
+               SCRIPT=str(script))
+    r = subprocess.run(["sh", str(ROOT / "tests/in_netns.sh"), "sh", "-c", SERVER_RUN], env=env,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr + (tmp_path / "pm.err").read_text() + (tmp_path / "server.err").read_text()
+    pm = json.loads((tmp_path / "pm.json").read_text())
+    sv = json.loads((tmp_path / "server.json").read_text())
+    assert pm["cycles"] == 41 and pm["bad"] == {}
+    assert sv["cycles"] == 41 and sv["lcm_drives"] >= 40 and sv["lockstep_timeouts"] == 0
+    assert pm["robot"]["x"] > 10.3  # grid position 1 is (10, 6.1): it drove forward in the server's world

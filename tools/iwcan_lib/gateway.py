@@ -45,11 +45,13 @@ MAX_QUEUE = 4096  # frames waiting to be read; beyond it the oldest go (counted)
 
 class Gateway:
     def __init__(self, bus, world, robot=1, lockstep=False, watchdog_ms=100, cycles=None,
-                 capture=None, workdir=".", tools=None, server=None, lcm=None, log=sys.stderr):
+                 capture=None, workdir=".", tools=None, server=None, lcm=None, log=sys.stderr,
+                 cycle_ms=None):
         self.bus, self.world, self.robot, self.lockstep = bus, world, robot, lockstep
         self.watchdog_s = watchdog_ms / 1000.0
         self.cycles, self.workdir, self.log = cycles, workdir, log
         self.server, self.lcm = server, lcm
+        self.cycle_ms = cycle_ms  # the world server's cycle (a scenario gives its own)
         self.tools = tools or {}
         self.codec = Codec()
         self.capture = can.Logger(capture) if capture else None
@@ -220,8 +222,15 @@ class Gateway:
                                     capture_output=True, text=True, check=True).stdout.strip()
             root = ET.parse(self.world).getroot()
             self.cycle_s = float(root.get("CycleTime", "100")) / 1000.0
-        else:  # a chair of the world server's
-            self.cycle_s = 0.05
+        else:  # a chair of the world server's: its <Param>s and encoder from the registration file
+            root = ET.parse(self.server).getroot()
+            items = ["%s=%s" % (q.get("Name"), q.get("Value")) for q in root.iter("Param")]
+            enc = root.find("Encoder")
+            if enc is not None:
+                items += ["wheel_radius=" + enc.get("WheelRadius", "0.17"),
+                          "ticks_per_rev=" + enc.get("TicksPerRev", "1024")]
+            params = ",".join(items)
+            self.cycle_s = (self.cycle_ms or 50) / 1000.0
         p = dict(item.split("=", 1) for item in params.split(",") if "=" in item)
         radius, ticks = float(p.get("wheel_radius", "0.17")), float(p.get("ticks_per_rev", "1024"))
         self.mm_per_tick = 2 * math.pi * radius / ticks * 1000.0
