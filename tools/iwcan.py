@@ -235,10 +235,7 @@ def run_replay(a):
         g = Gateway(gw_bus, a.world, robot=a.robot, lockstep=True, cycles=cycles, workdir=d,
                     tools=tools())
         stop_on_signals(g.stop)
-        t = threading.Thread(target=feeder, args=(g,), daemon=True)
-        t.start()
-        s = g.run()
-        t.join(timeout=5)
+        s = g.run_with(feeder, join_s=5)
     time.sleep(0.3)  # the last frames still on their way to the listener
     notifier.stop()
     for b in (listener, feed, gw_bus):

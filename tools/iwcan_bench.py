@@ -86,19 +86,16 @@ def latency(interface, channel, cycles):
     with tempfile.TemporaryDirectory() as d:
         g = Gateway(gw_bus, WORLD, lockstep=True, cycles=cycles, workdir=d, tools=tools())
 
-        def run():
+        def run(g):
             for n in range(cycles + 1):
                 jsm.send(codec.encode("JoystickPosition", X=(n % 40) - 20, Y=100))
                 while not g.stop.is_set():
                     r = jsm.recv(timeout=0.1)
                     if r is not None and r.arbitration_id == 0x1F400100:
                         break
-        t = threading.Thread(target=run, daemon=True)
-        t.start()
         t0 = time.perf_counter()
-        g.run()
+        g.run_with(run, join_s=5)
         wall = time.perf_counter() - t0
-        t.join(timeout=5)
     gw_bus.shutdown()
     jsm.shutdown()
     lat = [x * 1e6 for x in g.latency_s]
@@ -113,7 +110,7 @@ def rate(interface, channel, per_s, seconds):
         g = Gateway(gw_bus, WORLD, lockstep=False, workdir=d, tools=tools(), log=open(os.devnull, "w"))
         sent = [0]
 
-        def run():
+        def run(g):
             time.sleep(0.3)
             start = time.perf_counter()
             while time.perf_counter() - start < seconds:
@@ -124,10 +121,7 @@ def rate(interface, channel, per_s, seconds):
                 time.sleep(0.001)
             time.sleep(0.5)
             g.stop.set()
-        t = threading.Thread(target=run, daemon=True)
-        t.start()
-        s = g.run()
-        t.join()
+        s = g.run_with(run)
     gw_bus.shutdown()
     jsm.shutdown()
     return {"rate_per_s": per_s, "sent": sent[0], "counted": s["frames_in"], "dropped": s["queue_dropped"],

@@ -48,9 +48,9 @@ def spawn(args):
 
 
 class Server:
-    def __init__(self, root, *extra):
+    def __init__(self, root, *extra, lab=LAB, grid=GRID):
         self.port = free_port()
-        self.p = spawn([os.environ["IWSIMD"], "--lab", root / LAB, "--grid", root / GRID,
+        self.p = spawn([os.environ["IWSIMD"], "--lab", root / lab, "--grid", root / grid,
                         "--port", self.port, "--json", *extra])
         line = self.p.stderr.readline()
         assert "listening on 127.0.0.1:%d" % self.port in line, line + self.p.stderr.read()

@@ -194,7 +194,7 @@ def test_the_watchdog_zeroes_the_motors_when_the_joystick_falls_silent(tmp_path)
         g = Gateway(gw_bus, CORRIDOR, lockstep=False, watchdog_ms=100, workdir=str(tmp_path),
                     tools=tools(), capture=cap, log=lf)
 
-        def jsm_run():
+        def jsm_run(g):
             end = time.monotonic() + 1.0
             k = 0
             while time.monotonic() < end:
@@ -205,10 +205,7 @@ def test_the_watchdog_zeroes_the_motors_when_the_joystick_falls_silent(tmp_path)
                 time.sleep(0.01)
             time.sleep(1.0)
             g.stop.set()
-        t = threading.Thread(target=jsm_run, daemon=True)
-        t.start()
-        s = g.run()
-        t.join()
+        s = g.run_with(jsm_run)
     gw_bus.shutdown()
     jsm.shutdown()
     # Tripped when it fell silent (and at the start too, when the gateway's first pass came before
@@ -301,15 +298,12 @@ def test_the_joystick_module_plays_a_script_with_its_heartbeat_and_speed_setting
     j = Joystick(jsm_bus, max_speed=50)
     sent = {}
 
-    def play():
+    def play(g):
         time.sleep(0.3)  # the gateway's children start
         sent.update(j.run(timeline=timeline, seconds=0.3))
         time.sleep(0.3)
         g.stop.set()
-    t = threading.Thread(target=play, daemon=True)
-    t.start()
-    s = g.run()
-    t.join()
+    s = g.run_with(play)
     gw_bus.shutdown()
     jsm_bus.shutdown()
     assert sent["positions"] > 100 and sent["heartbeats"] >= 10

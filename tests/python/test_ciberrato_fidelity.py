@@ -7,14 +7,11 @@ on the real server (issue 16: {2.0, 1.2, 1.2, 0.3})."""
 import json
 import math
 import os
-import signal
 import statistics
 import subprocess
 
-import pytest
-
 import ciberrato_model as model
-from iwsimd_harness import free_port, iwclient, spawn, _running
+from iwsimd_harness import Server, iwclient
 
 LABS = "tests/data/ciberrato-labs/CiberRato2009"
 LAB = LABS + "/Ciber2009_FinalLab.xml"
@@ -25,22 +22,9 @@ LIBROBSOCK = '<Robot Name="ref" Id="{id}"></Robot>'  # libRobSock's registration
 SCRIPT = [(-0.04, 0.04)] * 40 + [(0.06, 0.06)] * 15 + [(0.05, -0.03)] * 25
 
 
-class Daemon:
-    def __init__(self, root, param, *extra):
-        self.port = free_port()
-        self.p = spawn([os.environ["IWSIMD"], "--lab", root / LAB, "--grid", root / GRID,
-                        "--param", root / param, "--port", self.port, "--json",
-                        "--agent-timeout-ms", 20000, *extra])
-        line = self.p.stderr.readline()
-        assert "listening on 127.0.0.1:%d" % self.port in line, line + self.p.stderr.read()
-        self.addr = ("127.0.0.1", self.port)
-
-    def finish(self):
-        self.p.send_signal(signal.SIGTERM)
-        out, err = self.p.communicate(timeout=20)
-        _running.remove(self.p)
-        assert self.p.returncode == 0, err
-        return json.loads(out)
+def Daemon(root, param, *extra):
+    """iwsimd in the 2009 final lab with these parameters."""
+    return Server(root, "--param", root / param, "--agent-timeout-ms", 20000, *extra, lab=LAB, grid=GRID)
 
 
 def ir(m):
@@ -109,7 +93,7 @@ def test_a_ciber_rato_robot_senses_and_starts_as_on_the_real_server(root):
         assert beacon == ("NotVisible" if want is None else "%d" % want), t
     # The step-1 check above is what the timing means: were the first move one cycle late, the
     # pose (and so every reading after the turn began) would be one cycle behind.
-    summary = sv.finish()
+    summary = sv.finish(stop=True)
     assert summary["lockstep_timeouts"] == 0
 
 
@@ -124,7 +108,7 @@ def test_the_compass_carries_the_parameters_noise(root):
         e = float(m.find("Sensors").get("Compass")) - me.compass()
         errors.append((e + 180) % 360 - 180)
         a.actions(0, 0)
-    sv.finish()
+    sv.finish(stop=True)
     sd = statistics.pstdev(errors)
     assert 4.0 < sd < 6.0, sd  # the library's own 2 degrees would give about 2
 
@@ -149,7 +133,7 @@ def test_the_score_is_0_before_the_start_and_walls_go_out_counter_clockwise(root
            for w in ET.parse(root / LAB).getroot().iter("Wall")]
     assert any(model.signed_area(w) < 0 for w in raw)
     a.close()
-    sv.finish()
+    sv.finish(stop=True)
 
 
 def test_a_libRobSock_like_c_agent_sizes_its_beacons_from_the_reply_and_reads_them(root):
@@ -160,7 +144,7 @@ def test_a_libRobSock_like_c_agent_sizes_its_beacons_from_the_reply_and_reads_th
     sv = Daemon(root, NOISE_FREE, "--lockstep", "--autostart")
     p = subprocess.run([os.environ["IWSIM_CIBER_AGENT"], "127.0.0.1", str(sv.port), "40", "-0.05", "0.05"],
                        capture_output=True, text=True, timeout=60)
-    sv.finish()
+    sv.finish(stop=True)
     assert p.returncode == 0, p.stderr
     lines = [json.loads(l) for l in p.stdout.splitlines()]
     assert len(lines) == 40

@@ -312,6 +312,15 @@ class Gateway:
             reader.join(timeout=1)
         return self.summary()
 
+    def run_with(self, driver, join_s=None):
+        """run() with driver(self) beside it on a thread of its own (a joystick module, a feeder);
+        the summary once both are done."""
+        t = threading.Thread(target=driver, args=(self,), daemon=True)
+        t.start()
+        s = self.run()
+        t.join(timeout=join_s)
+        return s
+
     def _shutdown(self):
         # Motors off first (as the serial bridge does on exit), then the children, then the capture.
         if not self.boards.closed:
