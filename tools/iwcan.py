@@ -36,6 +36,7 @@ from iwcan_lib.gateway import Gateway  # noqa: E402
 from iwcan_lib.jsm import Joystick, script_timeline  # noqa: E402
 
 BUILD = HERE.parent / "build" / "bin"
+MAX_CAPTURE_FRAMES = 5_000_000  # a replay holds its capture in memory (about 1 GB at most)
 INPUT_NAMES = {"JoystickPosition", "JsmHeartbeat", "MaxSpeed", "HornStart", "HornStop"}
 
 
@@ -138,7 +139,10 @@ def run_jsm(a):
 
         def read_lines():
             nonlocal bad
-            for line in sys.stdin:
+            while True:
+                line = sys.stdin.buffer.readline(256).decode("utf-8", "replace")  # bounded
+                if not line:
+                    break
                 try:
                     x, y = (int(v, 10) for v in line.split())
                     j.set(x, y)
@@ -178,6 +182,9 @@ def read_capture(path):
     frames, damage = [], None
     try:
         for msg in can.LogReader(path):
+            if len(frames) == MAX_CAPTURE_FRAMES:
+                damage = "%s: over %d frames, the rest not read" % (path, MAX_CAPTURE_FRAMES)
+                break
             frames.append(msg)
     except Exception as e:  # a cut or corrupted line: what came before is whole
         damage = "%s: damaged after frame %d (%s: %s)" % (path, len(frames), type(e).__name__, e)

@@ -41,6 +41,8 @@ CAPACITY_AH = 50.0
 OUTPUT_NAMES = ("BatteryLevel", "MotorCurrent", "DistanceCounter", "IwsimProximity", "IwsimEncoders",
                 "IwsimFault")
 MAX_QUEUE = 4096  # frames waiting to be read; beyond it the oldest go (counted)
+MAX_SET = 64      # frames in one report set from iwbridge (it sends 4)
+MAX_HELD = 16     # report sets waiting for a joystick frame (lockstep holds at most 2)
 
 
 class Gateway:
@@ -63,7 +65,7 @@ class Gateway:
         self.stop = threading.Event()
         self.counters = {"frames_in": 0, "frames_out": 0, "bad": collections.Counter(),
                          "watchdog_trips": 0, "cycles": 0, "queue_dropped": 0, "bus_errors": 0,
-                         "own_echoes": 0}
+                         "own_echoes": 0, "report_frames_dropped": 0, "report_sets_dropped": 0}
         self.own_ids = {self.codec.db.get_message_by_name(n).frame_id for n in OUTPUT_NAMES}
         self.joy_fifo = collections.deque(maxlen=MAX_QUEUE)
         self.latest = (0, 0)
@@ -290,9 +292,15 @@ class Gateway:
                         self.fw.send(m)
                         continue
                     current.append(m)
+                    if len(current) > MAX_SET:  # a set that never ends: its frames go (counted)
+                        self.counters["report_frames_dropped"] += len(current)
+                        current = []
                     if m.type == iwproto.STATUS:  # a report set is complete
                         held.append(current)
                         current = []
+                        if len(held) > MAX_HELD:  # the oldest set waiting goes (counted)
+                            held.pop(0)
+                            self.counters["report_sets_dropped"] += 1
                 while held and (not self.lockstep or self.joy_fifo):
                     if self.lockstep:
                         stick, self.answering = self.joy_fifo.popleft()
