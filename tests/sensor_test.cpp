@@ -355,3 +355,40 @@ TEST_CASE("sensor: the whole-body ground rule wants the body inside the target",
   CHECK(iws_robot_def_parse(bad.data(), bad.size(), "g.xml", &d, nullptr, &err) == IWS_ERR_VALUE);
   CHECK(std::string(err.message) == "g.xml:2:3: Ground=\"Inside\" is neither Centre nor WholeBody");
 }
+
+TEST_CASE("sense: readings at the current pose without a step, and nothing after it changes",
+          "[sensor][sense]") {
+  MapPtr map = empty_map(20, 10);
+  // With noise: a world sensed three times before it runs ends where an unsensed one does.
+  WorldPtr a = make_world(map.get(), true, 5), b = make_world(map.get(), true, 5);
+  for (iws_world* w : {a.get(), b.get()}) {
+    add(w, ciber_robot(5, 5, 0));
+    add(w, ciber_robot(7, 5, 3.1));
+  }
+  REQUIRE(state(a.get(), 1).proximity[0].status == IWS_PROX_NO_RETURN);  // nothing read yet
+  for (int k = 0; k < 3; ++k) iws_world_sense(a.get());
+  const iws_robot_state sensed = state(a.get(), 1);
+  CHECK(sensed.proximity[0].status == IWS_PROX_OK);  // it sees robot 2 ahead
+  CHECK(sensed.x == 5.0);
+  CHECK(iws_world_time(a.get()) == 0.0);  // no step
+  iws_world_sense(a.get());
+  CHECK(state(a.get(), 1).proximity[0].value == sensed.proximity[0].value);  // the same draw
+  for (iws_world* w : {a.get(), b.get()}) {
+    iws_world_set_motors(w, 1, 0.1, 0.12);
+    for (int k = 0; k < 20; ++k) iws_world_step(w);
+  }
+  CHECK(iws_world_hash(a.get()) == iws_world_hash(b.get()));
+  // Without noise, what it reads is what a step that moves nothing reads.
+  WorldPtr c = make_world(map.get()), d = make_world(map.get());
+  for (iws_world* w : {c.get(), d.get()}) {
+    add(w, ciber_robot(5, 5, 0.3));
+    add(w, robot(8, 5.5, 1.0, 1.2, 0.7));
+  }
+  iws_world_sense(c.get());
+  iws_world_step(d.get());  // no motors: nothing moves
+  for (int id : {1, 2})
+    for (int k = 0; k < state(c.get(), id).proximity_count; ++k) {
+      CHECK(state(c.get(), id).proximity[k].value == state(d.get(), id).proximity[k].value);
+      CHECK(state(c.get(), id).proximity[k].distance == state(d.get(), id).proximity[k].distance);
+    }
+}

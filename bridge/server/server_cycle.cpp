@@ -129,6 +129,7 @@ bool Server::send_statuses(const Agent& viewer) {
     }
     const int sent = sendmmsg(viewer.fd, msgs, (unsigned)n, 0);
     if (sent < 0) return errno != ECONNREFUSED;  // a full buffer: the rest waits for a cycle
+    if (sent == 0) return true;
     done += (size_t)sent;
   }
   return true;
