@@ -16,21 +16,16 @@ reproducible whatever the bus's timing. Real time: the latest stick goes into ev
 and no joystick frame or heartbeat for watchdog_ms zeroes the motors (a logged, counted fault).
 """
 import collections
-import json
-import math
 import os
 import select
-import signal
-import subprocess
 import sys
 import threading
 import time
-import xml.etree.ElementTree as ET
 
 import can
 
 import iwproto
-from iwcan_lib import relay
+from iwcan_lib.chain import Chain
 from iwcan_lib.codec import BadFrame, Codec
 
 # Power-module models (documented in tools/IWCAN.md): each motor draws 20 A at full power, the
@@ -215,48 +210,12 @@ class Gateway:
         self._pm_frames(report)
 
     def _setup(self):
-        t = self.tools
-        self.bridge_link = os.path.join(self.workdir, "iwcan-bridge")
-        self.fw_link = os.path.join(self.workdir, "iwcan-boards")
-        params = ""
-        if self.world:
-            params = subprocess.run([t["iwsim"], "params", str(self.world), str(self.robot)],
-                                    capture_output=True, text=True, check=True).stdout.strip()
-            root = ET.parse(self.world).getroot()
-            self.cycle_s = float(root.get("CycleTime", "100")) / 1000.0
-        else:  # a chair of the world server's: its <Param>s and encoder from the registration file
-            root = ET.parse(self.server).getroot()
-            items = ["%s=%s" % (q.get("Name"), q.get("Value")) for q in root.iter("Param")]
-            enc = root.find("Encoder")
-            if enc is not None:
-                items += ["wheel_radius=" + enc.get("WheelRadius", "0.17"),
-                          "ticks_per_rev=" + enc.get("TicksPerRev", "1024")]
-            params = ",".join(items)
-            self.cycle_s = (self.cycle_ms or 50) / 1000.0
-        p = dict(item.split("=", 1) for item in params.split(",") if "=" in item)
-        radius, ticks = float(p.get("wheel_radius", "0.17")), float(p.get("ticks_per_rev", "1024"))
-        self.mm_per_tick = 2 * math.pi * radius / ticks * 1000.0
-        args = [t["iwbridge"], "--mode", "virtual", "--pty", self.bridge_link, "--robot", str(self.robot),
-                "--json", "--exit-on-hangup"]
-        args += ["--world", str(self.world)] if self.world else ["--server", str(self.server), "--lcm", self.lcm]
-        if self.lockstep:
-            args.append("--lockstep")
-        self.bridge = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        for _ in range(200):
-            if os.path.exists(self.bridge_link) or self.bridge.poll() is not None:
-                break
-            time.sleep(0.025)
-        if not os.path.exists(self.bridge_link):
-            raise RuntimeError("iwbridge made no pty: " + self.bridge.communicate()[1])
-        self.boards = relay.open_tty(self.bridge_link)
-        self.fw, self.fw_slave = relay.new_pty(self.fw_link)
-        fw_args = [t["iwfw_serial"], "--tty", self.fw_link, "--firmware", "joystick",
-                   "--cycle-ms", str(round(self.cycle_s * 1000))]
-        if params:
-            fw_args += ["--params", params]
-        if self.cycles:
-            fw_args += ["--cycles", str(self.cycles)]
-        self.firmware = subprocess.Popen(fw_args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.chain = Chain(self.tools, self.workdir, "joystick", world=self.world, server=self.server,
+                           lcm=self.lcm, robot=self.robot, lockstep=self.lockstep, cycles=self.cycles,
+                           cycle_ms=self.cycle_ms)
+        self.cycle_s, self.mm_per_tick = self.chain.cycle_s, self.chain.mm_per_tick
+        self.chain.start()
+        self.boards, self.fw, self.firmware = self.chain.boards, self.chain.fw, self.chain.firmware
 
     def run(self):
         """Until the firmware ends (--cycles) or stop is set; the summary."""
@@ -331,28 +290,7 @@ class Gateway:
 
     def _shutdown(self):
         # Motors off first (as the serial bridge does on exit), then the children, then the capture.
-        if not self.boards.closed:
-            self.boards.send(iwproto.Message(iwproto.MOTORS, 0, {"left": 0, "right": 0, "enable": 0}))
-            self.boards.flush()
-        if self.firmware.poll() is None:
-            self.firmware.send_signal(signal.SIGTERM)
-        try:
-            self.firmware.communicate(timeout=10)
-        except subprocess.TimeoutExpired:
-            self.firmware.kill()
-            self.firmware.communicate()
-        os.close(self.boards.fd)
-        try:
-            out, err = self.bridge.communicate(timeout=10)
-        except subprocess.TimeoutExpired:
-            self.bridge.send_signal(signal.SIGTERM)
-            out, err = self.bridge.communicate(timeout=10)
-        self.bridge_summary = json.loads(out) if out.strip().startswith("{") else {"error": err[-500:]}
-        os.close(self.fw_slave)
-        os.close(self.fw.fd)
-        for link in (self.fw_link,):
-            if os.path.lexists(link):
-                os.unlink(link)
+        self.bridge_summary = self.chain.stop()
         if self.capture:
             self.capture.stop()
         os.close(self.wake_r)
