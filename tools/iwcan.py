@@ -4,14 +4,16 @@
     tools/iwcan pm --interface I --channel C (--world SCENARIO | --lcm URL --server CHAIR.xml
                    [--cycle-ms 50]) [--robot ID] [--lockstep] [--watchdog-ms 100] [--cycles N]
                    [--capture FILE.log|.asc|.blf] [--json]
-    tools/iwcan jsm --interface I --channel C (--script SCENARIO [--robot ID] | --stdin)
+    tools/iwcan jsm --interface I --channel C (--script SCENARIO | --stdin
+                    | --firmware NAME --world SCENARIO [--cycles N]) [--robot ID]
                     [--max-speed P] [--seconds S] [--json]
     tools/iwcan capture --interface I --channel C --capture FILE [--seconds S]
     tools/iwcan replay --capture FILE --world SCENARIO [--robot ID] [--json]
 
 pm: the simulated chair is the power module (iwcan_lib/gateway.py). jsm: the simulated joystick
 module (iwcan_lib/jsm.py), positions every 10 ms and the heartbeat, from a scenario's joystick
-script or from lines "X Y" on standard input. replay: a capture's joystick
+script, from lines "X Y" on standard input, or from a firmware's motor commands as it drives a
+simulated chair. replay: a capture's joystick
 frames driven again through the same gateway in lockstep, on python-can's virtual bus; its frames
 are compared with the captured ones (the first that differs is reported) and the final state hash
 printed. Exit codes: 0 done (replay: the same frames), 1 a replay that differs or a damaged
@@ -33,7 +35,8 @@ import can  # noqa: E402
 
 from iwcan_lib.codec import BadFrame, Codec  # noqa: E402
 from iwcan_lib.gateway import Gateway  # noqa: E402
-from iwcan_lib.jsm import Joystick, script_timeline  # noqa: E402
+from iwcan_lib.chain import Chain  # noqa: E402
+from iwcan_lib.jsm import FirmwareStick, Joystick, script_timeline  # noqa: E402
 
 BUILD = HERE.parent / "build" / "bin"
 MAX_CAPTURE_FRAMES = 5_000_000  # a replay holds its capture in memory (about 1 GB at most)
@@ -87,6 +90,10 @@ def parser():
     src = js.add_mutually_exclusive_group(required=True)
     src.add_argument("--script", help="a scenario whose <Joystick> script is played in real time")
     src.add_argument("--stdin", action="store_true", help='lines "X Y", -100..100')
+    src.add_argument("--firmware", help="a firmware (iwfw-serial's names) driving --world's chair: "
+                                        "its motor commands become the stick")
+    js.add_argument("--world", help="with --firmware: the scenario its chair lives in")
+    js.add_argument("--cycles", type=positive, help="with --firmware: its cycles, then stop")
     js.add_argument("--robot", type=positive, default=1)
     js.add_argument("--max-speed", type=percent, help="a MaxSpeed frame first, 0..100 (%%)")
     js.add_argument("--seconds", type=float, default=0,
@@ -132,6 +139,22 @@ def run_jsm(a):
     bus = can.Bus(interface=a.interface, channel=a.channel)
     j = Joystick(bus, max_speed=a.max_speed)
     stop_on_signals(j.stop)
+    if a.firmware:
+        if not a.world:
+            print("iwcan jsm: --firmware needs --world SCENARIO", file=sys.stderr)
+            return 2
+        with tempfile.TemporaryDirectory(prefix="iwcan") as d:
+            source = FirmwareStick(j, Chain(tools(), d, a.firmware, world=a.world, robot=a.robot,
+                                            cycles=a.cycles))
+            sender = threading.Thread(target=j.run, daemon=True)
+            sender.start()
+            chair = source.run()
+            j.stop.set()
+            sender.join(timeout=2)
+        bus.shutdown()
+        out = dict(j.sent, commands=source.commands, chair=chair)
+        print(json.dumps(out) if a.json else "iwcan: sent %s" % json.dumps(out))
+        return 0
     if a.script:
         sent = j.run(timeline=script_timeline(a.script, a.robot), seconds=a.seconds)
     else:

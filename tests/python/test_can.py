@@ -344,3 +344,34 @@ def test_the_power_module_drives_a_chair_of_the_world_server(tmp_path):
     assert pm["cycles"] == 41 and pm["bad"] == {}
     assert sv["cycles"] == 41 and sv["lcm_drives"] >= 40 and sv["lockstep_timeouts"] == 0
     assert pm["robot"]["x"] > 10.3  # grid position 1 is (10, 6.1): it drove forward in the server's world
+
+
+def test_a_firmware_drives_a_power_module_through_the_joystick_module(tmp_path):
+    """iwcan jsm --firmware: the joystick firmware drives the corridor's simulated chair, and its
+    commands go out as the stick; a power module on the bus (iwcan pm, in this process) drives its
+    own chair forward with them."""
+    cap = str(tmp_path / "pm.log")
+    # Both ends in one network namespace, on udp_multicast, as two processes.
+    env = dict(os.environ, PY=sys.executable, IWCAN=str(ROOT / "tools/iwcan.py"), WORLD=str(CORRIDOR),
+               TMP=str(tmp_path), CAP=cap)
+    script = r"""
+set -e
+"$PY" "$IWCAN" pm --interface udp_multicast --channel 239.74.163.5 --world "$WORLD" --capture "$CAP" --json > "$TMP/pm.json" 2> "$TMP/pm.err" &
+P=$!
+sleep 1
+"$PY" "$IWCAN" jsm --interface udp_multicast --channel 239.74.163.5 --firmware joystick --world "$WORLD" --cycles 25 --json > "$TMP/jsm.json"
+sleep 0.3
+kill -TERM $P
+wait $P
+"""
+    r = subprocess.run(["sh", str(ROOT / "tests/in_netns.sh"), "sh", "-c", script], env=env,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr + (tmp_path / "pm.err").read_text()
+    js = json.loads((tmp_path / "jsm.json").read_text())
+    pm = json.loads((tmp_path / "pm.json").read_text())
+    assert js["commands"] >= 20 and js["chair"]["x"] > 10.0  # the firmware drove its chair
+    assert pm["frames_in"] == js["positions"] + js["heartbeats"] and pm["bad"] == {}
+    codec = Codec()
+    ys = [codec.decode(m)[1]["Y"] for m in can.LogReader(cap) if m.arbitration_id == 0x02000000]
+    assert max(ys) >= 90  # the firmware's full forward (its speed limit) is the stick's full travel
+    assert pm["robot"]["x"] > 10.05  # and the power module's chair went forward with it

@@ -1,12 +1,14 @@
 # SPDX-License-Identifier: MIT
 """The simulated joystick module (iwcan jsm): a stick's positions as R-net-like joystick frames
 every 10 ms and the heartbeat every 100 ms, to drive a power module (a real one in a
-hardware-in-the-loop test, or iwcan pm). The positions come from a timeline: a scenario's
-<Joystick> script, or lines "X Y" (-100..100) read from a stream (an agent, a keyboard)."""
+hardware-in-the-loop test, or iwcan pm). The positions come from a timeline (a scenario's
+<Joystick> script), from lines "X Y" (-100..100) read from a stream (an agent, a keyboard), or
+from a firmware's motor commands while it drives a simulated chair (FirmwareStick)."""
 import threading
 import time
 import xml.etree.ElementTree as ET
 
+import iwproto
 from iwcan_lib.codec import HEARTBEAT, Codec
 
 POSITION_S = 0.010
@@ -79,3 +81,50 @@ class Joystick:
             self.bus.send(self.codec.encode("JoystickPosition", X=0, Y=0))
             self.sent["positions"] += 1
         return dict(self.sent)
+
+
+class FirmwareStick:
+    """A firmware's motor commands as the stick: the firmware (iwfw-serial --firmware NAME) drives
+    a simulated chair (iwbridge, real time) through a Chain, and each command (l, r) it gives is
+    turned back into the joystick that the joystick firmware's mix would map to it: forward
+    y = (l + r) / 2 and turn x = (l - r) / (2 turn), over the speed limit `max` (the scenario
+    robot's `max` and `turn` params, 0.8 and 0.5 by default), in -100..100. So a real power module
+    on the bus drives its chair as the simulated one is driven."""
+
+    def __init__(self, joystick, chain):
+        self.joystick, self.chain = joystick, chain
+        self.max = float(chain.param.get("max", "0.8"))
+        self.turn = float(chain.param.get("turn", "0.5"))
+        self.commands = 0
+
+    def stick(self, left, right):
+        l, r = left / 10000.0, right / 10000.0
+        y = (l + r) / 2 / self.max
+        x = (l - r) / (2 * self.turn) / self.max
+        clamp = lambda v: max(-100, min(100, int(round(v * 100))))
+        return clamp(x), clamp(y)
+
+    def run(self):
+        """Relays between the firmware and the bridge until the firmware ends or the joystick is
+        stopped; the bridge's summary."""
+        import select
+        c = self.chain
+        c.start()
+        try:
+            while not self.joystick.stop.is_set():
+                select.select([c.boards.fd, c.fw.fd], [], [], 0.01)
+                for m in c.fw.read():
+                    if m.type == iwproto.MOTORS and m.fields["enable"]:
+                        self.joystick.set(*self.stick(m.fields["left"], m.fields["right"]))
+                        self.commands += 1
+                    c.boards.send(m)
+                for m in c.boards.read():
+                    c.fw.send(m)
+                c.fw.flush()
+                c.boards.flush()
+                if c.firmware.poll() is not None or c.boards.closed:
+                    break
+        finally:
+            self.joystick.set(0, 0)
+            summary = c.stop()
+        return summary
