@@ -10,6 +10,7 @@ successive positions (as from 100 ms odometry); the model is the motor filter of
 step input, v_n = MaxSpeed * (1 - c^n). The curve c is found by golden-section search on the
 least-squares error, MaxSpeed in closed form for each c.
 """
+import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
 import csv
 import math
 import sys
@@ -91,6 +92,16 @@ def main(argv):
         sys.stderr.write(f"{args[0]}: too few samples ({len(rows)})\n")
         return 1
     dt, samples = speeds(rows)
+    # The model is a step from rest: a log without one has nothing to fit (it used to print a fit
+    # of 0 for a chair that never moved).
+    fastest = max(v for _, v in samples)
+    if not fastest > 1e-6:
+        sys.stderr.write(f"{args[0]}: the chair never moves: no step input to fit\n")
+        return 1
+    if samples[0][1] > 0.5 * fastest:
+        sys.stderr.write(f"{args[0]}: the run does not start from rest (its first speed is "
+                         f"{samples[0][1]:.3f} of at most {fastest:.3f} m/s): no step input to fit\n")
+        return 1
     vmax, curve = fit(samples)
     print(f"MaxSpeed {vmax:.4f} m/s  AccelerationCurve {curve:.4f}  "
           f"rise time (10-90%) {rise_time(samples, vmax, dt):.3f} s  ({len(samples)} samples, dt {dt:.3f} s)")

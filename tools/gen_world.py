@@ -6,6 +6,7 @@ A 200 m x 200 m hall: square pillars on a 10 m lattice, long partition walls wit
 L-shaped (concave) alcoves. Deterministic (its own seed), so the committed file is reproducible:
     tools/gen_world.py > maps/generated/crowd_world.xml
 """
+import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
 import random
 import sys
 

@@ -18,6 +18,7 @@ frames driven again through the same gateway in lockstep, on python-can's virtua
 are compared with the captured ones (the first that differs is reported) and the final state hash
 printed. Exit codes: 0 done (replay: the same frames), 1 a replay that differs or a damaged
 capture, 2 bad usage, 3 an internal error."""
+import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
 import argparse
 import json
 import os

@@ -1,3 +1,4 @@
+#!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """iwcan's benchmark (not a test): the power-module gateway's frame-in to motor-command latency
 and its sustained frame rate without loss, on python-can's virtual bus and on udp_multicast, each
@@ -13,6 +14,7 @@ against python-can's own round trip on the same bus in the same run (the floor).
 udp_multicast runs inside a private network namespace (tests/in_netns.sh): the bench runs itself
 there for that part.
 """
+import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
 import argparse
 import json
 import os

@@ -27,6 +27,7 @@ agent counts, for iwsimd and for the floor.
 
     tools/iwsimd_bench.py [...] [--viewers N]
 """
+import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
 import argparse
 import json
 import pathlib

@@ -5,6 +5,7 @@ robot's trajectory (as the thesis's Fig 7.6), and speed over time (as Figs 7.3/7
 
     tools/plot.py SCENARIO.xml LOG.csv OUT.png
 """
+import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
 import csv
 import os
 import sys

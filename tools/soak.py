@@ -16,6 +16,7 @@ lab and the grid, add a box, remove it later, and leave without a word (the serv
 its datagrams are refused). The exit status is 0 when the server ran to the end and answered
 every registration and viewer; the figures are printed either way.
 """
+import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
 import argparse
 import collections
 import json

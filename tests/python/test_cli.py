@@ -197,3 +197,34 @@ def test_plot_writes_a_png(iwsim, root, tmp_path):
     assert p.returncode == 0, p.stderr
     data = png.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20000
+
+
+def test_fit_dynamics_refuses_a_log_without_a_step_input(root, tmp_path):
+    import subprocess
+    import sys
+    header = "t,robot,x,y\n"
+    still = tmp_path / "still.csv"
+    still.write_text(header + "".join("%g,1,5,5\n" % (0.1 * k) for k in range(20)))
+    cruise = tmp_path / "cruise.csv"  # already at speed from the first sample
+    cruise.write_text(header + "".join("%g,1,%g,5\n" % (0.1 * k, 5 + 0.05 * k) for k in range(20)))
+    for log, why in ((still, "never moves"), (cruise, "does not start from rest")):
+        p = subprocess.run([sys.executable, str(root / "tools/fit_dynamics.py"), str(log)],
+                           capture_output=True, text=True, timeout=60)
+        assert p.returncode == 1 and why in p.stderr and p.stdout == "", (log, p.stdout, p.stderr)
+
+
+def test_python_tools_run_with_the_project_venv_whatever_python_starts_them(iwsim, root, tmp_path):
+    """A bare interpreter without the project's packages (a venv of its own, so it surely lacks
+    matplotlib) runs tools/plot.py: the tool starts itself again with the project's venv."""
+    import subprocess
+    import sys
+    bare = tmp_path / "bare"
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(bare)], check=True, timeout=120)
+    python = str(bare / "bin/python")
+    assert subprocess.run([python, "-c", "import matplotlib"], capture_output=True).returncode != 0
+    log, png = tmp_path / "s.csv", tmp_path / "s.png"
+    iwsim("run", root / SLALOM, "--quiet", "--cycles", "50", "--log", log, check=0)
+    p = subprocess.run([python, str(root / "tools/plot.py"), str(root / SLALOM), str(log), str(png)],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
