@@ -228,3 +228,27 @@ def test_python_tools_run_with_the_project_venv_whatever_python_starts_them(iwsi
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_iwfw_serial_has_the_command_line_habits():
+    """--help on stdout with exit 0, --version, and every bad option or value refused with exit 2
+    and a message naming it (numbers read strictly: "1x" is not 1)."""
+    import os
+    import subprocess
+    serial = os.environ["IWFW_SERIAL"]
+
+    def run(*args):
+        return subprocess.run([serial, *args], capture_output=True, text=True, timeout=30)
+    h = run("--help")
+    assert h.returncode == 0 and h.stdout.startswith("usage: iwfw-serial") and h.stderr == ""
+    v = run("--version")
+    assert v.returncode == 0 and v.stdout.startswith("iwfw-serial ")
+    for args, says in ((["--tty", "x", "--firmware", "avoid", "--cycles", "1x"], "--cycles 1x"),
+                       (["--tty", "x", "--firmware", "avoid", "--cycles", "abc"], "--cycles abc"),
+                       (["--tty", "x", "--firmware", "avoid", "--cycle-ms", "70000"], "--cycle-ms 70000"),
+                       (["--tty", "x", "--firmware", "nope"], "--firmware nope"),
+                       (["--bogus"], "--bogus"),
+                       (["--tty"], "--tty needs a value"),
+                       (["--tty", "x"], "--tty and --firmware are needed")):
+        p = run(*args)
+        assert p.returncode == 2 and says in p.stderr, (args, p.stderr)
