@@ -125,13 +125,15 @@ def run_pm(a):
         print("iwcan pm: give --world SCENARIO, or --server CHAIR.xml with --lcm URL", file=sys.stderr)
         return 2
     bus = can.Bus(interface=a.interface, channel=a.channel, receive_own_messages=False)
-    with tempfile.TemporaryDirectory(prefix="iwcan") as d:
-        g = Gateway(bus, a.world, robot=a.robot, lockstep=a.lockstep, watchdog_ms=a.watchdog_ms,
-                    cycles=a.cycles, capture=a.capture, workdir=d, tools=tools(), server=a.server,
-                    lcm=a.lcm, cycle_ms=a.cycle_ms)
-        stop_on_signals(g.stop)
-        s = g.run()
-    bus.shutdown()
+    try:
+        with tempfile.TemporaryDirectory(prefix="iwcan") as d:
+            g = Gateway(bus, a.world, robot=a.robot, lockstep=a.lockstep, watchdog_ms=a.watchdog_ms,
+                        cycles=a.cycles, capture=a.capture, workdir=d, tools=tools(), server=a.server,
+                        lcm=a.lcm, cycle_ms=a.cycle_ms)
+            stop_on_signals(g.stop)
+            s = g.run()
+    finally:
+        bus.shutdown()
     print(json.dumps(s) if a.json else "iwcan: %s" % json.dumps(s))
     return 0
 

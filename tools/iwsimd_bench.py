@@ -4,7 +4,7 @@
 
     tools/iwsimd_bench.py [--iwsimd build/bin/iwsimd] [--floor build/bin/iwsimd-floor]
                           [--agents 1,5,20,100] [--cycles-ms 50,10] [--seconds 3] [--repeat 1]
-                          [--json]
+                          [--viewers 0] [--json]
 
 For each agent count N and cycle, iwsimd runs in real time on 127.0.0.1 (loopback only) in the
 Ciber-Rato 2008 final lab, with N Ciber-Rato-form robot agents (four IR sensors each) served by this
@@ -24,8 +24,6 @@ machine (measured for issue 16); the target is a tenth of that per robot: 10 us,
 viewer attached (--viewers 1: each viewer reads every robot's status every cycle). A line per
 cycle time splits the cost into a fixed part per cycle and the slope per robot, fitted over the
 agent counts, for iwsimd and for the floor.
-
-    tools/iwsimd_bench.py [...] [--viewers N]
 """
 import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
 import argparse

@@ -65,6 +65,16 @@ class Chain:
             fw_args += ["--cycles", str(self.cycles)]
         self.firmware = subprocess.Popen(fw_args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
+    def kill(self):
+        """After a start that failed midway: whatever it began, ended."""
+        for name in ("firmware", "bridge"):
+            proc = getattr(self, name, None)
+            if proc is not None and proc.poll() is None:
+                proc.kill()
+                proc.communicate()
+        if os.path.lexists(self.fw_link):
+            os.unlink(self.fw_link)
+
     def stop(self):
         """Motors off (a MOTORS with enable 0 to the bridge), the firmware and the bridge ended;
         the bridge's summary."""

@@ -214,7 +214,13 @@ class Gateway:
                            lcm=self.lcm, robot=self.robot, lockstep=self.lockstep, cycles=self.cycles,
                            cycle_ms=self.cycle_ms)
         self.cycle_s, self.mm_per_tick = self.chain.cycle_s, self.chain.mm_per_tick
-        self.chain.start()
+        try:
+            self.chain.start()
+        except Exception:  # no child left running, the capture closed
+            self.chain.kill()
+            if self.capture:
+                self.capture.stop()
+            raise
         self.boards, self.fw, self.firmware = self.chain.boards, self.chain.fw, self.chain.firmware
 
     def run(self):
