@@ -31,11 +31,15 @@ find_package(pugixml REQUIRED CONFIG)
 
 include(GNUInstallDirs)
 add_subdirectory(libiwsim)
+add_subdirectory(tools/cli)
 add_subdirectory(bridge)
 add_subdirectory(firmware_shim)
 if(IWSIM_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
+# One CMake package for everything installed: iwsim::iwsim, iwsim::iwsim_static, iwsim::hal_sim,
+# iwsim::hal_serial, iwsim::proto (and iwsim::board, which hal_sim needs).
+install(EXPORT iwsimTargets NAMESPACE iwsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/iwsim)
 if(IWSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -5,7 +5,8 @@ add_subdirectory(protocol)
 add_executable(iwbridge src/iwbridge.cpp src/bridge_pty.cpp src/bridge_world.cpp src/bridge_boards.cpp src/pty.cpp src/tx_queue.cpp
   src/boards.cpp src/replay.cpp src/capture_reader.cpp src/serial_port.cpp)
 target_compile_options(iwbridge PRIVATE ${IWSIM_FP_FLAGS})
-target_link_libraries(iwbridge PRIVATE iwfw_registry iwboard iwproto util)
+target_link_libraries(iwbridge PRIVATE iwhal_sim iwfw_builtin iwboard iwproto iwcli_args util)
+set_target_properties(iwbridge PROPERTIES ENABLE_EXPORTS ON)  # for --firmware-lib objects
 install(TARGETS iwbridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # ---- LCM: message types generated at build time (C for the bridge, Python for tools and tests) ----
@@ -80,5 +81,6 @@ add_executable(iwsimd server/iwsimd.cpp server/server_register.cpp server/server
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd PRIVATE src)
 target_link_libraries(iwsimd PRIVATE iwsimd_messages iwsimd_referee iwlcm_link iwsim_internal pugixml::static
-  iwfw_registry iwboard)
+  iwhal_sim iwfw_builtin iwboard)
+set_target_properties(iwsimd PROPERTIES ENABLE_EXPORTS ON)  # for --firmware-lib objects
 install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

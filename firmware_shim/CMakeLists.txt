@@ -1,31 +1,52 @@
 # SPDX-License-Identifier: MIT
 # The chair HAL. Firmware includes only include/iwhal/hal.h and links exactly one backend:
-# iwhal_sim (in-process, lockstep with an iwsim world). The serial backend comes with the bridge.
-add_library(iwhal_sim STATIC src/sim_backend.cpp src/scenario.cpp)
-target_include_directories(iwhal_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# iwhal_sim (in-process, lockstep with an iwsim world; the test API) or iwhal_serial (the boards
+# over a tty, with a main of its own). Both carry the firmware registry (iwhal/firmware.h).
+add_library(iwhal_sim STATIC src/sim_backend.cpp src/scenario_run.cpp src/firmware_registry.c)
+target_include_directories(iwhal_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(iwhal_sim PRIVATE ${IWSIM_FP_FLAGS})
-target_link_libraries(iwhal_sim PUBLIC iwsim_static PRIVATE iwsim_internal iwboard)
+target_link_libraries(iwhal_sim PUBLIC iwsim_static PRIVATE iwboard ${CMAKE_DL_LIBS})
+set_target_properties(iwhal_sim PROPERTIES EXPORT_NAME hal_sim POSITION_INDEPENDENT_CODE ON)
+add_library(iwsim::hal_sim ALIAS iwhal_sim)
 
-# Example firmware: C, against the HAL header only.
+# The serial backend: the same HAL over the boards' protocol on a tty. Its main (serial_main.c,
+# an archive member of its own) is linked only into programs that do not define one.
+add_library(iwhal_serial STATIC src/serial_backend.c src/serial_main.c src/firmware_registry.c)
+target_include_directories(iwhal_serial PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(iwhal_serial PRIVATE IWSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(iwhal_serial PUBLIC iwproto m ${CMAKE_DL_LIBS})
+set_target_properties(iwhal_serial PROPERTIES EXPORT_NAME hal_serial)
+add_library(iwsim::hal_serial ALIAS iwhal_serial)
+
+# Example firmware: C99 against the HAL header only, as a microcontroller's compiler would take it.
 add_library(iwfw_examples STATIC examples/joystick.c examples/avoid.c examples/door.c)
 target_include_directories(iwfw_examples PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/examples)
-target_compile_options(iwfw_examples PRIVATE ${IWSIM_FP_FLAGS})
+set_target_properties(iwfw_examples PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_compile_options(iwfw_examples PRIVATE ${IWSIM_FP_FLAGS} -pedantic)
 target_link_libraries(iwfw_examples PUBLIC m)
 
-# The examples by name, for scenarios: simulated side only.
-add_library(iwfw_registry STATIC examples/registry.c)
-target_link_libraries(iwfw_registry PUBLIC iwfw_examples iwhal_sim)
+# The examples by name, registered as a user's firmware is (an object library: always linked).
+add_library(iwfw_builtin OBJECT examples/builtin.c)
+target_include_directories(iwfw_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+target_link_libraries(iwfw_builtin PUBLIC iwfw_examples)
 
-# The serial backend: the same HAL over the boards' protocol on a tty.
-add_library(iwhal_serial STATIC src/serial_backend.c)
-target_include_directories(iwhal_serial PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iwhal_serial PUBLIC iwproto m)
-
-# The examples linked against the serial backend (exactly one backend per executable).
-add_executable(iwfw_serial examples/serial_main.c)
-set_target_properties(iwfw_serial PROPERTIES OUTPUT_NAME iwfw-serial)
-target_compile_options(iwfw_serial PRIVATE ${IWSIM_FP_FLAGS})
-target_compile_definitions(iwfw_serial PRIVATE IWSIM_VERSION="${PROJECT_VERSION}")
+# iwfw-serial: the examples on the serial backend, whose main it uses.
+add_executable(iwfw_serial $<TARGET_OBJECTS:iwfw_builtin>)
+set_target_properties(iwfw_serial PROPERTIES OUTPUT_NAME iwfw-serial LINKER_LANGUAGE C)
 target_link_libraries(iwfw_serial PRIVATE iwfw_examples iwhal_serial)
+
+install(FILES include/iwhal/hal.h include/iwhal/firmware.h include/iwhal/sim_control.h
+  include/iwhal/scenario.h include/iwhal/serial.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/iwhal)
+install(TARGETS iwhal_sim iwhal_serial EXPORT iwsimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS iwfw_serial RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+file(RELATIVE_PATH IWSIM_PC_UP /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+foreach(pc iwhal-sim iwhal-serial)
+  configure_file(${pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()

@@ -14,7 +14,9 @@ set(IWSIM_SOURCES
   src/sensor_scan.cpp
   src/scan_avx2.cpp
   src/scan_avx512.cpp
-  src/world_state_io.cpp)
+  src/world_state_io.cpp
+  src/rng.cpp
+  src/scenario.cpp)
 
 add_library(iwsim_objects OBJECT ${IWSIM_SOURCES})
 set_target_properties(iwsim_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
@@ -39,7 +41,8 @@ foreach(t iwsim iwsim_static)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${t} PRIVATE pugixml::static)
 endforeach()
-target_link_libraries(iwsim_static INTERFACE m)
+# A C program links the static library with the C compiler: name the C++ runtime it needs.
+target_link_libraries(iwsim_static INTERFACE m stdc++)
 add_library(iwsim::iwsim ALIAS iwsim)
 add_library(iwsim::iwsim_static ALIAS iwsim_static)
 
@@ -55,7 +58,6 @@ install(TARGETS iwsim iwsim_static EXPORT iwsimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/iwsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT iwsimTargets NAMESPACE iwsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/iwsim)
 configure_package_config_file(iwsimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/iwsimConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/iwsim)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/iwsimConfigVersion.cmake

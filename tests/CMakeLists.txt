@@ -15,7 +15,7 @@ target_include_directories(iwsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
 target_link_libraries(iwsim_tests PRIVATE iwsim_internal)  # scan_test reads the scan's width
 target_compile_options(iwsim_tests PRIVATE ${IWSIM_FP_FLAGS})
 target_compile_definitions(iwsim_tests PRIVATE ${IWSIM_TEST_DEFS})
-target_link_libraries(iwsim_tests PRIVATE iwlcm_link iwsimd_messages iwsimd_referee iwsim_cases iwfw_registry iwhal_sim iwfw_examples iwproto iwsim_static
+target_link_libraries(iwsim_tests PRIVATE iwlcm_link iwsimd_messages iwsimd_referee iwsim_cases iwhal_sim iwfw_builtin iwhal_sim iwfw_examples iwproto iwsim_static
   util Catch2::Catch2WithMain)
 catch_discover_tests(iwsim_tests)
 
@@ -67,3 +67,10 @@ add_test(NAME fuzz_parsers
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20000)
 set_tests_properties(fuzz_parsers PROPERTIES TIMEOUT 1500)
+
+# A firmware project outside the tree against the installed kit: find_package, C-only,
+# pkg-config, --firmware-lib and JUnit, and the serial backend's main on iwbridge's pty.
+add_test(NAME firmware_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware_consumer.sh ${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/firmware_consumer)
+set_tests_properties(firmware_consumer PROPERTIES TIMEOUT 600)

@@ -201,6 +201,48 @@ TEST_CASE("hal: injected faults: stuck, dropout, more noise, cleared", "[hal][fa
   CHECK(iwh_sim_fault(sim.get(), 1, 40, IWH_FAULT_STUCK, 0) == IWS_ERR_ARGUMENT);
 }
 
+TEST_CASE("hal: wheel faults: an encoder slips its fraction, a weak motor delivers its fraction",
+          "[hal][fault]") {
+  MapPtr map = empty_map(40, 40);
+  SimPtr plain = make_sim(map.get(), {robot(5, 20, 0)});
+  SimPtr slip = make_sim(map.get(), {robot(5, 20, 0)});
+  attach(plain.get(), 1, sensing_fw, "drive=0.5");
+  attach(slip.get(), 1, sensing_fw, "drive=0.5");
+  REQUIRE(iwh_sim_wheel_fault(slip.get(), 1, 0, IWH_FAULT_ENCODER_SLIP, 0.25) == IWS_OK);
+  g_enc.clear();
+  iwh_sim_run(plain.get(), 40);
+  const int32_t plain_read = g_enc.back();
+  g_enc.clear();
+  iwh_sim_run(slip.get(), 40);
+  const int32_t slip_read = g_enc.back();
+  // The wheel turned as much (slip is the encoder's, not the wheel's); the firmware read 3/4.
+  const iws_robot_state& a = state(iwh_sim_world(plain.get()), 1);
+  const iws_robot_state& b = state(iwh_sim_world(slip.get()), 1);
+  CHECK(a.encoder_ticks[0] == b.encoder_ticks[0]);
+  CHECK(a.x == b.x);
+  REQUIRE(plain_read > 500);
+  CHECK(std::abs(slip_read - 0.75 * plain_read) <= 1.0);
+  // Cleared: the ticks lost stay lost, new ones count in full (as many as the plain run's).
+  iwh_sim_wheel_fault(slip.get(), 1, -1, IWH_FAULT_NONE, 0);
+  g_enc.clear();
+  iwh_sim_run(plain.get(), 10);
+  const int32_t plain_gain = g_enc.back() - plain_read;
+  g_enc.clear();
+  iwh_sim_run(slip.get(), 10);
+  CHECK(std::abs(g_enc.back() - slip_read - plain_gain) <= 1);
+
+  SimPtr weak = make_sim(map.get(), {robot(5, 20, 0)});
+  attach(weak.get(), 1, sensing_fw, "drive=0.8");
+  REQUIRE(iwh_sim_wheel_fault(weak.get(), 1, 1, IWH_FAULT_WEAK_MOTOR, 0.5) == IWS_OK);
+  iwh_sim_run(weak.get(), 60);
+  const iws_robot_state& w = state(iwh_sim_world(weak.get()), 1);
+  CHECK_THAT(w.motor_out[1], WithinRel(0.5 * w.motor_out[0], 1e-6));
+  CHECK(w.dir < -0.1);  // the weak right wheel turns it to the right
+  CHECK(iwh_sim_wheel_fault(weak.get(), 1, 2, IWH_FAULT_WEAK_MOTOR, 0.5) == IWS_ERR_ARGUMENT);
+  CHECK(iwh_sim_wheel_fault(weak.get(), 1, 0, IWH_FAULT_WEAK_MOTOR, 1.5) == IWS_ERR_ARGUMENT);
+  CHECK(iwh_sim_wheel_fault(weak.get(), 1, 0, IWH_FAULT_STUCK, 0.5) == IWS_ERR_ARGUMENT);
+}
+
 TEST_CASE("hal: injected noise has the stated deviation", "[hal][fault]") {
   MapPtr map = empty_map(20, 20);
   iws_robot_def parked = robot(20 - 2.0, 10, 0, 0.4, 0.4);  // faces the wall 2 m away

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "iwhal/scenario.h"
-#include "registry.h"
 #include "support.hpp"
 
 using namespace iwtest;
@@ -28,21 +27,21 @@ void quiet(void*, int, uint64_t, const char*) {}
 Result run(const std::string& path, uint64_t seed, int noise) {
   iws_error err;
   err.message[0] = 0;
-  iwh_scenario* sc = iwh_scenario_load(path.c_str(), &err);
+  iws_scenario* sc = iws_scenario_load(path.c_str(), &err);
   INFO(err.message);
   REQUIRE(sc);
   iwh_run_options opts{1, seed, noise, 0, 0};
-  iwh_sim* sim = iwh_scenario_start(sc, iwfw_table, iwfw_table_size, &opts, &err);
+  iwh_sim* sim = iwh_scenario_start(sc, &opts, &err);
   REQUIRE(sim);
   iwh_sim_set_log(sim, quiet, nullptr);
   const iws_world* w = iwh_sim_world(sim);
-  const int ncp = iwh_scenario_checkpoint_count(sc);
+  const int ncp = iws_scenario_checkpoint_count(sc);
   const double dt = iws_world_get_def(w)->dt;
   Result r;
   int reached = 0;
-  for (long c = 0; c <= std::lround(iwh_scenario_time_limit(sc) / dt) && reached < ncp; ++c) {
+  for (long c = 0; c <= std::lround(iws_scenario_time_limit(sc) / dt) && reached < ncp; ++c) {
     const iws_robot_state* s = iws_world_robot_state(w, 1);
-    const iwh_checkpoint cp = iwh_scenario_checkpoint(sc, reached);
+    const iws_checkpoint cp = iws_scenario_checkpoint(sc, reached);
     if (std::hypot(s->x - cp.x, s->y - cp.y) <= cp.radius) {
       ++reached;
       r.time = (double)c * dt;
@@ -55,7 +54,7 @@ Result run(const std::string& path, uint64_t seed, int noise) {
   r.collisions = iws_world_robot_state(w, 1)->collisions;
   r.hash = iws_world_hash(w);
   iwh_sim_destroy(sim);
-  iwh_scenario_destroy(sc);
+  iws_scenario_destroy(sc);
   return r;
 }
 
@@ -122,11 +121,11 @@ TEST_CASE("scenario: bad scenarios give FILE:LINE:COL and no scenario", "[scenar
     iws_error err;
     err.message[0] = 0;
     INFO(c.text);
-    iwh_scenario* sc = iwh_scenario_load(path.c_str(), &err);
+    iws_scenario* sc = iws_scenario_load(path.c_str(), &err);
     CHECK(sc == nullptr);
     CHECK_THAT(err.message, Contains(path));
     CHECK_THAT(err.message, Contains(c.message));
-    iwh_scenario_destroy(sc);
+    iws_scenario_destroy(sc);
   }
   std::remove(path.c_str());
 }
@@ -139,25 +138,25 @@ TEST_CASE("scenario: an unknown firmware name is refused when starting", "[scena
       << "  <Robot Name=\"r\" X=\"10\" Y=\"6.1\" Firmware=\"autopilot\"/>\n</Scenario>\n";
   }
   iws_error err;
-  iwh_scenario* sc = iwh_scenario_load(path.c_str(), &err);
+  iws_scenario* sc = iws_scenario_load(path.c_str(), &err);
   REQUIRE(sc);
-  CHECK(iwh_scenario_start(sc, iwfw_table, iwfw_table_size, nullptr, &err) == nullptr);
+  CHECK(iwh_scenario_start(sc, nullptr, &err) == nullptr);
   CHECK_THAT(err.message, Contains("no firmware named \"autopilot\""));
-  iwh_scenario_destroy(sc);
+  iws_scenario_destroy(sc);
 }
 
 namespace {
 
 struct DoorRun {
-  iwh_scenario* sc = nullptr;
+  iws_scenario* sc = nullptr;
   iwh_sim* sim = nullptr;
   std::vector<std::string> log;
   explicit DoorRun(uint64_t seed) {
     iws_error err;
-    sc = iwh_scenario_load((std::string(IWSIM_MAPS) + "/scenarios/door.xml").c_str(), &err);
+    sc = iws_scenario_load((std::string(IWSIM_MAPS) + "/scenarios/door.xml").c_str(), &err);
     REQUIRE(sc);
     iwh_run_options opts{1, seed, -1, 0, 0};
-    sim = iwh_scenario_start(sc, iwfw_table, iwfw_table_size, &opts, &err);
+    sim = iwh_scenario_start(sc, &opts, &err);
     REQUIRE(sim);
     iwh_sim_set_log(sim, [](void* user, int, uint64_t t, const char* line) {
       static_cast<DoorRun*>(user)->log.push_back(std::to_string(t / 100000) + ":" + line);
@@ -165,7 +164,7 @@ struct DoorRun {
   }
   ~DoorRun() {
     iwh_sim_destroy(sim);
-    iwh_scenario_destroy(sc);
+    iws_scenario_destroy(sc);
   }
   void cycle() {
     iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));

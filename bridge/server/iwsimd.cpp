@@ -38,7 +38,6 @@
 #include <cstring>
 #include <string>
 
-#include "registry.h"
 #include "server.hpp"
 #include "wall_clock.hpp"
 
@@ -124,18 +123,18 @@ int main(int argc, char** argv) {
   if (!scenario_path.empty()) {
     // A scenario's world: its map and obstacles, its robots, their firmware run here (doors);
     // agents' robots join them. Its dt is the cycle.
-    if (!(sv.sc = iwh_scenario_load(scenario_path.c_str(), &err))) {
+    if (!(sv.sc = iws_scenario_load(scenario_path.c_str(), &err))) {
       std::fprintf(stderr, "%s\n", err.message);
       return 2;
     }
     iwh_run_options opts{seed_given, wd.seed, wd.noise ? -1 : 0, 0,
                          IWS_MAX_GRID_POSITIONS};
-    if (!(sv.sim = iwh_scenario_start(sv.sc, iwfw_table, iwfw_table_size, &opts, &err))) {
+    if (!(sv.sim = iwh_scenario_start(sv.sc, &opts, &err))) {
       std::fprintf(stderr, "%s\n", err.message);
       return 2;
     }
     sv.world = iwh_sim_world_mutable(sv.sim);
-    sv.map = iwh_scenario_map(sv.sc);
+    sv.map = iws_scenario_map(sv.sc);
     sv.lab_path = scenario_path;
     const int dt_ms = (int)std::lround(iws_world_get_def(sv.world)->dt * 1000);
     if (cycle_ms && cycle_ms != dt_ms) {

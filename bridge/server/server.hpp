@@ -67,7 +67,7 @@ struct Counters {
 struct Server {
   const iws_map* map = nullptr;
   iws_map* own_map = nullptr;     // --lab
-  iwh_scenario* sc = nullptr;     // --scenario: its map, obstacles and firmware robots (doors)
+  iws_scenario* sc = nullptr;     // --scenario: its map, obstacles and firmware robots (doors)
   iwh_sim* sim = nullptr;
   iws_grid grid{};
   iws_params params{};

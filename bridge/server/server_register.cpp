@@ -43,7 +43,7 @@ Server::~Server() {
   if (log) std::fclose(log);
   if (sim) iwh_sim_destroy(sim);  // and its world
   else if (world) iws_world_destroy(world);
-  if (sc) iwh_scenario_destroy(sc);
+  if (sc) iws_scenario_destroy(sc);
   iws_map_destroy(own_map);
 }
 

@@ -38,7 +38,7 @@ struct Readings {
 
 struct Bridge {
   // The world: in-process (a scenario), or the world server over LCM (--server).
-  iwh_scenario* sc = nullptr;
+  iws_scenario* sc = nullptr;
   iwh_sim* sim = nullptr;
   iws_world* world = nullptr;
   bool server = false;
@@ -78,6 +78,13 @@ struct Bridge {
   // Frames to the control software: written without ever blocking; a controller that does not read
   // loses report sets (coalesced or dropped, counted), never the cycle or the watchdog.
   TxQueue tx;
+  // Declared faults of the link to the control software (the scenario's and --fault): frames
+  // lost, corrupted, or the boards silent, drawn from a stream of the scenario's seed.
+  std::vector<iws_fault> link_faults;
+  iws_rng fault_rng{};
+  uint64_t frames_lost = 0, frames_corrupted = 0, frames_silenced = 0;  // for the summary
+  // What the faults do to a frame about to go out: false when it is not sent at all.
+  bool apply_link_faults(uint8_t* frame, size_t n);
   // REPORT_CONFIG from the control software: what a report set holds (STATUS always ends one) and,
   // in real time, how often one goes out (-1: every cycle; 0: only after a cycle with a command).
   // Lockstep answers every command with a set whatever the period.

@@ -26,10 +26,34 @@ void Bridge::finish_received() {
   cutter.finish([this](const uint8_t* piece, size_t len) { out.frame(sim_us(), "pty", 0, piece, len); });
 }
 
+bool Bridge::apply_link_faults(uint8_t* frame, size_t n) {
+  const double t = (double)sim_us() * 1e-6;
+  for (const iws_fault& f : link_faults) {
+    if (!(f.from <= t && t < f.to)) continue;
+    if (f.kind == IWS_FAULT_BOARD_SILENT) {
+      ++frames_silenced;
+      return false;
+    }
+    // One draw per fault and frame whether or not it strikes, so runs stay in step.
+    const double u = iws_rng_uniform(&fault_rng);
+    const uint64_t pick = iws_rng_next(&fault_rng);
+    if (f.kind == IWS_FAULT_FRAME_LOSS && u < f.value) {
+      ++frames_lost;
+      return false;
+    }
+    if (f.kind == IWS_FAULT_FRAME_CORRUPT && u < f.value && n > 1) {
+      frame[pick % (n - 1)] ^= 0x24;  // any byte but the delimiter: the receiver's CRC drops it
+      ++frames_corrupted;
+    }
+  }
+  return true;
+}
+
 bool Bridge::send(iwp_msg* m, bool report) {
   uint8_t frame[IWP_MAX_FRAME];
   m->sequence = seq++;
   const size_t n = iwp_encode(m, frame, sizeof frame);
+  if (m->type != IWP_HELLO && !link_faults.empty() && !apply_link_faults(frame, n)) return true;
   out.frame(sim_us(), "pty", 1, frame, n);  // as queued: a frame the pty never took is counted
   const bool queued = tx.push(frame, n, report);
   flush_pty();

@@ -31,7 +31,7 @@ void Bridge::refresh_local() {
   rd.n = iwp_world_channels(world, robot, rd.ch, IWP_MAX_CHANNELS);
   rd.enc[0] = (int32_t)s->encoder_ticks[0], rd.enc[1] = (int32_t)s->encoder_ticks[1];
   rd.collision = s->collision != 0;
-  iwh_scenario_joystick(sc, robot, iwh_sim_time_us(sim), &rd.jx, &rd.jy);
+  iws_scenario_joystick(sc, robot, iwh_sim_time_us(sim), &rd.jx, &rd.jy);
 }
 
 void Bridge::take_report() {

@@ -39,7 +39,7 @@
 #include <string>
 
 #include "bridge.hpp"
-#include "registry.h"
+#include "options.hpp"
 #include "replay.hpp"
 #include "serial_port.hpp"
 #include "wall_clock.hpp"
@@ -56,17 +56,17 @@ using iwb::now_us;
 
 void on_signal(int) { g_stop = 1; }
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID] "
-               "[--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
-               "       [--capture FILE.lcmlog [--capture-limit-mb N]] [--json]\n"
-               "       iwbridge --mode virtual|augmented --server CHAIR.xml --lcm URL --pty LINK ... "
-               "[--server-timeout-ms 2000]\n"
-               "       iwbridge --mode augmented|real --boards TTY [--baud 115200] ... [--lockstep]\n"
-               "       iwbridge replay CAPTURE.lcmlog [--robot ID]\n");
-  return 2;
-}
+const char kUsage[] =
+    "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID]\n"
+    "       [--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
+    "       [--capture FILE.lcmlog [--capture-limit-mb N]] [--fault kind=K,...]... [--json]\n"
+    "       iwbridge --mode virtual|augmented --server CHAIR.xml --lcm URL --pty LINK ...\n"
+    "       [--server-timeout-ms 2000]\n"
+    "       iwbridge --mode augmented|real --boards TTY [--baud 115200] ... [--lockstep]\n"
+    "       iwbridge replay CAPTURE.lcmlog [--robot ID]\n"
+    "       iwbridge --help | --version\n"
+    "  --fault: frame-loss, frame-corrupt or board-silent on the frames to the control software\n"
+    "  (as a scenario's <Fault>, e.g. kind=frame-loss,robot=1,value=0.1,from=2,to=5)\n";
 
 }  // namespace
 
@@ -84,16 +84,32 @@ bool check_augmented_type(const Bridge& b, const iws_robot_def& d, const std::st
   return false;
 }
 
+// The scenario's link faults and the command line's (--fault), for this bridge's robot.
+bool take_link_faults(Bridge& b, const std::vector<const char*>& extra) {
+  iws_error err;
+  for (const char* f : extra)
+    if (iws_scenario_add_fault(b.sc, f, "--fault", &err) != IWS_OK) {
+      std::fprintf(stderr, "iwbridge: %s\n", err.message);
+      return false;
+    }
+  for (int i = 0; i < iws_scenario_fault_count(b.sc); ++i) {
+    const iws_fault f = iws_scenario_fault(b.sc, i);
+    if (f.robot == b.robot && f.kind >= IWS_FAULT_FRAME_LOSS) b.link_faults.push_back(f);
+  }
+  b.fault_rng = iws_rng_seeded(iws_world_get_def(b.world)->seed, 0x11F7000000ull + (uint64_t)b.robot);
+  return true;
+}
+
 // The in-process world: a scenario (its firmware, doors, runs in the bridge). 0, or an exit code.
 int load_world(Bridge& b, const std::string& path, iwh_run_options opts) {
   iws_error err;
-  b.sc = iwh_scenario_load(path.c_str(), &err);
+  b.sc = iws_scenario_load(path.c_str(), &err);
   if (!b.sc) {
     std::fprintf(stderr, "%s\n", err.message);
     return 2;
   }
   opts.external_robot = b.robot;
-  b.sim = iwh_scenario_start(b.sc, iwfw_table, iwfw_table_size, &opts, &err);
+  b.sim = iwh_scenario_start(b.sc, &opts, &err);
   if (!b.sim) {
     std::fprintf(stderr, "%s\n", err.message);
     return 2;
@@ -187,45 +203,42 @@ int main(int argc, char** argv) {
     return echo_main(argv[4]);
   if (argc >= 3 && !std::strcmp(argv[1], "replay"))
     return iwb::replay_main(argv[2], argc >= 5 && !std::strcmp(argv[3], "--robot") ? std::atoi(argv[4]) : 1);
-  std::string mode, world_path, link;
-  bool lockstep = false, json = false, exit_on_hangup = false;
-  std::string lcm_url, capture, boards_path, chair_path;
-  long watchdog_ms = 250, server_timeout_ms = 2000, baud = 115200;
+  iwcli::Args args("iwbridge", kUsage,
+                   {{"mode", true}, {"world", true}, {"pty", true}, {"robot", true}, {"seed", true},
+                    {"no-noise", false}, {"lockstep", false}, {"exit-on-hangup", false},
+                    {"lcm", true}, {"capture", true}, {"capture-limit-mb", true}, {"boards", true},
+                    {"watchdog-ms", true}, {"server", true}, {"server-timeout-ms", true},
+                    {"baud", true}, {"json", false}, {"fault", true}});
+  if (!args.parse(argc - 1, argv + 1)) return args.exit_code();
+  if (!args.positional().empty()) return args.fail("unexpected argument '%s'", args.positional()[0]);
+  auto text = [&](const char* name) { const char* v = args.value(name); return std::string(v ? v : ""); };
+  const std::string mode = text("mode"), world_path = text("world"), link = text("pty");
+  const std::string lcm_url = text("lcm"), capture = text("capture"), boards_path = text("boards");
+  const std::string chair_path = text("server");
+  const bool lockstep = args.has("lockstep"), json = args.has("json");
+  const bool exit_on_hangup = args.has("exit-on-hangup");
+  long long watchdog_ms = 250, server_timeout_ms = 2000, baud = 115200, robot_id = 1;
   double capture_limit_mb = 0;
-  iwh_run_options opts{0, 0, -1, 0, 0};
-  int robot = 1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--mode" && i + 1 < argc) mode = value();
-    else if (a == "--world" && i + 1 < argc) world_path = value();
-    else if (a == "--pty" && i + 1 < argc) link = value();
-    else if (a == "--robot" && i + 1 < argc) robot = std::atoi(value());
-    else if (a == "--seed" && i + 1 < argc) opts.override_seed = 1, opts.seed = std::strtoull(value(), nullptr, 10);
-    else if (a == "--no-noise") opts.noise = 0;
-    else if (a == "--lockstep") lockstep = true;
-    else if (a == "--exit-on-hangup") exit_on_hangup = true;
-    else if (a == "--lcm" && i + 1 < argc) lcm_url = value();
-    else if (a == "--capture" && i + 1 < argc) capture = value();
-    else if (a == "--capture-limit-mb" && i + 1 < argc) capture_limit_mb = std::atof(value());
-    else if (a == "--boards" && i + 1 < argc) boards_path = value();
-    else if (a == "--watchdog-ms" && i + 1 < argc) watchdog_ms = std::atol(value());
-    else if (a == "--server" && i + 1 < argc) chair_path = value();
-    else if (a == "--server-timeout-ms" && i + 1 < argc) server_timeout_ms = std::atol(value());
-    else if (a == "--baud" && i + 1 < argc) baud = std::atol(value());
-    else if (a == "--json") json = true;
-    else return usage();
-  }
-  if (mode != "virtual" && mode != "augmented" && mode != "real") return usage();
-  if (mode != "virtual" && boards_path.empty()) {
-    std::fprintf(stderr, "iwbridge: --mode %s needs --boards TTY\n", mode.c_str());
+  unsigned long long seed = 0;
+  iwh_run_options opts = iwh_run_options_default();
+  if (!args.integer("watchdog-ms", 1, 3600000, &watchdog_ms) ||
+      !args.integer("server-timeout-ms", 1, 3600000, &server_timeout_ms) ||
+      !args.integer("baud", 1, 4000000, &baud) || !args.integer("robot", 1, 2147483647LL, &robot_id) ||
+      !args.real("capture-limit-mb", 0, 1e7, &capture_limit_mb) || !args.unsigned64("seed", &seed))
     return 2;
-  }
-  if (world_path.empty() == chair_path.empty() || link.empty()) return usage();
-  if (watchdog_ms <= 0 || server_timeout_ms <= 0 || !(capture_limit_mb >= 0 && capture_limit_mb <= 1e7))
-    return usage();
+  if (args.has("seed")) opts.override_seed = 1, opts.seed = seed;
+  if (args.has("no-noise")) opts.noise = 0;
+  const int robot = (int)robot_id;
+  if (mode != "virtual" && mode != "augmented" && mode != "real")
+    return args.fail(mode.empty() ? "--mode is needed" : "--mode %s: not virtual, augmented or real",
+                     mode.c_str());
+  if (mode != "virtual" && boards_path.empty()) return args.fail("--mode %s needs --boards TTY", mode.c_str());
+  if (world_path.empty() == chair_path.empty()) return args.fail("give one of --world and --server");
+  if (link.empty()) return args.fail("--pty is needed");
+  if (!args.values("fault").empty() && !chair_path.empty())
+    return args.fail("--fault needs --world (the server's world has its own)");
   if (!iwb::is_standard_baud(baud)) {
-    std::fprintf(stderr, "iwbridge: --baud %ld is not a standard rate (9600, 19200, 38400, 57600, "
+    std::fprintf(stderr, "iwbridge: --baud %lld is not a standard rate (9600, 19200, 38400, 57600, "
                          "115200, ...)\n", baud);
     return 2;
   }
@@ -247,6 +260,7 @@ int main(int argc, char** argv) {
   b.out.set_capture_limit((uint64_t)(capture_limit_mb * 1048576.0));
   const int status = b.server ? join_server(b, chair_path) : load_world(b, world_path, opts);
   if (status) return status;
+  if (!b.server && !take_link_faults(b, args.values("fault"))) return 2;
   if (b.augmented) {
     b.boards_ok = b.boards.open(boards_path, b.capture_hook(), &perr);
     if (!b.boards_ok) {
@@ -339,13 +353,16 @@ int main(int argc, char** argv) {
   if (json)
     std::printf("{\"cycles\":%llu,\"frames\":%llu,\"garbage_bytes\":%llu,\"crc_errors\":%llu,"
                 "\"watchdog_trips\":%llu,\"hangups\":%llu,\"tx_coalesced\":%llu,\"tx_dropped\":%llu,"
-                "\"capture_dropped\":%llu,"
+                "\"capture_dropped\":%llu,\"fault_frames_lost\":%llu,\"fault_frames_corrupted\":%llu,"
+                "\"fault_frames_silenced\":%llu,"
                 "\"collisions\":%u,\"x\":%.17g,\"y\":%.17g,\"hash\":%s}\n",
                 (unsigned long long)b.cycles, (unsigned long long)c.frames,
                 (unsigned long long)c.garbage_bytes, (unsigned long long)c.crc_errors,
                 (unsigned long long)b.watchdog_trips, (unsigned long long)b.hangups,
                 (unsigned long long)b.tx.coalesced(), (unsigned long long)b.tx.dropped(),
-                (unsigned long long)b.out.capture_dropped(), collisions, x, y, hash);
+                (unsigned long long)b.out.capture_dropped(), (unsigned long long)b.frames_lost,
+                (unsigned long long)b.frames_corrupted, (unsigned long long)b.frames_silenced,
+                collisions, x, y, hash);
   else
     std::printf("iwbridge: %llu cycles, %llu frames in (%llu garbage bytes, %llu CRC errors), "
                 "%llu watchdog trips, %llu hang-ups, %llu report frames coalesced and %llu dropped "
@@ -357,6 +374,6 @@ int main(int argc, char** argv) {
                 (unsigned long long)b.tx.coalesced(), (unsigned long long)b.tx.dropped(), robot,
                 collisions, x, y, hash);
   if (b.sim) iwh_sim_destroy(b.sim);
-  if (b.sc) iwh_scenario_destroy(b.sc);
+  if (b.sc) iws_scenario_destroy(b.sc);
   return 0;
 }

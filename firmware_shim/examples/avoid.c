@@ -14,6 +14,7 @@
  * 0.6); reach (m, default 0.4: a waypoint counts as reached within it). */
 #include <math.h>
 
+#include "examples.h"
 #include "iwhal/hal.h"
 
 #define MAX_WAYPOINTS 32
@@ -27,8 +28,8 @@ static double sonar_m(int ch) {
 }
 
 static double wrap(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
+  while (a > IWFW_PI) a -= 2 * IWFW_PI;
+  while (a <= -IWFW_PI) a += 2 * IWFW_PI;
   return a;
 }
 
@@ -38,7 +39,7 @@ static double min2(double a, double b) { return a < b ? a : b; }
 void iwfw_avoid_main(void) {
   double x = iwh_param("x0", 0), y = iwh_param("y0", 0), th = iwh_param("dir0", 0);
   const double per_tick =
-      2 * M_PI * iwh_param("wheel_radius", 0.17f) / iwh_param("ticks_per_rev", 1024);
+      2 * IWFW_PI * iwh_param("wheel_radius", 0.17f) / iwh_param("ticks_per_rev", 1024);
   const double track = iwh_param("track", 0.66f);
   const double speed = iwh_param("speed", 0.6f);
   const double reach = iwh_param("reach", 0.4f);

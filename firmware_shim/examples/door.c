@@ -16,6 +16,7 @@
  * 1.0), and the chair configuration parameters (wheel_radius, ticks_per_rev, track). */
 #include <math.h>
 
+#include "examples.h"
 #include "iwhal/hal.h"
 
 enum { CLOSED, OPENING, OPEN, CLOSING };
@@ -40,10 +41,10 @@ void iwfw_door_main(void) {
   const uint64_t hold_us = (uint64_t)(iwh_param("hold", 5.0f) * 1e6f);
   const uint64_t wait_us = (uint64_t)(iwh_param("wait", 1.0f) * 1e6f);
   const double per_tick =
-      2 * M_PI * iwh_param("wheel_radius", 0.17f) / iwh_param("ticks_per_rev", 1024);
+      2 * IWFW_PI * iwh_param("wheel_radius", 0.17f) / iwh_param("ticks_per_rev", 1024);
   const double track = iwh_param("track", 0.1f);
   /* How far open: a turn (rad) from the encoders' difference, or a slide (m) from their mean. */
-  const double full = kind == 1 ? iwh_param("travel", 1.0f) : M_PI / 2;
+  const double full = kind == 1 ? iwh_param("travel", 1.0f) : IWFW_PI / 2;
   const int32_t l0 = iwh_encoder(0), r0 = iwh_encoder(1);
   int state = CLOSED;
   uint64_t last_seen = 0, paused_until = 0;

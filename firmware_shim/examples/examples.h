@@ -2,6 +2,9 @@
 /* The example firmware's entry points (each a HAL firmware main function). */
 #ifndef IWFW_EXAMPLES_H
 #define IWFW_EXAMPLES_H
+/* pi as glibc's M_PI spells it (M_PI itself is not ISO C). */
+#define IWFW_PI 3.14159265358979323846
+
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -22,6 +22,8 @@
 #include "iwproto/protocol.h"
 
 #define MAX_PARAMS 128
+#define SET_TIMEOUT_MS 1000 /* a report set not complete by then is given up */
+#define SILENT_MS 5000      /* no complete set for this long: the boards are gone */
 
 static struct {
   int fd;
@@ -40,6 +42,8 @@ static struct {
   float joy[2];
   int set_done; /* a STATUS arrived: the report set is complete */
   int hello;
+  int missed_ms;   /* wall time since the last complete report set */
+  long missed_sets;
   int nparams;
   char names[MAX_PARAMS][32];
   float values[MAX_PARAMS];
@@ -93,11 +97,12 @@ static int wait_for(int* flag, int timeout_ms) {
     struct pollfd p = {g.fd, POLLIN, 0};
     const int r = poll(&p, 1, timeout_ms);
     if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return -1;
+    if (r == 0) return -1; /* timed out */
+    if (r < 0) return -2;
     uint8_t buf[512];
     const ssize_t n = read(g.fd, buf, sizeof buf);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-    if (n <= 0) return -1;
+    if (n <= 0) return -2; /* the line is gone */
     iwp_decoder_feed(&g.dec, buf, (size_t)n, on_msg, NULL);
   }
   return 0;
@@ -113,7 +118,59 @@ static void send_motors(float l, float r, int enable) {
   send_msg(&m);
 }
 
-int iwh_serial_open(const char* path, const char* params, uint32_t cycle_us, long cycles) {
+static speed_t baud_constant(long baud) {
+  switch (baud) {
+    case 9600: return B9600;
+    case 19200: return B19200;
+    case 38400: return B38400;
+    case 57600: return B57600;
+    case 115200: return B115200;
+    case 230400: return B230400;
+    case 460800: return B460800;
+    case 921600: return B921600;
+    default: return B0;
+  }
+}
+
+/* "name=number,..." into the parameter table; -1 (with a message) on anything else. */
+static int read_params(const char* params) {
+  g.nparams = 0;
+  for (const char* p = params; p && *p;) {
+    const char* eq = strchr(p, '=');
+    const char* comma = strchr(p, ',');
+    if (!comma) comma = p + strlen(p);
+    if (!eq || eq > comma || eq == p || (size_t)(eq - p) >= sizeof g.names[0]) {
+      fprintf(stderr, "--params: \"%.*s\" is not name=number (names up to %d characters)\n",
+              (int)(comma - p), p, (int)sizeof g.names[0] - 1);
+      return -1;
+    }
+    if (g.nparams == MAX_PARAMS) {
+      fprintf(stderr, "--params: more than %d parameters\n", MAX_PARAMS);
+      return -1;
+    }
+    char* end = NULL;
+    const double v = strtod(eq + 1, &end);
+    if (end == eq + 1 || end != comma || !isfinite(v)) {
+      fprintf(stderr, "--params: \"%.*s\" is not name=number\n", (int)(comma - p), p);
+      return -1;
+    }
+    memcpy(g.names[g.nparams], p, (size_t)(eq - p));
+    g.names[g.nparams][eq - p] = '\0';
+    g.values[g.nparams++] = (float)v; /* as the simulated backend reads them */
+    p = *comma ? comma + 1 : comma;
+  }
+  return 0;
+}
+
+int iwh_serial_open(const char* path, long baud, const char* params, uint32_t cycle_us,
+                    long cycles) {
+  const speed_t speed = baud_constant(baud);
+  if (speed == B0) {
+    fprintf(stderr, "%s: baud %ld is not one of 9600 19200 38400 57600 115200 230400 460800 921600\n",
+            path, baud);
+    return -2;
+  }
+  if (read_params(params) != 0) return -2;
   g.fd = open(path, O_RDWR | O_NOCTTY);
   if (g.fd < 0) {
     fprintf(stderr, "%s: cannot open: %s\n", path, strerror(errno));
@@ -125,23 +182,13 @@ int iwh_serial_open(const char* path, const char* params, uint32_t cycle_us, lon
     t.c_cflag |= CLOCAL | CREAD;
     t.c_cc[VMIN] = 1;
     t.c_cc[VTIME] = 0;
-    cfsetispeed(&t, B115200);
-    cfsetospeed(&t, B115200);
+    cfsetispeed(&t, speed);
+    cfsetospeed(&t, speed);
     tcsetattr(g.fd, TCSANOW, &t);
   }
   iwp_decoder_init(&g.dec);
   g.cycle_us = cycle_us;
   g.cycles_left = cycles;
-  for (const char* p = params; p && *p && g.nparams < MAX_PARAMS;) {
-    const char* eq = strchr(p, '=');
-    if (!eq) break;
-    const size_t len = (size_t)(eq - p) < sizeof g.names[0] - 1 ? (size_t)(eq - p) : sizeof g.names[0] - 1;
-    memcpy(g.names[g.nparams], p, len);
-    g.names[g.nparams][len] = '\0';
-    g.values[g.nparams++] = (float)strtod(eq + 1, NULL);  /* as the simulated backend reads them */
-    const char* comma = strchr(eq, ',');
-    p = comma ? comma + 1 : eq + strlen(eq);
-  }
   iwp_msg hello;
   memset(&hello, 0, sizeof hello);
   hello.type = IWP_HELLO;
@@ -217,9 +264,20 @@ void iwh_wait_cycle(void) {
   if (g.cycles_left > 0) --g.cycles_left;
   g.set_done = 0;
   send_motors(g.motors[0], g.motors[1], 1);
-  if (wait_for(&g.set_done, 5000) != 0) {
-    fprintf(stderr, "the boards stopped answering: stopping\n");
-    iwh_serial_close();
-    exit(3);
+  /* A report set whose STATUS was lost or corrupted never completes: after SET_TIMEOUT_MS the
+   * cycle goes on with the readings that did arrive (the last ones otherwise). Boards silent for
+   * SILENT_MS, or a line that is gone, stop the chair. */
+  const int r = wait_for(&g.set_done, SET_TIMEOUT_MS);
+  if (r == 0) {
+    g.missed_ms = 0;
+    return;
   }
+  g.missed_ms += SET_TIMEOUT_MS;
+  if (r == -1 && g.missed_ms < SILENT_MS) {
+    if (g.missed_sets++ == 0) fprintf(stderr, "a report set did not complete: going on with the last readings\n");
+    return;
+  }
+  fprintf(stderr, "the boards stopped answering: stopping\n");
+  iwh_serial_close();
+  exit(3);
 }

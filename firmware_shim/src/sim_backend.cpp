@@ -18,9 +18,8 @@
 
 #include "iwhal/hal.h"
 #include "iwhal/sim_control.h"
-#include "error.hpp"
 #include "iwproto/world_report.h"
-#include "rng.hpp"
+#include "iwsim/rng.h"
 
 namespace {
 
@@ -42,7 +41,12 @@ struct Instance {
   float motors[2] = {0, 0};
   float joystick[2] = {0, 0};
   Fault faults[IWS_MAX_SENSORS];
-  iws::Rng rng;  // fault noise, seeded from the world seed and the robot id
+  iws_rng rng;  // fault noise, seeded from the world seed and the robot id
+  double slip[2] = {0, 0};    // encoder slip: the fraction of ticks lost
+  double lost[2] = {0, 0};    // ticks lost so far
+  int64_t last_ticks[2] = {0, 0};
+  int64_t ticks[2] = {0, 0};  // what the firmware reads this cycle
+  float strength[2] = {1, 1}; // weak motor: the fraction of the command delivered
   int channels = 0;
   iwh_prox_kind kinds[IWS_MAX_SENSORS];
   iwh_proximity readings[IWS_MAX_SENSORS];  // this cycle's, faults applied
@@ -79,7 +83,19 @@ Instance* find(const iwh_sim* sim, int robot_id) {
   return nullptr;
 }
 
-using iws::fail;  // the library's one way of filling an iws_error
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+iws_status fail(iws_error* err, iws_status status, const char* fmt, ...) {
+  if (err) {
+    err->status = status;
+    va_list ap;
+    va_start(ap, fmt);
+    std::vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
 
 bool parse_params(const char* text, std::map<std::string, float>* out) {
   if (!text) return true;
@@ -113,8 +129,16 @@ void read_channels(Instance& in) {
     if (f.kind == IWH_FAULT_STUCK) out = iwh_proximity{IWH_PROX_OK, f.value};
     if (f.kind == IWH_FAULT_DROPOUT) out = iwh_proximity{IWH_PROX_NO_ECHO, 0};
     if (f.kind == IWH_FAULT_NOISE && out.status == IWH_PROX_OK)
-      out.value = clamp_u16(out.value + std::lround(f.value * in.rng.gaussian()));
+      out.value = clamp_u16(out.value + std::lround(f.value * iws_rng_gaussian(&in.rng)));
     in.readings[k] = out;
+  }
+  // Encoders, with slip: each cycle's new ticks lose the slip fraction (none lost: exact).
+  const iws_robot_state* s = iws_world_robot_state(in.sim->world, in.robot_id);
+  for (int w = 0; w < 2; ++w) {
+    const int64_t now = s->encoder_ticks[w];
+    if (in.slip[w] > 0) in.lost[w] += (double)(now - in.last_ticks[w]) * in.slip[w];
+    in.last_ticks[w] = now;
+    in.ticks[w] = now - (int64_t)std::llround(in.lost[w]);
   }
 }
 
@@ -144,8 +168,8 @@ double world_power(float command) {
 
 void apply_motors(iwh_sim* sim) {
   for (const auto& in : sim->instances)
-    iws_world_set_motors(sim->world, in->robot_id, world_power(in->motors[0]),
-                         world_power(in->motors[1]));
+    iws_world_set_motors(sim->world, in->robot_id, world_power(in->motors[0] * in->strength[0]),
+                         world_power(in->motors[1] * in->strength[1]));
 }
 
 void default_sink(void*, int robot_id, uint64_t t_us, const char* line) {
@@ -189,7 +213,9 @@ iws_status iwh_sim_attach(iwh_sim* sim, int robot_id, iwh_firmware_main fw, cons
   in->robot_id = robot_id;
   in->main = fw;
   in->stack.reset(new char[kStackBytes]);
-  in->rng = iws::Rng::seeded(iws_world_get_def(sim->world)->seed, 0xFA17000000ull + robot_id);
+  in->rng = iws_rng_seeded(iws_world_get_def(sim->world)->seed, 0xFA17000000ull + robot_id);
+  const iws_robot_state* s = iws_world_robot_state(sim->world, robot_id);
+  for (int w = 0; w < 2; ++w) in->last_ticks[w] = in->ticks[w] = s->encoder_ticks[w];
   size_t at = 0;
   while (at < sim->instances.size() && sim->instances[at]->robot_id < robot_id) ++at;
   sim->instances.insert(sim->instances.begin() + (long)at, std::move(in));
@@ -233,8 +259,26 @@ iws_status iwh_sim_set_joystick(iwh_sim* sim, int robot_id, float x, float y) {
 iws_status iwh_sim_fault(iwh_sim* sim, int robot_id, int channel, iwh_fault fault,
                          int32_t value) {
   Instance* in = find(sim, robot_id);
-  if (!in || channel < 0 || channel >= IWS_MAX_SENSORS) return IWS_ERR_ARGUMENT;
+  if (!in || channel < 0 || channel >= IWS_MAX_SENSORS || fault < IWH_FAULT_NONE ||
+      fault > IWH_FAULT_NOISE)
+    return IWS_ERR_ARGUMENT;
   in->faults[channel] = Fault{fault, value};
+  return IWS_OK;
+}
+
+iws_status iwh_sim_wheel_fault(iwh_sim* sim, int robot_id, int wheel, iwh_fault fault,
+                               double fraction) {
+  Instance* in = find(sim, robot_id);
+  if (!in || wheel < -1 || wheel > 1 || !(fraction >= 0 && fraction <= 1)) return IWS_ERR_ARGUMENT;
+  if (fault != IWH_FAULT_NONE && fault != IWH_FAULT_ENCODER_SLIP && fault != IWH_FAULT_WEAK_MOTOR)
+    return IWS_ERR_ARGUMENT;
+  for (int w = 0; w < 2; ++w) {
+    if (wheel >= 0 && w != wheel) continue;
+    if (fault == IWH_FAULT_NONE || fault == IWH_FAULT_ENCODER_SLIP)
+      in->slip[w] = fault == IWH_FAULT_NONE ? 0 : fraction;  // ticks already lost stay lost
+    if (fault == IWH_FAULT_NONE || fault == IWH_FAULT_WEAK_MOTOR)
+      in->strength[w] = fault == IWH_FAULT_NONE ? 1.0f : (float)fraction;
+  }
   return IWS_OK;
 }
 
@@ -291,8 +335,7 @@ iwh_proximity iwh_proximity_read(int ch) {
 
 int32_t iwh_encoder(int wheel) {
   if (!g_current || wheel < 0 || wheel > 1) return 0;
-  return (int32_t)iws_world_robot_state(g_current->sim->world, g_current->robot_id)
-      ->encoder_ticks[wheel];
+  return (int32_t)g_current->ticks[wheel];
 }
 
 int iwh_bumper(void) {

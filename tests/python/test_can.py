@@ -125,8 +125,10 @@ def test_a_joystick_on_the_virtual_bus_drives_the_chair_as_the_firmware_driven_d
     s = lockstep_run(tmp_path, "drive", capture=cap)
     assert s["bad"] == {} and s["watchdog_trips"] == 0
     direct = direct_scenario(tmp_path / "direct.xml", STICK)
-    d = json.loads(subprocess.run([os.environ["IWSIM"], "run", str(direct), "--cycles", str(len(STICK)),
-                                   "--json"], capture_output=True, text=True, check=True).stdout)
+    r = subprocess.run([os.environ["IWSIM"], "run", str(direct), "--cycles", str(len(STICK)), "--json"],
+                       capture_output=True, text=True)
+    assert r.returncode in (0, 1), r.stderr  # 1: the cut-short drive misses its checkpoints
+    d = json.loads(r.stdout)
     assert s["robot"]["hash"] == d["hash"]
     assert s["robot"]["x"] == d["robots"][0]["final"]["x"] > 11.5  # it drove down the corridor
     codec = Codec()

@@ -128,7 +128,7 @@ def test_run_slalom_reports_checkpoints_collisions_and_hash(iwsim, root):
     assert abs(chair["final"]["x"] - 20) < 0.5 and abs(chair["final"]["y"] - 6.1) < 0.5
     text = iwsim("run", root / SLALOM, "--quiet", check=0).stdout
     assert "checkpoints 1@0.0s 2@" in text and "collisions 0" in text
-    assert text.splitlines()[-1] == "hash " + out["hash"]
+    assert text.splitlines()[-2:] == ["hash " + out["hash"], "PASS"]
 
 
 def test_run_is_deterministic_per_seed(iwsim, root):
@@ -223,7 +223,7 @@ def test_python_tools_run_with_the_project_venv_whatever_python_starts_them(iwsi
     python = str(bare / "bin/python")
     assert subprocess.run([python, "-c", "import matplotlib"], capture_output=True).returncode != 0
     log, png = tmp_path / "s.csv", tmp_path / "s.png"
-    iwsim("run", root / SLALOM, "--quiet", "--cycles", "50", "--log", log, check=0)
+    iwsim("run", root / SLALOM, "--quiet", "--cycles", "50", "--log", log, check=1)  # cut short: fails
     p = subprocess.run([python, str(root / "tools/plot.py"), str(root / SLALOM), str(log), str(png)],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr
@@ -249,6 +249,11 @@ def test_iwfw_serial_has_the_command_line_habits():
                        (["--tty", "x", "--firmware", "nope"], "--firmware nope"),
                        (["--bogus"], "--bogus"),
                        (["--tty"], "--tty needs a value"),
-                       (["--tty", "x"], "--tty and --firmware are needed")):
+                       (["--tty", "x"], "--firmware is needed (registered: joystick, avoid, door)"),
+                       (["--firmware", "avoid"], "--tty is needed"),
+                       (["--tty", "x", "--firmware", "avoid", "--baud", "12345"], "baud 12345"),
+                       (["--tty", "x", "--firmware", "avoid", "--params", "speed=fast"],
+                        '"speed=fast" is not name=number'),
+                       (["--firmware-lib", "/nonexistent/libfw.so"], "--firmware-lib /nonexistent/libfw.so")):
         p = run(*args)
         assert p.returncode == 2 and says in p.stderr, (args, p.stderr)

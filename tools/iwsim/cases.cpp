@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cases.hpp"
 
-#include "rng.hpp"
+#include "iwsim/rng.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 namespace iwcli {
 namespace {
 
-uint64_t mix(uint64_t x) { return iws::splitmix64(&x); }  // a deterministic shuffle key
+uint64_t mix(uint64_t x) { return iws_splitmix64(&x); }  // a deterministic shuffle key
 
 bool make_world(const std::string& path, uint64_t seed, int max_robots, Case* out,
                 std::string* err) {

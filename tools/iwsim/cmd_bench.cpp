@@ -14,7 +14,6 @@
 #include "commands.hpp"
 #include "iwhal/scenario.h"
 #include "json.hpp"
-#include "registry.h"
 
 namespace iwcli {
 namespace {
@@ -47,11 +46,11 @@ void quiet(void*, int, uint64_t, const char*) {}
 bool slalom_fw(long cycles, double* seconds, uint64_t* hash, std::string* err) {
   iws_error e;
   const std::string path = maps_dir() + "/scenarios/liacc_slalom.xml";
-  iwh_scenario* sc = iwh_scenario_load(path.c_str(), &e);
-  iwh_sim* sim = sc ? iwh_scenario_start(sc, iwfw_table, iwfw_table_size, nullptr, &e) : nullptr;
+  iws_scenario* sc = iws_scenario_load(path.c_str(), &e);
+  iwh_sim* sim = sc ? iwh_scenario_start(sc, nullptr, &e) : nullptr;
   if (!sim) {
     *err = e.message;
-    iwh_scenario_destroy(sc);
+    iws_scenario_destroy(sc);
     return false;
   }
   iwh_sim_set_log(sim, quiet, nullptr);
@@ -60,7 +59,7 @@ bool slalom_fw(long cycles, double* seconds, uint64_t* hash, std::string* err) {
   *seconds = seconds_since(t0);
   *hash = iws_world_hash(iwh_sim_world(sim));
   iwh_sim_destroy(sim);
-  iwh_scenario_destroy(sc);
+  iws_scenario_destroy(sc);
   return true;
 }
 

@@ -2,6 +2,7 @@
 // iwsim run: a scenario's firmware and world in lockstep, as fast as the CPU allows; checkpoints,
 // collisions, path length and final pose per robot, and the final state hash.
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -12,27 +13,29 @@
 #include "commands.hpp"
 #include "iwhal/scenario.h"
 #include "json.hpp"
-#include "registry.h"
+#include "junit.hpp"
+#include "options.hpp"
 
 namespace iwcli {
 namespace {
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
-struct Progress {
-  int id = 0;
-  std::vector<double> times;  // when each checkpoint was reached, s, in order
-};
-
 void quiet_sink(void*, int, uint64_t, const char*) {}
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: iwsim run SCENARIO [--seed N] [--no-noise] [--json] [--quiet] "
-               "[--log FILE.csv] [--annex-c FILE] [--cycles N]\n"
-               "  --cycles N: exactly N cycles, past the checkpoints and the time limit\n");
-  return 2;
-}
+const char kRunUsage[] =
+    "usage: iwsim run SCENARIO [--seed N] [--no-noise] [--json] [--quiet] [--log FILE.csv]\n"
+    "       [--annex-c FILE] [--cycles N] [--junit FILE.xml] [--firmware-lib LIB.so]...\n"
+    "       [--fault kind=K,robot=N,...]...\n"
+    "  runs the scenario's firmware and world in lockstep and judges every robot by the\n"
+    "  scenario's <Pass> rule (default: every checkpoint, no collision, within the time limit)\n"
+    "  --cycles N        exactly N cycles, past the checkpoints and the time limit\n"
+    "  --junit FILE      JUnit XML: a test case per robot and per robot and checkpoint\n"
+    "  --firmware-lib L  a shared object whose symbol NAME is Firmware=\"NAME\" (repeatable)\n"
+    "  --fault SPEC      a fault as in <Fault>, e.g. kind=stuck,robot=1,channel=0,value=300,\n"
+    "                    from=5,to=9 (repeatable; see maps/scenarios/README.md)\n"
+    "exit: 0 every robot passed, 1 a robot failed the pass rule, 2 bad input or usage,\n"
+    "      3 internal error (an output could not be written, out of memory)\n";
 
 // The per-step CSV: one row per robot per step (the state after the step).
 void log_header(std::FILE* f, const iws_world* w, const int* ids, int n) {
@@ -85,21 +88,26 @@ void annex_c_row(std::FILE* f, const iws_world* w, int id, double t) {
 }  // namespace
 
 int cmd_params(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: iwsim params SCENARIO ROBOT_ID\n");
-    return 2;
-  }
+  Args args("iwsim params", "usage: iwsim params SCENARIO ROBOT_ID\n"
+                            "  the parameters that robot's firmware is given (name=value,...)\n", {});
+  if (!args.parse(argc, argv)) return args.exit_code();
+  if (args.positional().size() != 2) return args.fail("needs SCENARIO and ROBOT_ID");
+  char* end = nullptr;
+  const char* id_text = args.positional()[1];
+  const long id = std::strtol(id_text, &end, 10);
+  if (end == id_text || *end || id < 1 || id > 2147483647L)
+    return args.fail("ROBOT_ID %s: not a whole number >= 1", id_text);
   iws_error err;
-  iwh_scenario* sc = iwh_scenario_load(argv[0], &err);
+  iws_scenario* sc = iws_scenario_load(args.positional()[0], &err);
   if (!sc) {
     std::fprintf(stderr, "%s\n", err.message);
     return 2;
   }
   char buf[8192];
-  const int n = iwh_scenario_firmware_params(sc, std::atoi(argv[1]), buf, sizeof buf);
-  iwh_scenario_destroy(sc);
+  const int n = iws_scenario_firmware_params(sc, (int)id, buf, sizeof buf);
+  iws_scenario_destroy(sc);
   if (n < 0) {
-    std::fprintf(stderr, "%s: no robot %s\n", argv[0], argv[1]);
+    std::fprintf(stderr, "%s: no robot %s\n", args.positional()[0], id_text);
     return 2;
   }
   std::printf("%s\n", buf);
@@ -107,137 +115,152 @@ int cmd_params(int argc, char** argv) {
 }
 
 int cmd_run(int argc, char** argv) {
-  const char* path = nullptr;
-  const char *log_path = nullptr, *annex_path = nullptr;
-  bool json = false, quiet = false;
-  iwh_run_options opts{0, 0, -1, 0, 0};
-  long exact_cycles = -1;
-  for (int i = 0; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--json")) json = true;
-    else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
-    else if (!std::strcmp(argv[i], "--no-noise")) opts.noise = 0;
-    else if (!std::strcmp(argv[i], "--log") && i + 1 < argc) log_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--cycles") && i + 1 < argc) exact_cycles = std::atol(argv[++i]);
-    else if (!std::strcmp(argv[i], "--annex-c") && i + 1 < argc) annex_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
-      char* end = nullptr;
-      opts.seed = std::strtoull(argv[++i], &end, 10);
-      if (*end) return usage();
-      opts.override_seed = 1;
-    } else if (argv[i][0] != '-' && !path) path = argv[i];
-    else return usage();
+  Args args("iwsim run", kRunUsage,
+            {{"seed", true}, {"no-noise", false}, {"json", false}, {"quiet", false},
+             {"log", true}, {"annex-c", true}, {"cycles", true}, {"junit", true},
+             {"firmware-lib", true}, {"fault", true}});
+  if (!args.parse(argc, argv)) return args.exit_code();
+  if (args.positional().size() != 1)
+    return args.fail(args.positional().empty() ? "needs a SCENARIO" : "one SCENARIO at a time");
+  const char* path = args.positional()[0];
+  const bool json = args.has("json"), quiet = args.has("quiet");
+  iwh_run_options opts = iwh_run_options_default();
+  if (args.has("no-noise")) opts.noise = 0;
+  unsigned long long seed = 0;
+  if (!args.unsigned64("seed", &seed)) return 2;
+  if (args.has("seed")) opts.override_seed = 1, opts.seed = seed;
+  long long exact_cycles = -1;
+  if (!args.integer("cycles", 0, 1000000000LL, &exact_cycles)) return 2;
+  for (const char* lib : args.values("firmware-lib")) {
+    char msg[512];
+    if (iwh_firmware_load_library(lib, msg, sizeof msg) != 0)
+      return args.fail("--firmware-lib %s: %s", lib, msg);
   }
-  if (!path) return usage();
+  const char* log_path = args.value("log");
+  const char* annex_path = args.value("annex-c");
+  const char* junit_path = args.value("junit");
+
   iws_error err;
-  iwh_scenario* sc = iwh_scenario_load(path, &err);
+  iws_scenario* sc = iws_scenario_load(path, &err);
   if (!sc) {
     std::fprintf(stderr, "%s\n", err.message);
     return 2;
   }
-  iwh_sim* sim = iwh_scenario_start(sc, iwfw_table, iwfw_table_size, &opts, &err);
-  if (!sim) {
+  for (const char* f : args.values("fault"))
+    if (iws_scenario_add_fault(sc, f, "--fault", &err) != IWS_OK) {
+      std::fprintf(stderr, "iwsim run: %s\n", err.message);
+      iws_scenario_destroy(sc);
+      return 2;
+    }
+  iwh_run* run = iwh_run_start(sc, &opts, &err);
+  if (!run) {
     std::fprintf(stderr, "%s\n", err.message);
-    iwh_scenario_destroy(sc);
+    iws_scenario_destroy(sc);
     return 2;
   }
+  iwh_sim* sim = iwh_run_sim(run);
   if (quiet || json) iwh_sim_set_log(sim, quiet_sink, nullptr);
   const iws_world* world = iwh_sim_world(sim);
-  const int ncp = iwh_scenario_checkpoint_count(sc);
-  std::vector<Progress> robots;
-  int ids[256];
-  const int n = iws_world_robot_ids(world, ids, 256);
-  for (int i = 0; i < n && i < 256; ++i) robots.push_back(Progress{ids[i], {}});
+  const int n = iwh_run_robot_count(run);
+  std::vector<int> ids;
+  for (int i = 0; i < n; ++i) ids.push_back(iwh_run_result(run, i).robot_id);
   const double dt = iws_world_get_def(world)->dt;
-  const long limit = std::lround(iwh_scenario_time_limit(sc) / dt);
-  long cycle = 0;
   std::FILE* log = log_path ? std::fopen(log_path, "w") : nullptr;
   std::FILE* annex = annex_path ? std::fopen(annex_path, "w") : nullptr;
-  if ((log_path && !log) || (annex_path && !annex)) {
-    std::fprintf(stderr, "%s: cannot write\n", log_path && !log ? log_path : annex_path);
+  auto finish = [&](int code) {
     if (log) std::fclose(log);
     if (annex) std::fclose(annex);
-    iwh_sim_destroy(sim);
-    iwh_scenario_destroy(sc);
-    return 2;
+    iwh_run_destroy(run);
+    iws_scenario_destroy(sc);
+    return code;
+  };
+  if ((log_path && !log) || (annex_path && !annex)) {
+    const char* which = log_path && !log ? log_path : annex_path;
+    std::fprintf(stderr, "iwsim run: %s: cannot write: %s\n", which, std::strerror(errno));
+    return finish(2);
   }
   if (log) {
-    log_header(log, world, ids, n);
-    log_rows(log, world, ids, n, 0.0);
+    log_header(log, world, ids.data(), n);
+    log_rows(log, world, ids.data(), n, 0.0);
   }
-  if (annex) {
+  if (annex && n > 0) {
     std::fprintf(annex, "V=[\n");
     annex_c_row(annex, world, ids[0], 0.0);
   }
-  auto evaluate = [&](double t) {
-    bool all = ncp > 0;
-    for (Progress& p : robots) {
-      const iws_robot_state* s = iws_world_robot_state(world, p.id);
-      if (s->type == IWS_ROBOT_DOOR) continue;
-      if ((int)p.times.size() < ncp) {
-        const iwh_checkpoint c = iwh_scenario_checkpoint(sc, (int)p.times.size());
-        if (std::hypot(s->x - c.x, s->y - c.y) <= c.radius) p.times.push_back(t);
-      }
-      all = all && (int)p.times.size() == ncp;
-    }
-    return all;
-  };
-  bool done = evaluate(0.0);
-  if (exact_cycles >= 0) done = false;
-  while ((exact_cycles >= 0 ? cycle < exact_cycles : !done && cycle < limit)) {
-    iwh_scenario_script(sc, sim, iwh_sim_time_us(sim));
-    if (iwh_sim_run(sim, 1) == 0) break;
-    ++cycle;
-    if (log) log_rows(log, world, ids, n, (double)cycle * dt);
-    if (annex) annex_c_row(annex, world, ids[0], (double)cycle * dt);
-    done = evaluate((double)cycle * dt);
+  while (exact_cycles >= 0 ? iwh_run_cycles(run) < exact_cycles : !iwh_run_finished(run)) {
+    if (!iwh_run_cycle(run)) break;
+    const double t = (double)iwh_run_cycles(run) * dt;
+    if (log) log_rows(log, world, ids.data(), n, t);
+    if (annex && n > 0) annex_c_row(annex, world, ids[0], t);
   }
-  if (log) std::fclose(log);
-  if (annex) {
-    std::fprintf(annex, "]\n");
-    std::fclose(annex);
+  if (annex && n > 0) std::fprintf(annex, "]\n");
+  bool written = true;
+  for (std::FILE** f : {&log, &annex}) {
+    if (*f && (std::ferror(*f) || std::fclose(*f) != 0)) written = false;
+    *f = nullptr;
   }
+  if (!written) {
+    std::fprintf(stderr, "iwsim run: writing %s failed\n", log_path ? log_path : annex_path);
+    return finish(3);
+  }
+  const long cycle = iwh_run_cycles(run);
   const uint64_t hash = iws_world_hash(world);
   const double t_end = (double)cycle * dt;
-  const uint64_t seed = opts.override_seed ? opts.seed : iwh_scenario_seed(sc);
+  const uint64_t used_seed = opts.override_seed ? opts.seed : iws_scenario_seed(sc);
   const bool noise = opts.noise < 0 ? true : opts.noise == 1;
+  const int ncp = iws_scenario_checkpoint_count(sc);
   Json j;
-  j.begin_object().key("scenario").str(iwh_scenario_name(sc)).key("seed").integer((long long)seed);
+  j.begin_object().key("scenario").str(iws_scenario_name(sc)).key("seed").integer((long long)used_seed);
   j.key("noise").boolean(noise && iws_world_get_def(world)->noise).key("time").num(t_end);
   j.key("cycles").integer(cycle).key("robots").begin_array();
   if (!json)
-    std::printf("scenario %s, seed %llu: %.1f s simulated (%ld cycles)\n", iwh_scenario_name(sc),
-                (unsigned long long)seed, t_end, cycle);
-  for (const Progress& p : robots) {
-    const iws_robot_state* s = iws_world_robot_state(world, p.id);
-    const iws_robot_def* d = iws_world_robot_def(world, p.id);
-    j.begin_object().key("id").integer(p.id).key("name").str(d->name);
-    j.key("firmware").str(iwh_scenario_robot_firmware(sc, p.id));
+    std::printf("scenario %s, seed %llu: %.1f s simulated (%ld cycles)\n", iws_scenario_name(sc),
+                (unsigned long long)used_seed, t_end, cycle);
+  std::vector<JunitRobot> junit;
+  for (int i = 0; i < n; ++i) {
+    const iwh_robot_result r = iwh_run_result(run, i);
+    const iws_robot_def* d = iws_world_robot_def(world, r.robot_id);
+    const char* fw = iws_scenario_robot_firmware(sc, r.robot_id);
+    JunitRobot jr{r, d->name, {}, iws_scenario_pass_rule(sc, r.robot_id).within};
+    for (int k = 0; k < ncp; ++k) jr.times.push_back(iwh_run_checkpoint_time(run, i, k));
+    junit.push_back(jr);
+    j.begin_object().key("id").integer(r.robot_id).key("name").str(d->name);
+    j.key("firmware").str(fw);
     j.key("checkpoints").begin_array();
-    for (double t : p.times) j.num(t);
+    for (int k = 0; k < r.checkpoints; ++k) j.num(iwh_run_checkpoint_time(run, i, k));
     j.end_array().key("reached_all");
-    if (s->type == IWS_ROBOT_DOOR) j.null();  // doors have no route
-    else j.boolean(ncp > 0 && (int)p.times.size() == ncp);
-    j.key("collisions").integer(s->collisions).key("path_length").num(s->path_length);
-    j.key("final").begin_object().key("x").num(s->x).key("y").num(s->y);
-    j.key("dir").num(s->dir * kDeg).end_object().end_object();
+    if (r.is_door) j.null();  // doors have no route
+    else j.boolean(ncp > 0 && r.checkpoints == ncp);
+    j.key("collisions").integer(r.collisions).key("path_length").num(r.path_length);
+    j.key("final").begin_object().key("x").num(r.x).key("y").num(r.y);
+    j.key("dir").num(r.dir * kDeg).end_object();
+    j.key("passed").boolean(r.passed).key("reason").str(r.reason).end_object();
     if (!json) {
-      std::printf("robot %d %-12s firmware %-9s checkpoints", p.id, d->name,
-                  *iwh_scenario_robot_firmware(sc, p.id) ? iwh_scenario_robot_firmware(sc, p.id)
-                                                         : "-");
-      if (s->type == IWS_ROBOT_DOOR) std::printf(" -");  // doors have no route
-      for (size_t k = 0; k < p.times.size(); ++k) std::printf(" %zu@%.1fs", k + 1, p.times[k]);
-      if (s->type != IWS_ROBOT_DOOR && (int)p.times.size() < ncp)
-        std::printf(" (%zu of %d)", p.times.size(), ncp);
-      std::printf("  collisions %u  path %.2f m  final (%.2f, %.2f, %.1f deg)\n", s->collisions,
-                  s->path_length, s->x, s->y, s->dir * kDeg);
+      std::printf("robot %d %-12s firmware %-9s checkpoints", r.robot_id, d->name, *fw ? fw : "-");
+      if (r.is_door) std::printf(" -");  // doors have no route
+      for (int k = 0; k < r.checkpoints; ++k)
+        std::printf(" %d@%.1fs", k + 1, iwh_run_checkpoint_time(run, i, k));
+      if (!r.is_door && r.checkpoints < ncp) std::printf(" (%d of %d)", r.checkpoints, ncp);
+      std::printf("  collisions %u  path %.2f m  final (%.2f, %.2f, %.1f deg)  %s%s%s\n",
+                  r.collisions, r.path_length, r.x, r.y, r.dir * kDeg, r.passed ? "PASS" : "FAIL",
+                  r.passed ? "" : ": ", r.reason);
     }
   }
-  j.end_array().key("hash").hex64(hash).end_object();
+  const bool passed = iwh_run_passed(run);
+  j.end_array().key("passed").boolean(passed).key("hash").hex64(hash).end_object();
   if (json) std::printf("%s\n", j.text().c_str());
-  else std::printf("hash %016llx\n", (unsigned long long)hash);
-  iwh_sim_destroy(sim);
-  iwh_scenario_destroy(sc);
-  return 0;
+  else std::printf("hash %016llx\n%s\n", (unsigned long long)hash, passed ? "PASS" : "FAIL");
+  if (junit_path) {
+    JunitRun jrun{path, iws_scenario_name(sc), used_seed, hash, t_end, junit};
+    std::string why;
+    if (!write_junit(junit_path, jrun, &why)) {
+      std::fprintf(stderr, "iwsim run: --junit %s: %s\n", junit_path, why.c_str());
+      return finish(3);
+    }
+  }
+  std::fflush(stdout);
+  if (std::ferror(stdout)) return finish(3);
+  return finish(passed ? 0 : 1);
 }
 
 }  // namespace iwcli

@@ -13,13 +13,13 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "iwhal/firmware.h"
 #include "iwsim/iwsim.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-typedef void (*iwh_firmware_main)(void);
 typedef struct iwh_sim iwh_sim;
 
 /** A simulation over `world`, which it takes over (destroyed with the sim). NULL on error. */
@@ -42,11 +42,18 @@ typedef enum iwh_fault {
   IWH_FAULT_NONE = 0,     /* clears the channel's fault */
   IWH_FAULT_STUCK = 1,    /* the channel reads `value` every cycle */
   IWH_FAULT_DROPOUT = 2,  /* the channel reports no echo */
-  IWH_FAULT_NOISE = 3     /* Gaussian noise of deviation `value` (mm or counts) is added */
+  IWH_FAULT_NOISE = 3,    /* Gaussian noise of deviation `value` (mm or counts) is added */
+  IWH_FAULT_ENCODER_SLIP = 4, /* (wheels) the encoder loses the fraction `fraction` of its ticks */
+  IWH_FAULT_WEAK_MOTOR = 5    /* (wheels) the motor delivers the fraction `fraction` of its command */
 } iwh_fault;
 
 /** Injects a fault on a proximity channel of robot `robot_id`. */
 iws_status iwh_sim_fault(iwh_sim* sim, int robot_id, int channel, iwh_fault fault, int32_t value);
+
+/** Injects a fault on wheel 0 (left), 1 (right) or -1 (both) of robot `robot_id`: ENCODER_SLIP or
+ *  WEAK_MOTOR with `fraction` in [0, 1], or NONE to clear both. From the next cycle on. */
+iws_status iwh_sim_wheel_fault(iwh_sim* sim, int robot_id, int wheel, iwh_fault fault,
+                               double fraction);
 
 /** The motor command the firmware gave last, in [-1, 1]. */
 iws_status iwh_sim_motors(const iwh_sim* sim, int robot_id, float* left, float* right);

@@ -7,4 +7,6 @@
 #include "sensor.h"
 #include "robot.h"
 #include "world.h"
+#include "rng.h"
+#include "scenario.h"
 #endif
