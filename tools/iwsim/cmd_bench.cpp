@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "iwhal/scenario.h"
 #include "json.hpp"
+#include "options.hpp"
 
 namespace iwcli {
 namespace {
@@ -73,19 +74,19 @@ long default_steps(const std::string& name) {
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-  bool json = false;
-  long steps_override = 0;
+  Args args("iwsim bench",
+            "usage: iwsim bench [--json] [--case NAME]... [--steps N]\n"
+            "  the speed of named cases (a benchmark: figures, no pass or fail)\n"
+            "cases: liacc-1 crowd-100 crowd-1000 slalom-fw\n",
+            {{"json", false}, {"case", true}, {"steps", true}});
+  if (!args.parse(argc, argv)) return args.exit_code();
+  if (!args.positional().empty()) return args.fail("unexpected argument '%s'", args.positional()[0]);
+  const bool json = args.has("json");
+  long long steps_ll = 0;
+  if (!args.integer("steps", 1, 1000000000LL, &steps_ll)) return 2;
+  const long steps_override = (long)steps_ll;
   std::vector<std::string> names;
-  for (int i = 0; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--json")) json = true;
-    else if (!std::strcmp(argv[i], "--case") && i + 1 < argc) names.push_back(argv[++i]);
-    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps_override = std::atol(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: iwsim bench [--json] [--case NAME]... [--steps N]\n"
-                           "cases: liacc-1 crowd-100 crowd-1000 slalom-fw\n");
-      return 2;
-    }
-  }
+  for (const char* c : args.values("case")) names.push_back(c);
   if (names.empty()) {
     names = case_names();
     names.push_back("slalom-fw");

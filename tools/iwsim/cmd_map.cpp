@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "iwsim/iwsim.h"
 #include "json.hpp"
+#include "options.hpp"
 
 namespace iwcli {
 namespace {
@@ -76,16 +77,16 @@ void params_json(Json& j, const iws_params& p) {
 }  // namespace
 
 int cmd_map_check(int argc, char** argv) {
-  if (argc < 1) {
-    std::fprintf(stderr, "usage: iwsim map check FILE...\n");
-    return 2;
-  }
+  Args args("iwsim map check", "usage: iwsim map check FILE...\n"
+            "  loads each file as what it is (lab, grid, parameters); exit 1 on any error\n", {});
+  if (!args.parse(argc, argv)) return args.exit_code();
+  if (args.positional().empty()) return args.fail("needs a FILE");
   int bad = 0;
-  for (int i = 0; i < argc; ++i) {
+  for (const char* f : args.positional()) {
     Loaded l;
     iws_error err;
-    if (load_any(argv[i], &l, &err)) {
-      std::printf("%s: ok (%s)\n", argv[i], iws_file_kind_name(l.kind));
+    if (load_any(f, &l, &err)) {
+      std::printf("%s: ok (%s)\n", f, iws_file_kind_name(l.kind));
     } else {
       std::fprintf(stderr, "%s\n", err.message);
       ++bad;
@@ -95,20 +96,12 @@ int cmd_map_check(int argc, char** argv) {
 }
 
 int cmd_map_info(int argc, char** argv) {
-  const char* path = nullptr;
-  bool json = false;
-  for (int i = 0; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--json")) json = true;
-    else if (!path) path = argv[i];
-    else {
-      std::fprintf(stderr, "iwsim map info: unexpected argument '%s'\n", argv[i]);
-      return 2;
-    }
-  }
-  if (!path) {
-    std::fprintf(stderr, "usage: iwsim map info FILE [--json]\n");
-    return 2;
-  }
+  Args args("iwsim map info", "usage: iwsim map info FILE [--json]\n  what a file holds\n",
+            {{"json", false}});
+  if (!args.parse(argc, argv)) return args.exit_code();
+  if (args.positional().size() != 1) return args.fail("needs one FILE");
+  const char* path = args.positional()[0];
+  const bool json = args.has("json");
   Loaded l;
   iws_error err;
   if (!load_any(path, &l, &err)) {

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "iwsim/iwsim.h"
 #include "json.hpp"
+#include "options.hpp"
 
 namespace iwcli {
 namespace {
@@ -66,45 +67,30 @@ bool parse_pose(const char* s, double* x, double* y, double* dir) {
   return *end == '\0' && std::isfinite(*x) && std::isfinite(*y) && std::isfinite(*dir);
 }
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: iwsim trace --map MAP --robot ROBOT.xml [--pose X,Y,DIR] [--seed N] "
-               "[--no-noise] [--dt S] --actions FILE|-\n"
-               "  actions: lines 'LEFT RIGHT [REPEAT]' (motor powers) or 'pose X Y DIR' (m, deg;\n"
-               "  for a Real robot); '#' starts a comment\n");
-  return 2;
-}
+const char kTraceUsage[] =
+    "usage: iwsim trace --map MAP --robot ROBOT.xml [--pose X,Y,DIR] [--seed N] [--no-noise]\n"
+    "       [--dt S] --actions FILE|-\n"
+    "  actions: lines 'LEFT RIGHT [REPEAT]' (motor powers) or 'pose X Y DIR' (m, deg;\n"
+    "  for a Real robot); '#' starts a comment\n";
 
 }  // namespace
 
 int cmd_trace(int argc, char** argv) {
-  const char *map_path = nullptr, *robot_path = nullptr, *actions_path = nullptr,
-             *pose = nullptr;
+  Args args("iwsim trace", kTraceUsage,
+            {{"map", true}, {"robot", true}, {"actions", true}, {"pose", true}, {"no-noise", false},
+             {"seed", true}, {"dt", true}});
+  if (!args.parse(argc, argv)) return args.exit_code();
+  if (!args.positional().empty()) return args.fail("unexpected argument '%s'", args.positional()[0]);
+  const char* map_path = args.value("map");
+  const char* robot_path = args.value("robot");
+  const char* actions_path = args.value("actions");
+  const char* pose = args.value("pose");
   iws_world_def wdef = iws_world_def_default();
-  for (int i = 0; i < argc; ++i) {
-    const char* a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (!std::strcmp(a, "--map")) map_path = value();
-    else if (!std::strcmp(a, "--robot")) robot_path = value();
-    else if (!std::strcmp(a, "--actions")) actions_path = value();
-    else if (!std::strcmp(a, "--pose")) pose = value();
-    else if (!std::strcmp(a, "--no-noise")) wdef.noise = 0;
-    else if (!std::strcmp(a, "--seed") || !std::strcmp(a, "--dt")) {
-      const char* v = value();
-      char* end = nullptr;
-      if (!v) return usage();
-      if (a[2] == 's') wdef.seed = std::strtoull(v, &end, 10);
-      else wdef.dt = std::strtod(v, &end);
-      if (*end) {
-        std::fprintf(stderr, "iwsim trace: %s '%s' is not a number\n", a, v);
-        return 2;
-      }
-    } else {
-      std::fprintf(stderr, "iwsim trace: unknown argument '%s'\n", a);
-      return usage();
-    }
-  }
-  if (!map_path || !robot_path || !actions_path) return usage();
+  if (args.has("no-noise")) wdef.noise = 0;
+  unsigned long long seed = wdef.seed;
+  if (!args.unsigned64("seed", &seed) || !args.real("dt", 1e-4, 60, &wdef.dt)) return 2;
+  wdef.seed = seed;
+  if (!map_path || !robot_path || !actions_path) return args.fail("needs --map, --robot and --actions");
 
   iws_error err;
   iws_map* map = nullptr;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 
 #include "commands.hpp"
 #include "iwsim/iwsim.h"
@@ -25,27 +26,32 @@ static void usage(std::FILE* f) {
                "        [--dt S] --actions FILE|-   one JSON object per step\n"
                "  bench [--json] [--case NAME] [--steps N]   speed of named cases\n"
                "  run SCENARIO [--seed N] [--no-noise] [--json] [--quiet]\n"
-               "        [--log FILE.csv] [--annex-c FILE] [--cycles N]\n"
-               "        firmware and world in lockstep: checkpoints, collisions, path, final pose\n"
+               "        [--log FILE.csv] [--annex-c FILE] [--cycles N] [--junit FILE.xml]\n"
+               "        [--firmware-lib LIB.so]... [--fault SPEC]...\n"
+               "        firmware and world in lockstep: checkpoints, collisions, path, final pose;\n"
+               "        exit 0 every robot passed the scenario's <Pass>, 1 one failed, 2 bad input\n"
                "  params SCENARIO ROBOT_ID       the parameters that robot's firmware is given\n"
-               "  version\n");
+               "  version                        (or --version)\n"
+               "Each command takes --help.\n");
 }
 
-int main(int argc, char** argv) {
+static int dispatch(int argc, char** argv) {
   if (argc < 2) {
     usage(stderr);
     return 2;
   }
   const char* cmd = argv[1];
-  if (!std::strcmp(cmd, "map") && argc >= 3) {
-    if (!std::strcmp(argv[2], "check")) return iwcli::cmd_map_check(argc - 3, argv + 3);
-    if (!std::strcmp(argv[2], "info")) return iwcli::cmd_map_info(argc - 3, argv + 3);
+  if (!std::strcmp(cmd, "map")) {
+    if (argc >= 3 && !std::strcmp(argv[2], "check")) return iwcli::cmd_map_check(argc - 3, argv + 3);
+    if (argc >= 3 && !std::strcmp(argv[2], "info")) return iwcli::cmd_map_info(argc - 3, argv + 3);
+    std::fprintf(stderr, "usage: iwsim map check FILE... | iwsim map info FILE [--json]\n");
+    return argc >= 3 && !std::strcmp(argv[2], "--help") ? 0 : 2;
   }
   if (!std::strcmp(cmd, "trace")) return iwcli::cmd_trace(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "bench")) return iwcli::cmd_bench(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "run")) return iwcli::cmd_run(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "params")) return iwcli::cmd_params(argc - 2, argv + 2);
-  if (!std::strcmp(cmd, "version")) {
+  if (!std::strcmp(cmd, "version") || !std::strcmp(cmd, "--version")) {
     std::printf("iwsim %s\n", iws_version());
     return 0;
   }
@@ -56,4 +62,14 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "iwsim: unknown command '%s'\n", cmd);
   usage(stderr);
   return 2;
+}
+
+// An internal error (out of memory, a bug that throws) is exit 3, apart from bad input (2).
+int main(int argc, char** argv) {
+  try {
+    return dispatch(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "iwsim: internal error: %s\n", e.what());
+    return 3;
+  }
 }
