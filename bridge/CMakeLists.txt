@@ -80,7 +80,7 @@ add_executable(iwsimd server/iwsimd.cpp server/server_register.cpp server/server
   server/server_traffic.cpp server/server_cycle.cpp server/server_legacy.cpp)
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd PRIVATE src)
-target_link_libraries(iwsimd PRIVATE iwsimd_messages iwsimd_referee iwlcm_link iwsim_internal pugixml::static
+target_link_libraries(iwsimd PRIVATE iwcli_args iwsimd_messages iwsimd_referee iwlcm_link iwsim_internal pugixml::static
   iwhal_sim iwfw_builtin iwboard)
 set_target_properties(iwsimd PROPERTIES ENABLE_EXPORTS ON)  # for --firmware-lib objects
 install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -27,6 +27,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import iwclient  # noqa: E402
+import iwversion  # noqa: E402
 
 CLOSED, OPENING, OPEN, CLOSING = "closed", "opening", "open", "closing"
 MAX_POWER = 0.15  # the server's full motor power
@@ -102,6 +103,7 @@ class Door:
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    iwversion.add_version(ap, "door_agent.py")
     ap.add_argument("--server", default="127.0.0.1:6000")
     ap.add_argument("--id", type=int, required=True)
     ap.add_argument("--x", type=float, required=True)

@@ -11,9 +11,12 @@ step input, v_n = MaxSpeed * (1 - c^n). The curve c is found by golden-section s
 least-squares error, MaxSpeed in closed form for each c.
 """
 import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
+import argparse
 import csv
 import math
 import sys
+
+import iwversion
 
 
 def read_positions(path, robot):
@@ -78,15 +81,12 @@ def rise_time(samples, vmax, dt):
 
 
 def main(argv):
-    args = argv[1:]
-    robot = None
-    if "--robot" in args:
-        i = args.index("--robot")
-        robot = int(args[i + 1])
-        del args[i:i + 2]
-    if len(args) != 1:
-        sys.stderr.write(__doc__)
-        return 2
+    ap = argparse.ArgumentParser(prog="fit_dynamics.py", description=__doc__.split("\n\n")[0])
+    ap.add_argument("log", help="an `iwsim run --log` CSV or a seed Annex C log")
+    ap.add_argument("--robot", type=int, help="the robot id in a CSV log (default: the first)")
+    iwversion.add_version(ap, "fit_dynamics.py")
+    parsed = ap.parse_args(argv[1:])
+    args, robot = [parsed.log], parsed.robot
     rows = read_positions(args[0], robot)
     if len(rows) < 5:
         sys.stderr.write(f"{args[0]}: too few samples ({len(rows)})\n")

@@ -7,8 +7,11 @@ L-shaped (concave) alcoves. Deterministic (its own seed), so the committed file 
     tools/gen_world.py > maps/generated/crowd_world.xml
 """
 import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
+import argparse
 import random
 import sys
+
+import iwversion
 
 SIZE = 200.0
 
@@ -61,4 +64,7 @@ def main():
 
 
 if __name__ == "__main__":
+    ap = argparse.ArgumentParser(prog="gen_world.py", description=__doc__.split("\n\n")[0])
+    iwversion.add_version(ap, "gen_world.py")
+    ap.parse_args()
     main()

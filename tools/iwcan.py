@@ -38,6 +38,7 @@ from iwcan_lib.codec import BadFrame, Codec  # noqa: E402
 from iwcan_lib.gateway import Gateway  # noqa: E402
 from iwcan_lib.chain import Chain  # noqa: E402
 from iwcan_lib.jsm import FirmwareStick, Joystick, script_timeline  # noqa: E402
+import iwversion  # noqa: E402
 
 BUILD = HERE.parent / "build" / "bin"
 MAX_CAPTURE_FRAMES = 5_000_000  # a replay holds its capture in memory (about 1 GB at most)
@@ -70,7 +71,7 @@ def percent(text):
 
 def parser():
     ap = argparse.ArgumentParser(prog="iwcan", description="the chair's CAN bus through python-can")
-    ap.add_argument("--version", action="version", version="iwcan 1")
+    iwversion.add_version(ap, "iwcan")
     sub = ap.add_subparsers(dest="mode", required=True)
     pm = sub.add_parser("pm", help="the simulated chair as the power module")
     pm.add_argument("--interface", required=True)

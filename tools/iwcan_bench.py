@@ -33,6 +33,7 @@ import can  # noqa: E402
 
 from iwcan_lib.codec import Codec  # noqa: E402
 from iwcan_lib.gateway import Gateway  # noqa: E402
+import iwversion  # noqa: E402
 
 ROOT = HERE.parent
 WORLD = ROOT / "maps/scenarios/manual_corridor.xml"
@@ -140,6 +141,7 @@ def cases(interface, channel, a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    iwversion.add_version(ap, "iwcan_bench.py")
     ap.add_argument("--cycles", type=int, default=400)
     ap.add_argument("--seconds", type=float, default=2.0)
     ap.add_argument("--rates", default="1000,4000,8000")

@@ -38,6 +38,7 @@ import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from iwclient import free_port  # noqa: E402
+import iwversion  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 LAB = ROOT / "tests/data/ciberrato-labs/CiberRato2008/Ciber2008_FinalLab.xml"
@@ -154,6 +155,7 @@ def line(xs, ys):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    iwversion.add_version(ap, "iwsimd_bench.py")
     ap.add_argument("--iwsimd", default=str(ROOT / "build/bin/iwsimd"))
     ap.add_argument("--floor", default=str(ROOT / "build/bin/iwsimd-floor"))
     ap.add_argument("--agents", default="1,5,20,100")

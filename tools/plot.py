@@ -6,11 +6,13 @@ robot's trajectory (as the thesis's Fig 7.6), and speed over time (as Figs 7.3/7
     tools/plot.py SCENARIO.xml LOG.csv OUT.png
 """
 import project_env  # noqa: F401  (first: the project's venv, whatever python3 started this)
+import argparse
 import csv
 import os
 import sys
 import xml.etree.ElementTree as ET
 
+import iwversion
 import matplotlib
 
 matplotlib.use("Agg")
@@ -41,9 +43,13 @@ def load_log(path):
 
 
 def main(argv):
-    if len(argv) != 4:
-        sys.stderr.write(__doc__)
-        return 2
+    ap = argparse.ArgumentParser(prog="plot.py", description=__doc__.split("\n\n")[0])
+    ap.add_argument("scenario", help="the scenario the log is of (SCENARIO.xml)")
+    ap.add_argument("log", help="an `iwsim run --log` CSV")
+    ap.add_argument("out", help="the PNG to write")
+    iwversion.add_version(ap, "plot.py")
+    args = ap.parse_args(argv[1:])
+    argv = [argv[0], args.scenario, args.log, args.out]
     name, width, height, walls, obstacles, checkpoints = load_scenario(argv[1])
     robots = load_log(argv[2])
     fig, (ax, sp) = plt.subplots(2, 1, figsize=(11, 8), gridspec_kw={"height_ratios": [2, 1]})

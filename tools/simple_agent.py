@@ -27,6 +27,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import iwclient  # noqa: E402
+import iwversion  # noqa: E402
 
 MOTION = {"f": (0.1, 0.1), "b": (-0.1, -0.1), "l": (-0.1, 0.1), "r": (0.1, -0.1), "s": (0, 0)}
 
@@ -56,6 +57,7 @@ class Log:
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    iwversion.add_version(ap, "simple_agent.py")
     ap.add_argument("--server", default="127.0.0.1:6000")
     who = ap.add_mutually_exclusive_group(required=True)
     who.add_argument("--robot", help="a file with the <Robot> registration")

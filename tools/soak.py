@@ -34,6 +34,7 @@ import time
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from iwclient import free_port  # noqa: E402
 from iwsimd_bench import LAB, ROBOT, grid_file  # noqa: E402
+import iwversion  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
@@ -175,6 +176,7 @@ class Soak:
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    iwversion.add_version(ap, "soak.py")
     ap.add_argument("--iwsimd", default=str(ROOT / "build/bin/iwsimd"))
     ap.add_argument("--minutes", type=float, default=60)
     ap.add_argument("--seconds", type=float, help="instead of --minutes")

@@ -33,6 +33,7 @@ import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import iwclient  # noqa: E402
+import iwversion  # noqa: E402
 
 
 def motion(key, power):
@@ -111,6 +112,7 @@ def commands_from(stream, q):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    iwversion.add_version(ap, "wheelchair_agent.py")
     ap.add_argument("--server", default="127.0.0.1:6000")
     ap.add_argument("--chair", action="append", required=True, help="FILE[@X,Y,DIR]")
     ap.add_argument("--readout-every", type=int, default=10)

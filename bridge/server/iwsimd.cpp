@@ -38,6 +38,7 @@
 #include <cstring>
 #include <string>
 
+#include "options.hpp"
 #include "server.hpp"
 #include "wall_clock.hpp"
 
@@ -51,16 +52,15 @@ using iwsd::Server;
 volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: iwsimd (--lab LAB | --scenario FILE) [--grid GRID] [--param PARAMS] [--port 6000] [--bind ADDR] "
-               "[--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N] [--no-noise] "
-               "[--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16] [--max-agents 256] "
-               "[--vanish-ms N [--keep-vanished]] "
-               "[--lcm URL] [--json] [--realtime | --speed K] [--status-every N] [--log FILE] "
-               "[--sim-time N]\n");
-  return 2;
-}
+const char kUsage[] =
+    "usage: iwsimd (--lab LAB | --scenario FILE) [--grid GRID] [--param PARAMS] [--port 6000]\n"
+    "       [--bind ADDR] [--cycle-ms N] [--lockstep] [--autostart] [--cycles N] [--seed N]\n"
+    "       [--no-noise] [--agents N] [--agent-timeout-ms 1000] [--max-per-cycle 16]\n"
+    "       [--max-agents 256] [--vanish-ms N [--keep-vanished]] [--lcm URL] [--json]\n"
+    "       [--realtime | --speed K] [--status-every N] [--log FILE] [--sim-time N]\n"
+    "       [--firmware-lib LIB.so]...\n"
+    "       iwsimd --help | --version\n"
+    "  the world server: agents register over UDP (Ciber-Rato / Intellwheels XML) or LCM\n";
 
 }  // namespace
 
@@ -76,42 +76,63 @@ int main(int argc, char** argv) {
   bool was_exact = false;  // lockstep: the last pass waited for every agent
   bool lockstep = false, json = false, seed_given = false, speed_given = false;
   iws_world_def wd = iws_world_def_default();
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool more = i + 1 < argc;
-    if (a == "--lab" && more) sv.lab_path = argv[++i];
-    else if (a == "--scenario" && more) scenario_path = argv[++i];
-    else if (a == "--grid" && more) sv.grid_path = argv[++i];
-    else if (a == "--param" && more) param_path = argv[++i];
-    else if (a == "--port" && more) port = std::atoi(argv[++i]);
-    else if (a == "--bind" && more) bind = argv[++i];
-    else if (a == "--cycle-ms" && more) cycle_ms = std::atoi(argv[++i]);
-    else if (a == "--cycles" && more) max_cycles = std::atol(argv[++i]);
-    else if (a == "--seed" && more) wd.seed = std::strtoull(argv[++i], nullptr, 10), seed_given = true;
-    else if (a == "--agent-timeout-ms" && more) agent_timeout_ms = std::atol(argv[++i]);
-    else if (a == "--max-per-cycle" && more) sv.max_per_cycle = std::atoi(argv[++i]);
-    else if (a == "--vanish-ms" && more) sv.vanish_us = std::atol(argv[++i]) * 1000L;
-    else if (a == "--keep-vanished") sv.keep_vanished = true;
-    else if (a == "--max-agents" && more) sv.max_agents = std::atoi(argv[++i]);
-    else if (a == "--agents" && more) min_agents = std::atoi(argv[++i]);
-    else if (a == "--lcm" && more) lcm_url = argv[++i];
-    else if (a == "--speed" && more) speed = std::atof(argv[++i]), speed_given = true;
-    else if (a == "--realtime") speed = 1, speed_given = true;
-    else if (a == "--status-every" && more) sv.status_every = std::atoi(argv[++i]);
-    else if (a == "--log" && more) log_path = argv[++i];
-    else if (a == "--sim-time" && more) sim_time = std::atol(argv[++i]);
-    else if (a == "--no-noise") wd.noise = 0;
-    else if (a == "--lockstep") lockstep = true;
-    else if (a == "--autostart") sv.running = true;
-    else if (a == "--json") json = true;
-    else return usage();
+  iwcli::Args args("iwsimd", kUsage,
+                   {{"lab", true}, {"scenario", true}, {"grid", true}, {"param", true}, {"port", true},
+                    {"bind", true}, {"cycle-ms", true}, {"cycles", true}, {"seed", true},
+                    {"agent-timeout-ms", true}, {"max-per-cycle", true}, {"vanish-ms", true},
+                    {"keep-vanished", false}, {"max-agents", true}, {"agents", true}, {"lcm", true},
+                    {"speed", true}, {"realtime", false}, {"status-every", true}, {"log", true},
+                    {"sim-time", true}, {"no-noise", false}, {"lockstep", false},
+                    {"autostart", false}, {"json", false}, {"firmware-lib", true}});
+  if (!args.parse(argc - 1, argv + 1)) return args.exit_code();
+  if (!args.positional().empty()) return args.fail("unexpected argument '%s'", args.positional()[0]);
+  auto text = [&](const char* name, std::string* out) { if (args.value(name)) *out = args.value(name); };
+  text("lab", &sv.lab_path);
+  text("scenario", &scenario_path);
+  text("grid", &sv.grid_path);
+  text("param", &param_path);
+  text("bind", &bind);
+  text("lcm", &lcm_url);
+  text("log", &log_path);
+  long long port_ll = port, cycle_ms_ll = 0, cycles_ll = -1, timeout_ll = agent_timeout_ms;
+  long long per_cycle = sv.max_per_cycle, vanish_ms = -1, max_agents = sv.max_agents, agents = 1;
+  long long status_every = sv.status_every, sim_time_ll = -1;
+  unsigned long long seed = wd.seed;
+  if (!args.integer("port", 1, 65535, &port_ll) || !args.integer("cycle-ms", 1, 60000, &cycle_ms_ll) ||
+      !args.integer("cycles", 0, 1000000000000LL, &cycles_ll) ||
+      !args.integer("agent-timeout-ms", 1, 3600000, &timeout_ll) ||
+      !args.integer("max-per-cycle", 1, 100000, &per_cycle) ||
+      !args.integer("vanish-ms", 0, 3600000, &vanish_ms) ||
+      !args.integer("max-agents", 1, 65535, &max_agents) || !args.integer("agents", 1, 65535, &agents) ||
+      !args.integer("status-every", 0, 1000000000, &status_every) ||
+      !args.integer("sim-time", 0, 1000000000, &sim_time_ll) || !args.real("speed", 0, 1e6, &speed) ||
+      !args.unsigned64("seed", &seed))
+    return 2;
+  port = (int)port_ll;
+  cycle_ms = (int)cycle_ms_ll;
+  max_cycles = (long)cycles_ll;
+  agent_timeout_ms = (long)timeout_ll;
+  sv.max_per_cycle = (int)per_cycle;
+  if (vanish_ms >= 0) sv.vanish_us = (long)vanish_ms * 1000L;
+  sv.keep_vanished = args.has("keep-vanished");
+  sv.max_agents = (int)max_agents;
+  min_agents = (int)agents;
+  sv.status_every = (int)status_every;
+  sim_time = (long)sim_time_ll;
+  if (args.has("seed")) wd.seed = seed, seed_given = true;
+  speed_given = args.has("speed") || args.has("realtime");
+  if (args.has("realtime")) speed = 1;
+  if (args.has("no-noise")) wd.noise = 0;
+  lockstep = args.has("lockstep");
+  if (args.has("autostart")) sv.running = true;
+  json = args.has("json");
+  for (const char* lib : args.values("firmware-lib")) {
+    char msg[512];
+    if (iwh_firmware_load_library(lib, msg, sizeof msg) != 0)
+      return args.fail("--firmware-lib %s: %s", lib, msg);
   }
-  if (sv.lab_path.empty() == scenario_path.empty() || port <= 0 || port > 65535 || cycle_ms < 0 || cycle_ms > 60000 ||
-      sv.max_agents < 1 ||
-      agent_timeout_ms <= 0 || min_agents < 1 || !(speed >= 0) || sv.status_every < 0 ||
-      (!lockstep && speed == 0) ||
-      sv.max_per_cycle < 1 || sv.vanish_us < 0 || sim_time < -1 || sim_time > 1000000000)
-    return usage();
+  if (sv.lab_path.empty() == scenario_path.empty()) return args.fail("give one of --lab and --scenario");
+  if (!lockstep && speed == 0) return args.fail("--speed 0 (as fast as answered) needs --lockstep");
   iws_error err;
   sv.params = iws_params_default();
   if ((!param_path.empty() && iws_params_load(param_path.c_str(), &sv.params, &err) != IWS_OK) ||

@@ -257,3 +257,53 @@ def test_iwfw_serial_has_the_command_line_habits():
                        (["--firmware-lib", "/nonexistent/libfw.so"], "--firmware-lib /nonexistent/libfw.so")):
         p = run(*args)
         assert p.returncode == 2 and says in p.stderr, (args, p.stderr)
+
+
+def test_every_program_has_the_command_line_habits(root, tmp_path):
+    """iwsimd, iwbridge, the Python tools and the shell tools: --help on stdout with exit 0,
+    --version, and a bad option or value refused with exit 2 naming it (strict numbers)."""
+    import os
+    import subprocess
+
+    def run(*args):
+        return subprocess.run([str(a) for a in args], capture_output=True, text=True, timeout=60)
+    lab = root / "maps/IW_LIACC.xml"
+    for exe in (os.environ["IWSIMD"], os.environ["IWBRIDGE"]):
+        name = os.path.basename(exe)
+        h = run(exe, "--help")
+        assert h.returncode == 0 and h.stdout.startswith(f"usage: {name}") and h.stderr == "", name
+        v = run(exe, "--version")
+        assert v.returncode == 0 and v.stdout.startswith(f"{name} 0."), name
+    for args, says in ((["--lab", lab, "--port", "70000"], "--port 70000"),
+                       (["--lab", lab, "--cycles", "1x"], "--cycles 1x"),
+                       (["--lab", lab, "--cycle-ms", "abc"], "--cycle-ms abc"),
+                       (["--lab", lab, "--speed", "fast"], "--speed fast"),
+                       (["--lab", lab, "--bogus"], "unknown option '--bogus'"),
+                       (["--lab"], "--lab needs a value"),
+                       ([], "give one of --lab and --scenario")):
+        p = run(os.environ["IWSIMD"], *args)
+        assert p.returncode == 2 and says in p.stderr, (args, p.stderr)
+    slalom = root / "maps/scenarios/liacc_slalom.xml"
+    for args, says in ((["--mode", "virtual", "--world", slalom, "--pty", tmp_path / "x", "--robot", "1x"],
+                        "--robot 1x"),
+                       (["--mode", "virtual", "--world", slalom, "--pty", tmp_path / "x", "--watchdog-ms", "-5"],
+                        "--watchdog-ms -5"),
+                       (["--mode", "warp", "--world", slalom, "--pty", tmp_path / "x"], "--mode warp"),
+                       (["--mode", "virtual", "--world", slalom, "--pty", tmp_path / "x", "--fault", "kind=x"],
+                        'kind "x" is not'),
+                       (["--mode", "virtual", "--world", slalom], "--pty is needed")):
+        p = run(os.environ["IWBRIDGE"], *args)
+        assert p.returncode == 2 and says in p.stderr, (args, p.stderr)
+    python = root / ".venv/bin/python"
+    for tool in ("plot.py", "fit_dynamics.py", "gen_world.py", "iwsimd_bench.py", "iwcan_bench.py",
+                 "soak.py", "simple_agent.py", "door_agent.py", "wheelchair_agent.py"):
+        v = run(python, root / "tools" / tool, "--version")
+        assert v.returncode == 0 and v.stdout.strip() == f"{tool} 0.1.0", (tool, v.stdout, v.stderr)
+        assert run(python, root / "tools" / tool, "--bogus").returncode == 2, tool
+    assert run(root / "tools/iwcan", "--version").stdout.strip() == "iwcan 0.1.0"
+    for script in ("demo", "test", "setup", "sanitize"):
+        h = run(root / "tools" / script, "--help")
+        assert h.returncode == 0 and h.stdout.startswith(f"tools/{script}:"), (script, h.stdout)
+        assert run(root / "tools" / script, "--version").stdout.strip() == f"{script} 0.1.0"
+        bad = run(root / "tools" / script, "--bogus")
+        assert bad.returncode == 2 and "--bogus" in bad.stderr, script
