@@ -15,6 +15,7 @@
 #include "frame_cutter.hpp"
 #include "iwhal/scenario.h"
 #include "iwhal/sim_control.h"
+#include "iwproto/world_report.h"
 #include "iwproto/protocol.h"
 #include "lcm_out.hpp"
 #include "pty.hpp"
@@ -81,6 +82,11 @@ struct Bridge {
   // Declared faults of the link to the control software (the scenario's and --fault): frames
   // lost, corrupted, or the boards silent, drawn from a stream of the scenario's seed.
   std::vector<iws_fault> link_faults;
+  // The scenario's faults of this chair's sensors and wheels, applied to its readings and
+  // commands as the simulated HAL applies them (one implementation: iwproto/world_report.h).
+  std::vector<iws_fault> board_fault_list;
+  iwp_board_faults board_faults{};
+  void update_board_faults();  // sets what is due at the current simulation time
   iws_rng fault_rng{};
   uint64_t frames_lost = 0, frames_corrupted = 0, frames_silenced = 0;  // for the summary
   // What the faults do to a frame about to go out: false when it is not sent at all.

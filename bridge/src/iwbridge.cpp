@@ -94,9 +94,12 @@ bool take_link_faults(Bridge& b, const std::vector<const char*>& extra) {
     }
   for (int i = 0; i < iws_scenario_fault_count(b.sc); ++i) {
     const iws_fault f = iws_scenario_fault(b.sc, i);
-    if (f.robot == b.robot && f.kind >= IWS_FAULT_FRAME_LOSS) b.link_faults.push_back(f);
+    if (f.robot != b.robot) continue;  // other robots' run in the bridge's simulated HAL
+    if (f.kind >= IWS_FAULT_FRAME_LOSS) b.link_faults.push_back(f);
+    else if (!b.real_only) b.board_fault_list.push_back(f);
   }
   b.fault_rng = iws_rng_seeded(iws_world_get_def(b.world)->seed, 0x11F7000000ull + (uint64_t)b.robot);
+  b.refresh_local();  // the first report set with the faults due at time 0
   return true;
 }
 
@@ -123,6 +126,9 @@ int load_world(Bridge& b, const std::string& path, iwh_run_options opts) {
   const iws_robot_def* d = iws_world_robot_def(b.world, b.robot);
   if (!check_augmented_type(b, *d, path)) return 2;
   start_odometry(b, *d, d->x, d->y, d->dir);  // the world file's robot is the chair
+  const iws_robot_state* s = iws_world_robot_state(b.world, b.robot);
+  const int64_t ticks[2] = {s->encoder_ticks[0], s->encoder_ticks[1]};
+  iwp_board_faults_init(&b.board_faults, iws_world_get_def(b.world)->seed, b.robot, ticks);
   b.refresh_local();
   return 0;
 }

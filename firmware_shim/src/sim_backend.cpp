@@ -19,16 +19,14 @@
 #include "iwhal/hal.h"
 #include "iwhal/sim_control.h"
 #include "iwproto/world_report.h"
-#include "iwsim/rng.h"
+
+static_assert((int)IWH_FAULT_STUCK == (int)IWP_FAULT_STUCK && (int)IWH_FAULT_NOISE == (int)IWP_FAULT_NOISE &&
+                  (int)IWH_FAULT_WEAK_MOTOR == (int)IWP_FAULT_WEAK_MOTOR,
+              "the HAL's fault kinds are the boards'");
 
 namespace {
 
 constexpr size_t kStackBytes = 256 * 1024;
-
-struct Fault {
-  iwh_fault kind = IWH_FAULT_NONE;
-  int32_t value = 0;
-};
 
 struct Instance {
   iwh_sim* sim = nullptr;
@@ -40,13 +38,8 @@ struct Instance {
   bool started = false, done = false;
   float motors[2] = {0, 0};
   float joystick[2] = {0, 0};
-  Fault faults[IWS_MAX_SENSORS];
-  iws_rng rng;  // fault noise, seeded from the world seed and the robot id
-  double slip[2] = {0, 0};    // encoder slip: the fraction of ticks lost
-  double lost[2] = {0, 0};    // ticks lost so far
-  int64_t last_ticks[2] = {0, 0};
+  iwp_board_faults faults;   // the boards' faults (iwproto/world_report.h), as iwbridge's
   int64_t ticks[2] = {0, 0};  // what the firmware reads this cycle
-  float strength[2] = {1, 1}; // weak motor: the fraction of the command delivered
   int channels = 0;
   iwh_prox_kind kinds[IWS_MAX_SENSORS];
   iwh_proximity readings[IWS_MAX_SENSORS];  // this cycle's, faults applied
@@ -74,7 +67,6 @@ float clamp1(float v) { return v != v ? 0.0f : (v > 1 ? 1 : (v < -1 ? -1 : v)); 
 // The HAL's resolution, the same in every backend (the boards' protocol carries these):
 // motor powers and joystick axes in steps of 1/10000, readings as 16-bit unsigned integers.
 float quantise_unit(float v) { return (float)std::lround(clamp1(v) * 10000.0f) / 10000.0f; }
-int32_t clamp_u16(long v) { return v < 0 ? 0 : (v > 65535 ? 65535 : (int32_t)v); }
 
 Instance* find(const iwh_sim* sim, int robot_id) {
   if (!sim) return nullptr;
@@ -121,25 +113,15 @@ bool parse_params(const char* text, std::map<std::string, float>* out) {
 void read_channels(Instance& in) {
   iwp_channel ch[IWS_MAX_SENSORS];
   in.channels = iwp_world_channels(in.sim->world, in.robot_id, ch, IWS_MAX_SENSORS);
+  iwp_board_faults_channels(&in.faults, ch, in.channels);
   for (int k = 0; k < in.channels; ++k) {
     in.kinds[k] = ch[k].kind == 0 ? IWH_PROX_SONAR_MM : IWH_PROX_IR_RAW;
-    iwh_proximity out{ch[k].status == IWP_PROX_OK ? IWH_PROX_OK : IWH_PROX_NO_ECHO,
-                      ch[k].status == IWP_PROX_OK ? (int32_t)ch[k].value : 0};
-    const Fault& f = in.faults[k];
-    if (f.kind == IWH_FAULT_STUCK) out = iwh_proximity{IWH_PROX_OK, f.value};
-    if (f.kind == IWH_FAULT_DROPOUT) out = iwh_proximity{IWH_PROX_NO_ECHO, 0};
-    if (f.kind == IWH_FAULT_NOISE && out.status == IWH_PROX_OK)
-      out.value = clamp_u16(out.value + std::lround(f.value * iws_rng_gaussian(&in.rng)));
-    in.readings[k] = out;
+    in.readings[k] = iwh_proximity{ch[k].status == IWP_PROX_OK ? IWH_PROX_OK : IWH_PROX_NO_ECHO,
+                                   ch[k].status == IWP_PROX_OK ? (int32_t)ch[k].value : 0};
   }
-  // Encoders, with slip: each cycle's new ticks lose the slip fraction (none lost: exact).
   const iws_robot_state* s = iws_world_robot_state(in.sim->world, in.robot_id);
-  for (int w = 0; w < 2; ++w) {
-    const int64_t now = s->encoder_ticks[w];
-    if (in.slip[w] > 0) in.lost[w] += (double)(now - in.last_ticks[w]) * in.slip[w];
-    in.last_ticks[w] = now;
-    in.ticks[w] = now - (int64_t)std::llround(in.lost[w]);
-  }
+  const int64_t now[2] = {s->encoder_ticks[0], s->encoder_ticks[1]};
+  iwp_board_faults_encoders(&in.faults, now, in.ticks);
 }
 
 void trampoline() {
@@ -161,15 +143,11 @@ __attribute__((noinline)) void prepare_context(Instance& in) {
 }
 
 // The world's power from a HAL command exactly as iwbridge computes it from the wire's integer
-// (n / 10000.0 * 0.15, in double), so a firmware drives the same trajectory either way.
-double world_power(float command) {
-  return (double)std::lround(command * 10000.0f) / 10000.0 * IWS_MOTOR_MAX_POWER;
-}
-
+// (iwp_board_motor_power), so a firmware drives the same trajectory either way.
 void apply_motors(iwh_sim* sim) {
   for (const auto& in : sim->instances)
-    iws_world_set_motors(sim->world, in->robot_id, world_power(in->motors[0] * in->strength[0]),
-                         world_power(in->motors[1] * in->strength[1]));
+    iws_world_set_motors(sim->world, in->robot_id, iwp_board_motor_power(&in->faults, 0, in->motors[0]),
+                         iwp_board_motor_power(&in->faults, 1, in->motors[1]));
 }
 
 void default_sink(void*, int robot_id, uint64_t t_us, const char* line) {
@@ -213,9 +191,10 @@ iws_status iwh_sim_attach(iwh_sim* sim, int robot_id, iwh_firmware_main fw, cons
   in->robot_id = robot_id;
   in->main = fw;
   in->stack.reset(new char[kStackBytes]);
-  in->rng = iws_rng_seeded(iws_world_get_def(sim->world)->seed, 0xFA17000000ull + robot_id);
   const iws_robot_state* s = iws_world_robot_state(sim->world, robot_id);
-  for (int w = 0; w < 2; ++w) in->last_ticks[w] = in->ticks[w] = s->encoder_ticks[w];
+  const int64_t ticks[2] = {s->encoder_ticks[0], s->encoder_ticks[1]};
+  iwp_board_faults_init(&in->faults, iws_world_get_def(sim->world)->seed, robot_id, ticks);
+  in->ticks[0] = ticks[0], in->ticks[1] = ticks[1];
   size_t at = 0;
   while (at < sim->instances.size() && sim->instances[at]->robot_id < robot_id) ++at;
   sim->instances.insert(sim->instances.begin() + (long)at, std::move(in));
@@ -259,26 +238,16 @@ iws_status iwh_sim_set_joystick(iwh_sim* sim, int robot_id, float x, float y) {
 iws_status iwh_sim_fault(iwh_sim* sim, int robot_id, int channel, iwh_fault fault,
                          int32_t value) {
   Instance* in = find(sim, robot_id);
-  if (!in || channel < 0 || channel >= IWS_MAX_SENSORS || fault < IWH_FAULT_NONE ||
-      fault > IWH_FAULT_NOISE)
+  if (!in || iwp_board_fault_channel(&in->faults, channel, (iwp_fault_kind)fault, value) != 0)
     return IWS_ERR_ARGUMENT;
-  in->faults[channel] = Fault{fault, value};
   return IWS_OK;
 }
 
 iws_status iwh_sim_wheel_fault(iwh_sim* sim, int robot_id, int wheel, iwh_fault fault,
                                double fraction) {
   Instance* in = find(sim, robot_id);
-  if (!in || wheel < -1 || wheel > 1 || !(fraction >= 0 && fraction <= 1)) return IWS_ERR_ARGUMENT;
-  if (fault != IWH_FAULT_NONE && fault != IWH_FAULT_ENCODER_SLIP && fault != IWH_FAULT_WEAK_MOTOR)
+  if (!in || iwp_board_fault_wheel(&in->faults, wheel, (iwp_fault_kind)fault, fraction) != 0)
     return IWS_ERR_ARGUMENT;
-  for (int w = 0; w < 2; ++w) {
-    if (wheel >= 0 && w != wheel) continue;
-    if (fault == IWH_FAULT_NONE || fault == IWH_FAULT_ENCODER_SLIP)
-      in->slip[w] = fault == IWH_FAULT_NONE ? 0 : fraction;  // ticks already lost stay lost
-    if (fault == IWH_FAULT_NONE || fault == IWH_FAULT_WEAK_MOTOR)
-      in->strength[w] = fault == IWH_FAULT_NONE ? 1.0f : (float)fraction;
-  }
   return IWS_OK;
 }
 

@@ -171,9 +171,10 @@ def test_link_faults_in_the_bridge(root, tmp_path):
                             check=True).stdout.strip()
 
     def drive(fault, cycles=60):
-        link = tmp_path / f"boards{abs(hash(fault))}"
+        link = tmp_path / f"boards{abs(hash(str(fault)))}"
+        faults = [] if not fault else [fault] if isinstance(fault, str) else fault
         b = iwsimd_harness.spawn([bridge, "--mode", "virtual", "--world", root / SLALOM, "--pty", link,
-                                  "--lockstep", "--json", *(["--fault", fault] if fault else [])])
+                                  "--lockstep", "--json", *[a for f in faults for a in ("--fault", f)]])
         for _ in range(100):
             if link.exists():
                 break
@@ -190,6 +191,22 @@ def test_link_faults_in_the_bridge(root, tmp_path):
     fw, corrupt = drive("kind=frame-corrupt,robot=1,value=0.05,from=1,to=3")
     assert fw.returncode == 0 and corrupt["fault_frames_corrupted"] > 0
     assert corrupt["hash"] != clean["hash"] or corrupt["fault_frames_corrupted"] > 0
+    # The sensor and wheel faults apply to the bridge's chair as to in-process firmware: the same
+    # run, bit for bit, over the pty.
+    hal = ["kind=noise,robot=1,channel=1,value=80", "kind=stuck,robot=1,channel=0,value=900,from=4,to=7",
+           "kind=encoder-slip,robot=1,wheel=right,value=0.1", "kind=weak-motor,robot=1,wheel=left,value=0.9"]
+    fw, faulty = drive(hal, cycles=200)
+    assert fw.returncode == 0, fw.stderr
+    inproc = json.loads(subprocess.run([iwsim, "run", str(root / SLALOM), "--cycles", "200", "--json",
+                                        *[a for f in hal for a in ("--fault", f)]],
+                                       capture_output=True, text=True).stdout)
+    plain = json.loads(subprocess.run([iwsim, "run", str(root / SLALOM), "--cycles", "200", "--json"],
+                                      capture_output=True, text=True).stdout)
+    # (Poses, not hashes: the chair is still moving at the end, and the bridge, as it must, zeroes
+    # its command when the firmware hangs up.)
+    final = inproc["robots"][0]["final"]
+    assert (faulty["x"], faulty["y"]) == (final["x"], final["y"])
+    assert final != plain["robots"][0]["final"]
     fw, silent = drive("kind=board-silent,robot=1,from=2")
     assert fw.returncode == 3 and "stopped answering" in fw.stderr
     assert silent["fault_frames_silenced"] > 0 and silent["cycles"] < 60
