@@ -3,7 +3,7 @@ add_subdirectory(protocol)
 # iwbridge: the boards on a pty. Its in-process world runs any firmware the scenario gives other
 # robots (doors) through the simulated backend.
 add_executable(iwbridge src/iwbridge.cpp src/bridge_pty.cpp src/bridge_world.cpp src/bridge_boards.cpp src/pty.cpp src/tx_queue.cpp
-  src/boards.cpp src/replay.cpp src/capture_reader.cpp src/serial_port.cpp)
+  src/boards.cpp src/replay.cpp src/serial_port.cpp)
 target_compile_options(iwbridge PRIVATE ${IWSIM_FP_FLAGS})
 target_link_libraries(iwbridge PRIVATE iwhal_sim iwfw_builtin iwboard iwproto iwcli_args util)
 set_target_properties(iwbridge PROPERTIES ENABLE_EXPORTS ON)  # for --firmware-lib objects
@@ -39,16 +39,18 @@ target_link_libraries(iwsim_lcmtypes PUBLIC PkgConfig::LCM)
 # Generated code. lcm-gen's decoders copy a zero-length array with memcpy(NULL, src, 0) (its
 # lcm_malloc(0) returns NULL): undefined by the letter of C, harmless in fact, and reached by every
 # well-formed message with a count of 0. Under UBSan that one check is off for this code only;
-# every length is bounded before it gets here (src/lcm_checked.hpp).
+# every length is bounded before it gets here (link/lcm_checked.hpp).
 target_compile_options(iwsim_lcmtypes PRIVATE -w -fno-sanitize=nonnull-attribute)
 add_custom_target(iwsim_lcmtypes_python ALL DEPENDS ${LCMGEN_DIR}/python/iwsim/__init__.py)
 set(IWSIM_LCM_PYTHONPATH ${LCMGEN_DIR}/python PARENT_SCOPE)
 
-# LCM out (publishing, captures) and the world link (a robot in iwsimd's world over LCM): the
-# bridge's, the server's and the LCM link test's.
-add_library(iwlcm_link STATIC src/lcm_out.cpp src/world_link.cpp src/lcm_checked.cpp)
+# link/: what the bridge and the server share. LCM out (publishing, captures), reading captures,
+# messages checked before decoding, the world link (a robot in iwsimd's world over LCM), the wall
+# clock and load figures. Its headers are its public face; bridge/src is iwbridge's alone.
+add_library(iwlcm_link STATIC link/lcm_out.cpp link/world_link.cpp link/lcm_checked.cpp
+  link/capture_reader.cpp)
 target_compile_options(iwlcm_link PRIVATE ${IWSIM_FP_FLAGS})
-target_include_directories(iwlcm_link PUBLIC src)
+target_include_directories(iwlcm_link PUBLIC link)
 target_link_libraries(iwlcm_link PUBLIC iwsim_lcmtypes iwproto iwsim_static)
 target_link_libraries(iwbridge PRIVATE iwlcm_link)
 
@@ -60,7 +62,7 @@ target_link_libraries(iwbridge_bench PRIVATE iwproto)
 # iwsimd's benchmark baseline: the same sockets, wake-ups and datagram sizes without a world.
 add_executable(iwsimd_floor bench/udp_floor.cpp)
 set_target_properties(iwsimd_floor PROPERTIES OUTPUT_NAME iwsimd-floor)
-target_include_directories(iwsimd_floor PRIVATE src)  # wall_clock.hpp
+target_link_libraries(iwsimd_floor PRIVATE iwlcm_link)  # wall_clock.hpp, load_figures.hpp
 
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
 # Ciber-Rato's referee (states, score, the way back): a library of its own so its tests link it.
@@ -68,19 +70,18 @@ add_library(iwsimd_referee STATIC server/referee.cpp server/path_graph.cpp serve
 find_package(Threads REQUIRED)
 target_compile_options(iwsimd_referee PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd_referee PUBLIC server)
-target_link_libraries(iwsimd_referee PUBLIC iwsim_internal Threads::Threads)  # libiwsim's plane geometry
+target_link_libraries(iwsimd_referee PUBLIC iwsim_static iwgeom Threads::Threads)  # the world's plane geometry
 
 # Its messages (parsing what agents send, writing what the server sends): a library so tests link it.
 add_library(iwsimd_messages STATIC server/messages.cpp server/text_out.cpp)
 target_compile_options(iwsimd_messages PRIVATE ${IWSIM_FP_FLAGS})
 target_include_directories(iwsimd_messages PUBLIC server)
-target_link_libraries(iwsimd_messages PUBLIC iwsimd_referee iwsim_internal pugixml::static)
+target_link_libraries(iwsimd_messages PUBLIC iwsimd_referee iwxml)
 
 add_executable(iwsimd server/iwsimd.cpp server/server_register.cpp server/server_lcm.cpp
   server/server_traffic.cpp server/server_cycle.cpp server/server_legacy.cpp)
 target_compile_options(iwsimd PRIVATE ${IWSIM_FP_FLAGS})
-target_include_directories(iwsimd PRIVATE src)
-target_link_libraries(iwsimd PRIVATE iwcli_args iwsimd_messages iwsimd_referee iwlcm_link iwsim_internal pugixml::static
+target_link_libraries(iwsimd PRIVATE iwcli_args iwsimd_messages iwsimd_referee iwlcm_link iwxml
   iwhal_sim iwfw_builtin iwboard)
 set_target_properties(iwsimd PROPERTIES ENABLE_EXPORTS ON)  # for --firmware-lib objects
 install(TARGETS iwsimd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,8 +2,20 @@
 # libiwsim: the deterministic world behind a C API. Built once as objects, then as a shared
 # library (installed, what consumers link) and a static one (firmware tests and the project's
 # own tools link it, so nothing depends on a library path at run time).
+# Two parts with homes of their own, which the project's other programs use too: the XML reader
+# (xml/: iwxml/xml_doc.hpp, compiled into libiwsim) and the plane geometry (geometry/, headers).
+add_library(iwgeom INTERFACE)
+target_include_directories(iwgeom INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/geometry/include)
+target_link_libraries(iwgeom INTERFACE Eigen3::Eigen)
+add_library(iwxml_objects OBJECT xml/xml_doc.cpp)
+set_target_properties(iwxml_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_options(iwxml_objects PRIVATE ${IWSIM_FP_FLAGS})
+target_include_directories(iwxml_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/xml/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(iwxml_objects PRIVATE pugixml::static)
+
 set(IWSIM_SOURCES
-  src/xml_doc.cpp
   src/map.cpp
   src/sensor_model.cpp
   src/robot_def.cpp
@@ -29,10 +41,11 @@ target_compile_definitions(iwsim_objects PRIVATE IWSIM_BUILDING)
 target_include_directories(iwsim_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(iwsim_objects PRIVATE Eigen3::Eigen pugixml::static)
+target_link_libraries(iwsim_objects PRIVATE iwgeom pugixml::static)
+target_include_directories(iwsim_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/xml/include)
 
-add_library(iwsim SHARED $<TARGET_OBJECTS:iwsim_objects>)
-add_library(iwsim_static STATIC $<TARGET_OBJECTS:iwsim_objects>)
+add_library(iwsim SHARED $<TARGET_OBJECTS:iwsim_objects> $<TARGET_OBJECTS:iwxml_objects>)
+add_library(iwsim_static STATIC $<TARGET_OBJECTS:iwsim_objects> $<TARGET_OBJECTS:iwxml_objects>)
 set_target_properties(iwsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 set_target_properties(iwsim_static PROPERTIES OUTPUT_NAME iwsim)
 foreach(t iwsim iwsim_static)
@@ -46,10 +59,17 @@ target_link_libraries(iwsim_static INTERFACE m stdc++)
 add_library(iwsim::iwsim ALIAS iwsim)
 add_library(iwsim::iwsim_static ALIAS iwsim_static)
 
-# Internal headers for the project's own tests and tools (not installed).
+# The XML reader for the project's programs (the world server's datagrams): its objects are in
+# libiwsim's static library. Not installed.
+add_library(iwxml INTERFACE)
+target_include_directories(iwxml INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/xml/include)
+target_link_libraries(iwxml INTERFACE iwsim_static pugixml::static)
+
+# libiwsim's private headers, for its white-box tests only (tests/): no library or program
+# outside libiwsim/ includes src/.
 add_library(iwsim_internal INTERFACE)
 target_include_directories(iwsim_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(iwsim_internal INTERFACE iwsim_static Eigen3::Eigen)
+target_link_libraries(iwsim_internal INTERFACE iwsim_static iwgeom iwxml)
 
 # ---- install: library, headers, CMake package, pkg-config file ----
 include(CMakePackageConfigHelpers)

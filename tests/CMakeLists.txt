@@ -74,3 +74,6 @@ add_test(NAME firmware_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware_consumer.sh ${CMAKE_BINARY_DIR}
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/firmware_consumer)
 set_tests_properties(firmware_consumer PROPERTIES TIMEOUT 600)
+
+# The layout rule: every src/ private to its library (README, Layout).
+add_test(NAME layout_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh ${PROJECT_SOURCE_DIR})

@@ -3,8 +3,11 @@
 bridge/protocol, tested against the same vectors. For tools that inspect captures or play a
 board.
 
-    frame = encode(Message(IWP_MOTORS, seq, left=10000, right=-2500, enable=1))
-    dec = Decoder(); for msg in dec.feed(data): ...
+    >>> frame = encode(Message(MOTORS, 7, {"left": 10000, "right": -2500, "enable": 1}))
+    >>> [m.fields for m in Decoder().feed(frame)]
+    [{'left': 10000, 'right': -2500, 'enable': 1}]
+
+(tests/python/test_iwproto.py runs this example.)
 """
 from dataclasses import dataclass, field
 import struct

@@ -38,6 +38,7 @@ class Log:
         self.t0 = time.monotonic()
         self.lock = threading.Lock()
         self.received = 0
+        self.not_started = 0  # Measures that say the simulation has not started
         self.cv = threading.Condition(self.lock)
 
     def line(self, way, text):
@@ -45,6 +46,12 @@ class Log:
             if way == "<":
                 self.received += 1
                 self.cv.notify_all()
+                if "<Measures" in text and 'Start="Off"' in text:
+                    self.not_started += 1
+                    if self.not_started == 10:  # say it once: otherwise "f" seems to do nothing
+                        print("simple_agent: the simulation has not started, so nothing moves: start "
+                              "the server with --autostart, or press Start in a viewer",
+                              file=sys.stderr)
             if self.f:
                 flat = " ".join(text.split())
                 self.f.write("%.3f %s %s\n" % (time.monotonic() - self.t0, way, flat))

@@ -4,7 +4,7 @@
 #include <pugixml.hpp>
 
 #include "text_out.hpp"
-#include "xml_doc.hpp"
+#include "iwxml/xml_doc.hpp"
 
 #include <climits>
 #include <cmath>

@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "geometry.hpp"  // libiwsim's internal plane geometry
+#include "iwgeom/geometry.hpp"  // the world's plane geometry
 #include "iwsim/iwsim.h"
 
 namespace iwsd {

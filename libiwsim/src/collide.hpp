@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Body-against-map contact tests shared by the step and by placement queries.
 #pragma once
-#include "geometry.hpp"
+#include "iwgeom/geometry.hpp"
 #include "spatial_index.hpp"
 
 namespace iws {

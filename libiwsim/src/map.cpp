@@ -6,7 +6,7 @@
 
 #include "error.hpp"
 #include "map_impl.hpp"
-#include "xml_doc.hpp"
+#include "iwxml/xml_doc.hpp"
 
 using iws::fail;
 using iws::XmlDoc;

@@ -8,7 +8,7 @@
 #include "error.hpp"
 #include "iwsim/robot.h"
 #include "robot_xml.hpp"
-#include "xml_doc.hpp"
+#include "iwxml/xml_doc.hpp"
 
 using iws::deg2rad;
 using iws::fail;

@@ -3,7 +3,7 @@
 // (scenarios). The public iws_robot_def_parse is this on a document's root.
 #pragma once
 #include "iwsim/robot.h"
-#include "xml_doc.hpp"
+#include "iwxml/xml_doc.hpp"
 
 namespace iws {
 

@@ -10,7 +10,7 @@
 
 #include "error.hpp"
 #include "robot_xml.hpp"
-#include "xml_doc.hpp"
+#include "iwxml/xml_doc.hpp"
 
 namespace {
 

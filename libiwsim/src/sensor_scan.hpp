@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "geometry.hpp"
+#include "iwgeom/geometry.hpp"
 #include "iwsim/base.h"
 #include "iwsim/robot.h"
 

@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "geometry.hpp"
+#include "iwgeom/geometry.hpp"
 
 namespace iws {
 

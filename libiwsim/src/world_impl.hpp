@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "big_alloc.hpp"
-#include "geometry.hpp"
+#include "iwgeom/geometry.hpp"
 #include "iwsim/world.h"
 #include "rng.hpp"
 #include "sensor_scan.hpp"

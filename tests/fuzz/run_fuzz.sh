@@ -21,8 +21,9 @@ cmake --build "$scratch/build" --target iwsim_static iwproto iwlcm_link iwsim_lc
 lib=$scratch/build/lib
 [ -d "$lib" ] || lib=$scratch/build
 link=(-fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-inc=(-I "$src/libiwsim/include" -I "$src/libiwsim/src" -I "$src/bridge/protocol/include"
-     -I "$src/bridge/server" -I "$src/bridge/src" -I "$scratch/build/lcmgen/c" -isystem /usr/include/eigen3)
+inc=(-I "$src/libiwsim/include" -I "$src/libiwsim/xml/include" -I "$src/libiwsim/geometry/include"
+     -I "$src/bridge/protocol/include" -I "$src/bridge/server" -I "$src/bridge/link" -I "$src/bridge/src"
+     -I "$scratch/build/lcmgen/c" -isystem /usr/include/eigen3)
 build_target() {
   case $1 in
     fuzz_parsers)
@@ -33,7 +34,7 @@ build_target() {
         "$src/bridge/server/way_backs.cpp" "$lib/libiwsim.a" -lpugixml -lpthread -o "$scratch/$1" ;;
     fuzz_lcm_capture)
       clang++ -std=c++17 -g -O1 "${link[@]}" "${inc[@]}" "$src/tests/fuzz/fuzz_lcm_capture.cpp" \
-        "$src/bridge/src/replay.cpp" "$src/bridge/src/capture_reader.cpp" \
+        "$src/bridge/src/replay.cpp" \
         "$src/bridge/src/tx_queue.cpp" $(find "$scratch/build" -name 'libiwlcm_link.a') \
         $(find "$scratch/build" -name 'libiwproto.a') $(find "$scratch/build" -name 'libiwsim_lcmtypes.a') \
         "$lib/libiwsim.a" $(pkg-config --libs lcm) -lpthread -o "$scratch/$1" ;;

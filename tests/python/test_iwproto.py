@@ -50,3 +50,9 @@ def test_stream_resynchronises_after_garbage_split_and_merged_frames():
     assert got == [expected[i] for i in (1, 2, 3, 4, 6)]
     assert dec.counters["oversize"] == 1 and dec.counters["errors"] == 3
     assert dec.counters["frames"] == 5
+
+
+def test_the_module_docstring_example_runs():
+    import doctest
+    result = doctest.testmod(iwproto)
+    assert result.attempted >= 2 and result.failed == 0

@@ -36,6 +36,30 @@ CHAIR = ('<Robot Name="WheelChair1" Id="2" Type="Simulated" Height="0.66" Width=
          'Model="srf08"/></Robot>')
 
 
+def test_the_simple_agent_readme_example_moves_and_says_why_when_it_cannot(root, tmp_path):
+    """bridge/server/README.md's example: a Ciber-Rato-style robot from the grid, on a server with
+    --autostart, turns (its compass changes); on a server without it, the agent says that the
+    simulation has not started instead of seeming to ignore its keys."""
+    lab = "tests/data/ciberrato-labs/CiberRato2008/Ciber2008_FinalLab.xml"
+    grid = "tests/data/ciberrato-labs/CiberRato2008/Ciber2008_FinalGrid.xml"
+    for autostart in (True, False):
+        sv = Server(root, *(["--autostart"] if autostart else []), lab=lab, grid=grid)
+        log = tmp_path / ("traffic%d.log" % autostart)
+        r = subprocess.run([sys.executable, str(root / "tools/simple_agent.py"), "--server",
+                            "127.0.0.1:%d" % sv.port, "--name", "me", "--id", "1", "--log", str(log)],
+                           input="f\nwait 20\nl\nwait 20\nquit\n", capture_output=True, text=True,
+                           timeout=60)
+        sv.finish(stop=True)
+        assert r.returncode == 0, r.stderr
+        compass = [int(ln.split('Compass="')[1].split('"')[0]) for ln in log.read_text().splitlines()
+                   if "<Measures" in ln]
+        assert len(compass) >= 40
+        if autostart:
+            assert len(set(compass)) > 5 and "has not started" not in r.stderr
+        else:
+            assert len(set(compass)) == 1 and "the simulation has not started" in r.stderr
+
+
 def test_a_door_agent_opens_for_a_chair_agent_and_closes_after_it(root, tmp_path):
     """The seed's 7.4 over the network: tools/door_agent.py (a normal door, Fig 5.5) and a chair
     agent driving straight at the doorway, in lockstep, with the poses logged on LCM."""

@@ -2,10 +2,11 @@
 /* The chair HAL: everything a wheelchair's controller firmware may use, and nothing else.
  *
  * Firmware is a function `void main_fn(void)` that runs a control loop and calls iwh_wait_cycle()
- * once per cycle. Exactly one backend is linked per executable: the simulated one (firmware time
- * is simulation time; each wait advances the world one step; nothing reads the wall clock), or,
- * later, the serial one (the chair's boards over a tty). Firmware state belongs in the main
- * function's locals: the simulated backend runs several instances in one process.
+ * once per cycle. Exactly one backend is linked per executable: the simulated one (iwhal_sim:
+ * firmware time is simulation time; each wait advances the world one step; nothing reads the wall
+ * clock) or the serial one (iwhal_serial: the chair's boards over a tty, iwbridge's pty or the
+ * real ones). Firmware state belongs in the main function's locals: the simulated backend runs
+ * several instances in one process. firmware_shim/README.md: write, register, test, run.
  *
  * Resolution, the same in every backend: motor commands and joystick axes in steps of 1/10000,
  * proximity values as integers in [0, 65535].

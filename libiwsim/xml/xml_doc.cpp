@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "xml_doc.hpp"
+#include "iwxml/xml_doc.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,9 +12,26 @@
 
 #include <vector>
 
-#include "error.hpp"
 
 namespace iws {
+namespace {
+
+// Fills the caller's iws_error (libiwsim's error.hpp does the same for the library).
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+iws_status fail(iws_error* err, iws_status status, const char* fmt, ...) {
+  if (err) {
+    err->status = status;
+    va_list ap;
+    va_start(ap, fmt);
+    std::vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
+
+}  // namespace
 
 bool parse_number(const char* s, double* out) {
   if (!s) return false;
