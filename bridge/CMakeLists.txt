@@ -43,6 +43,15 @@ target_link_libraries(iwsim_lcmtypes PUBLIC PkgConfig::LCM)
 target_compile_options(iwsim_lcmtypes PRIVATE -w -fno-sanitize=nonnull-attribute)
 add_custom_target(iwsim_lcmtypes_python ALL DEPENDS ${LCMGEN_DIR}/python/iwsim/__init__.py)
 set(IWSIM_LCM_PYTHONPATH ${LCMGEN_DIR}/python PARENT_SCOPE)
+# The project's venv (tools/setup) finds the generated Python types of the latest build configured
+# without PYTHONPATH (`import iwsim; iwsim.pose_t`): a .pth file naming this build's folder.
+option(IWSIM_VENV_LCM_TYPES "Point the project venv's Python at this build's LCM types" ON)
+if(IWSIM_VENV_LCM_TYPES)
+  file(GLOB IWSIM_VENV_SITE ${PROJECT_SOURCE_DIR}/.venv/lib/python3*/site-packages)
+  foreach(site ${IWSIM_VENV_SITE})
+    file(WRITE ${site}/iwsim_lcmtypes.pth "${LCMGEN_DIR}/python\n")
+  endforeach()
+endif()
 
 # link/: what the bridge and the server share. LCM out (publishing, captures), reading captures,
 # messages checked before decoding, the world link (a robot in iwsimd's world over LCM), the wall

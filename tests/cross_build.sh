@@ -19,7 +19,7 @@ status=0
 for cfg in "gcc-O0:gcc:g++:-O0" "gcc-O3:gcc:g++:-O3" "clang-O2:clang:clang++:-O2"; do
   IFS=: read -r name cc cxx opt <<<"$cfg"
   dir=$scratch/$name
-  CC=$cc CXX=$cxx cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=None \
+  CC=$cc CXX=$cxx cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=None -DIWSIM_VENV_LCM_TYPES=OFF \
     -DCMAKE_C_FLAGS="$opt" -DCMAKE_CXX_FLAGS="$opt" -DIWSIM_BUILD_TESTS=OFF >/dev/null
   cmake --build "$dir" --target iwsim_cli >/dev/null
   got=$(run "$dir/bin/iwsim")

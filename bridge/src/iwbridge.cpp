@@ -87,6 +87,10 @@ bool check_augmented_type(const Bridge& b, const iws_robot_def& d, const std::st
 // The scenario's link faults and the command line's (--fault), for this bridge's robot.
 bool take_link_faults(Bridge& b, const std::vector<const char*>& extra) {
   iws_error err;
+  if (!b.sc && !extra.empty()) {
+    std::fprintf(stderr, "iwbridge: --fault needs a scenario as --world\n");
+    return false;
+  }
   for (const char* f : extra)
     if (iws_scenario_add_fault(b.sc, f, "--fault", &err) != IWS_OK) {
       std::fprintf(stderr, "iwbridge: %s\n", err.message);
@@ -104,18 +108,58 @@ bool take_link_faults(Bridge& b, const std::vector<const char*>& extra) {
 }
 
 // The in-process world: a scenario (its firmware, doors, runs in the bridge). 0, or an exit code.
-int load_world(Bridge& b, const std::string& path, iwh_run_options opts) {
+// Real mode's world: only the chair (a <Robot> file), for its wheels' geometry and start pose;
+// nothing virtual is sensed. 0, or an exit code.
+int load_chair_only(Bridge& b, const std::string& path, iwh_run_options opts) {
+  iws_robot_def d;
+  int has_pose = 0;
   iws_error err;
-  b.sc = iws_scenario_load(path.c_str(), &err);
-  if (!b.sc) {
+  if (iws_robot_def_load(path.c_str(), &d, &has_pose, &err) != IWS_OK) {
     std::fprintf(stderr, "%s\n", err.message);
     return 2;
   }
-  opts.external_robot = b.robot;
-  b.sim = iwh_scenario_start(b.sc, &opts, &err);
-  if (!b.sim) {
-    std::fprintf(stderr, "%s\n", err.message);
+  constexpr double kSize = 1000;  // m: room for the chair's odometry pose (no walls)
+  if (!has_pose) d.x = d.y = kSize / 2, d.dir = 0;
+  d.id = b.robot;
+  iws_map* map = iws_map_create("real", kSize, kSize, &err);
+  iws_world_def wd = iws_world_def_default();
+  wd.noise = opts.noise == 0 ? 0 : 1;
+  iws_world* world = nullptr;
+  const bool ok = map && iws_world_create(&wd, map, &world, &err) == IWS_OK &&
+                  iws_world_add_robot(world, &d, nullptr, &err) == IWS_OK;
+  iws_map_destroy(map);  // the world keeps its own copy
+  if (!ok || !(b.sim = iwh_sim_create(world, &err))) {
+    if (!ok) iws_world_destroy(world);
+    std::fprintf(stderr, "%s: %s\n", path.c_str(), err.message);
     return 2;
+  }
+  return 0;
+}
+
+// A <Robot> registration file (what real mode's --world may be).
+bool is_robot_file(const std::string& path) {
+  iws_robot_def d;
+  iws_error err;
+  return iws_robot_def_load(path.c_str(), &d, nullptr, &err) == IWS_OK;
+}
+
+int load_world(Bridge& b, const std::string& path, iwh_run_options opts) {
+  iws_error err;
+  b.sc = iws_scenario_load(path.c_str(), &err);
+  if (!b.sc && b.real_only && is_robot_file(path)) {
+    if (const int st = load_chair_only(b, path, opts)) return st;
+  } else {
+    if (!b.sc) {
+      std::fprintf(stderr, "%s%s\n", err.message,
+                   is_robot_file(path) ? " (a robot file is a --world only in --mode real)" : "");
+      return 2;
+    }
+    opts.external_robot = b.robot;
+    b.sim = iwh_scenario_start(b.sc, &opts, &err);
+    if (!b.sim) {
+      std::fprintf(stderr, "%s\n", err.message);
+      return 2;
+    }
   }
   b.world = iwh_sim_world_mutable(b.sim);
   if (!iws_world_robot_state(b.world, b.robot)) {
@@ -352,7 +396,9 @@ int main(int argc, char** argv) {
   // (the server prints the world's hash).
   const iws_robot_state* s = b.server ? nullptr : iws_world_robot_state(b.world, robot);
   const unsigned collisions = s ? s->collisions : b.wc.report().collisions;
-  const double x = s ? s->x : b.wc.report().x, y = s ? s->y : b.wc.report().y;
+  // With real boards the chair's pose is its odometry (what POSE publishes), not the world's.
+  const double x = b.augmented ? b.odo.x : (s ? s->x : b.wc.report().x);
+  const double y = b.augmented ? b.odo.y : (s ? s->y : b.wc.report().y);
   char hash[24] = "null";
   if (!b.server) std::snprintf(hash, sizeof hash, "\"%016llx\"", (unsigned long long)iws_world_hash(b.world));
   const iwp_counters c = b.counters();

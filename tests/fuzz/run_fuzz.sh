@@ -14,7 +14,7 @@ src=$1 scratch=$2 runs=${3:-20000}
 shift $(( $# < 3 ? $# : 3 ))
 targets=${*:-fuzz_parsers fuzz_lcm_capture}
 flags="-g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
-CC=clang CXX=clang++ cmake -S "$src" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=None \
+CC=clang CXX=clang++ cmake -S "$src" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=None -DIWSIM_VENV_LCM_TYPES=OFF \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" -DIWSIM_BUILD_TESTS=OFF \
   -DIWSIM_BUILD_TOOLS=OFF >/dev/null
 cmake --build "$scratch/build" --target iwsim_static iwproto iwlcm_link iwsim_lcmtypes >/dev/null

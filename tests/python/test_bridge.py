@@ -465,6 +465,39 @@ def test_real_mode_passes_the_boards_through_and_publishes_odometry(root, tmp_pa
     assert poses[-1].x != truth[-1].x
 
 
+def test_real_mode_takes_a_chair_file_and_its_summary_is_the_published_pose(root, tmp_path):
+    """As bridge/README.md documents: --mode real --world CHAIR.xml (a <Robot> file, no scenario);
+    the --json summary's pose is the odometry POSE the capture holds (with a scenario too)."""
+    lcm, types = lcm_types()
+    _, bridge, _ = tools()
+    for world in ("tests/data/robots/real_chair.xml", AUG_REAL):
+        boards, ctl, cap = tmp_path / "b", tmp_path / "c", tmp_path / "r.lcmlog"
+        for f in (boards, ctl, cap):
+            f.unlink(missing_ok=True)
+        emu = launch([bridge, "--mode", "virtual", "--world", root / AUG_REAL, "--pty", boards, "--lockstep"],
+                     boards)
+        real = launch([bridge, "--mode", "real", "--world", root / world, "--boards", boards, "--pty",
+                       ctl, "--lockstep", "--capture", cap, "--json"], ctl)
+        c = Client(ctl)
+        c.send(iwproto.HELLO, major=1, minor=0, board=0)
+        c.read_until_status()
+        for _ in range(30):
+            c.send(iwproto.MOTORS, left=3000, right=4000, enable=1)
+            c.read_until_status()
+        c.close()
+        out, err = real.communicate(timeout=30)
+        emu.communicate(timeout=30)
+        assert real.returncode == 0, err
+        summary = json.loads(out)
+        poses = [types.pose_t.decode(e.data) for e in lcm.EventLog(str(cap), "r") if e.channel == "IWSIM/1/POSE"]
+        assert len(poses) >= 30 and poses[-1].x != poses[0].x  # it moved
+        assert (summary["x"], summary["y"]) == (poses[-1].x, poses[-1].y), world
+    # A robot file is refused in the modes that need a scenario, and the message says why.
+    p = subprocess.run([bridge, "--mode", "virtual", "--world", root / "tests/data/robots/real_chair.xml",
+                        "--pty", tmp_path / "x"], capture_output=True, text=True, timeout=30)
+    assert p.returncode == 2 and "a robot file is a --world only in --mode real" in p.stderr
+
+
 def test_augmented_real_time_watchdog_boards_silent_and_back(root, tmp_path):
     _, bridge, _ = tools()
     boards, ctl = tmp_path / "real_boards", tmp_path / "ctl"
@@ -569,3 +602,28 @@ def test_report_config_sets_what_a_report_set_holds_and_how_often(root, tmp_path
 def iwproto_mask(*names):
     bits = {"proximity": 1, "encoders": 2, "inputs": 4, "status": 8}
     return sum(bits[n] for n in names)
+
+
+def test_the_venv_decodes_a_capture_with_the_generated_types_without_pythonpath(root, tmp_path):
+    """bridge/README.md: `import iwsim` in the project venv finds this build's LCM types (a .pth
+    the configure step writes), with no PYTHONPATH."""
+    _, bridge, _ = tools()
+    cap, link = tmp_path / "c.lcmlog", tmp_path / "boards"
+    b = start_bridge(bridge, root, link, "--capture", cap)
+    c = Client(link)
+    c.send(iwproto.HELLO, major=1, minor=0, board=0)
+    c.read_until_status()
+    for _ in range(5):
+        c.send(iwproto.MOTORS, left=3000, right=3000, enable=1)
+        c.read_until_status()
+    c.close()
+    b.communicate(timeout=30)
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "IWSIM_LCM_PYTHON")}
+    code = ("import lcm, iwsim\n"
+            "xs = [iwsim.pose_t.decode(e.data).x for e in lcm.EventLog(%r, 'r') if e.channel == 'IWSIM/1/POSE']\n"
+            "print(iwsim.__file__, len(xs), xs[-1] > xs[0])\n" % str(cap))
+    p = subprocess.run([str(root / ".venv/bin/python"), "-c", code], capture_output=True, text=True,
+                       env=env, cwd=tmp_path, timeout=60)
+    assert p.returncode == 0, p.stderr
+    where, count, moved = p.stdout.split()
+    assert where.startswith(os.environ["IWSIM_LCM_PYTHON"]) and int(count) >= 6 and moved == "True"
