@@ -66,12 +66,12 @@ target_link_libraries(iwbridge PRIVATE iwlcm_link)
 # The bridge's benchmark (not a test): latency against a raw pty echo, and a 1 kHz stream.
 add_executable(iwbridge_bench bench/bench_bridge.cpp)
 set_target_properties(iwbridge_bench PROPERTIES OUTPUT_NAME iwbridge-bench)
-target_link_libraries(iwbridge_bench PRIVATE iwproto)
+target_link_libraries(iwbridge_bench PRIVATE iwproto iwcli_args)
 
 # iwsimd's benchmark baseline: the same sockets, wake-ups and datagram sizes without a world.
 add_executable(iwsimd_floor bench/udp_floor.cpp)
 set_target_properties(iwsimd_floor PROPERTIES OUTPUT_NAME iwsimd-floor)
-target_link_libraries(iwsimd_floor PRIVATE iwlcm_link)  # wall_clock.hpp, load_figures.hpp
+target_link_libraries(iwsimd_floor PRIVATE iwlcm_link iwcli_args)  # wall_clock.hpp, load_figures.hpp
 
 # iwsimd: the world server over the Ciber-Rato / Intellwheels XML-over-UDP protocol.
 # Ciber-Rato's referee (states, score, the way back): a library of its own so its tests link it.

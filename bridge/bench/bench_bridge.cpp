@@ -27,6 +27,8 @@
 
 #include "iwproto/protocol.h"
 
+#include "options.hpp"
+
 namespace {
 
 double now() {
@@ -121,19 +123,21 @@ double pct(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: iwbridge-bench IWBRIDGE SCENARIO [--trips N] [--rounds R] "
-                         "[--stream-seconds S]\n");
-    return 2;
-  }
-  const std::string bridge = argv[1], scenario = argv[2];
-  int trips = 5000, rounds = 3;
+  iwcli::Args args("iwbridge-bench",
+                   "usage: iwbridge-bench IWBRIDGE SCENARIO [--trips 5000] [--rounds 3] "
+                   "[--stream-seconds 60]\n"
+                   "  a benchmark (figures, no pass or fail): the bridge's latency against a raw pty\n"
+                   "  echo, and a 1 kHz stream\n",
+                   {{"trips", true}, {"rounds", true}, {"stream-seconds", true}});
+  if (!args.parse(argc - 1, argv + 1)) return args.exit_code();
+  if (args.positional().size() != 2) return args.fail("needs IWBRIDGE and SCENARIO");
+  const std::string bridge = args.positional()[0], scenario = args.positional()[1];
+  long long trips_ll = 5000, rounds_ll = 3;
   double stream_s = 60;
-  for (int i = 3; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--trips")) trips = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--rounds")) rounds = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--stream-seconds")) stream_s = std::atof(argv[i + 1]);
-  }
+  if (!args.integer("trips", 1, 100000000, &trips_ll) || !args.integer("rounds", 1, 1000, &rounds_ll) ||
+      !args.real("stream-seconds", 0, 86400, &stream_s))
+    return 2;
+  const int trips = (int)trips_ll, rounds = (int)rounds_ll;
   cpu_set_t cpu;  // the client on core 1 (the servers float): as ECOSYSTEM.md advises
   CPU_ZERO(&cpu);
   CPU_SET(1, &cpu);

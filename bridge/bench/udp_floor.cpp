@@ -29,6 +29,7 @@
 
 #include "load_figures.hpp"
 #include "wall_clock.hpp"
+#include "options.hpp"
 
 namespace {
 
@@ -66,25 +67,24 @@ void drain(int fd) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int port = 0, cycle_ms = 50, bytes = 300, status_every = 0;
-  long cycles = 100;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool more = i + 1 < argc;
-    if (a == "--port" && more) port = std::atoi(argv[++i]);
-    else if (a == "--cycle-ms" && more) cycle_ms = std::atoi(argv[++i]);
-    else if (a == "--cycles" && more) cycles = std::atol(argv[++i]);
-    else if (a == "--bytes" && more) bytes = std::atoi(argv[++i]);
-    else if (a == "--status-every" && more) status_every = std::atoi(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: iwsimd-floor --port P --cycle-ms N --cycles C --bytes B [--status-every K]\n");
-      return 2;
-    }
-  }
-  if (port <= 0 || cycle_ms <= 0 || cycles <= 0 || bytes < 10 || bytes > 8000) {
-    std::fprintf(stderr, "iwsimd-floor: bad arguments\n");
+  iwcli::Args args("iwsimd-floor",
+                   "usage: iwsimd-floor --port P [--cycle-ms 50] [--cycles 100] [--bytes 300] "
+                   "[--status-every K]\n"
+                   "  the world server benchmark's floor: the same sockets, wake-ups and datagram\n"
+                   "  sizes as iwsimd without a world (tools/iwsimd_bench.py runs it)\n",
+                   {{"port", true}, {"cycle-ms", true}, {"cycles", true}, {"bytes", true},
+                    {"status-every", true}});
+  if (!args.parse(argc - 1, argv + 1)) return args.exit_code();
+  if (!args.positional().empty()) return args.fail("unexpected argument '%s'", args.positional()[0]);
+  long long port_ll = 0, cycle_ms_ll = 50, cycles_ll = 100, bytes_ll = 300, every_ll = 0;
+  if (!args.integer("port", 1, 65535, &port_ll) || !args.integer("cycle-ms", 1, 60000, &cycle_ms_ll) ||
+      !args.integer("cycles", 1, 1000000000, &cycles_ll) || !args.integer("bytes", 10, 8000, &bytes_ll) ||
+      !args.integer("status-every", 0, 1000000000, &every_ll))
     return 2;
-  }
+  if (!args.has("port")) return args.fail("--port is needed");
+  const int port = (int)port_ll, cycle_ms = (int)cycle_ms_ll, bytes = (int)bytes_ll;
+  const int status_every = (int)every_ll;
+  const long cycles = (long)cycles_ll;
   sockaddr_in local{};
   local.sin_family = AF_INET;
   local.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // loopback only

@@ -268,7 +268,9 @@ def test_every_program_has_the_command_line_habits(root, tmp_path):
     def run(*args):
         return subprocess.run([str(a) for a in args], capture_output=True, text=True, timeout=60)
     lab = root / "maps/IW_LIACC.xml"
-    for exe in (os.environ["IWSIMD"], os.environ["IWBRIDGE"]):
+    bin_dir = os.path.dirname(os.environ["IWSIM"])
+    benches = [os.path.join(bin_dir, b) for b in ("iwsimd-floor", "iwbridge-bench")]
+    for exe in (os.environ["IWSIMD"], os.environ["IWBRIDGE"], *benches):
         name = os.path.basename(exe)
         h = run(exe, "--help")
         assert h.returncode == 0 and h.stdout.startswith(f"usage: {name}") and h.stderr == "", name
@@ -283,6 +285,8 @@ def test_every_program_has_the_command_line_habits(root, tmp_path):
                        ([], "give one of --lab and --scenario")):
         p = run(os.environ["IWSIMD"], *args)
         assert p.returncode == 2 and says in p.stderr, (args, p.stderr)
+    assert "--port 70000" in run(benches[0], "--port", "70000").stderr
+    assert "--trips 1x" in run(benches[1], "a", "b", "--trips", "1x").stderr
     slalom = root / "maps/scenarios/liacc_slalom.xml"
     for args, says in ((["--mode", "virtual", "--world", slalom, "--pty", tmp_path / "x", "--robot", "1x"],
                         "--robot 1x"),
