@@ -33,6 +33,8 @@ add_custom_command(
   COMMAND ${LCM_GEN} -p --ppath ${LCMGEN_DIR}/python ${LCM_FILES}
   DEPENDS ${LCM_FILES}
   COMMENT "lcm-gen: iwsim message types")
+# The type definitions, installed for programs of other languages (lcm-gen makes their code).
+install(FILES ${LCM_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/iwsim/lcm)
 add_library(iwsim_lcmtypes STATIC ${LCM_C_SOURCES})
 target_include_directories(iwsim_lcmtypes PUBLIC ${LCMGEN_DIR}/c)
 target_link_libraries(iwsim_lcmtypes PUBLIC PkgConfig::LCM)

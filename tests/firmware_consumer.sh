@@ -17,7 +17,8 @@ scenario=$consumer/route_slalom.xml
 rm -rf "$scratch" && mkdir -p "$scratch"
 cmake --install "$build" --prefix "$prefix" >/dev/null
 for f in include/iwhal/hal.h include/iwhal/firmware.h include/iwhal/scenario.h include/iwsim/scenario.h \
-         include/iwproto/protocol.h lib/pkgconfig/iwhal-sim.pc lib/pkgconfig/iwhal-serial.pc; do
+         include/iwproto/protocol.h lib/pkgconfig/iwhal-sim.pc lib/pkgconfig/iwhal-serial.pc \
+         share/iwsim/lcm/pose_t.lcm; do
   test -f "$prefix/$f" || { echo "not installed: $f"; exit 1; }
 done
 export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
@@ -34,7 +35,12 @@ cmake --build "$scratch/c_only" >/dev/null
 a=$("$scratch/c_only/run_route" "$scenario")
 echo "$a"
 
-echo "== 3. pkg-config"
+echo "== 3. pkg-config, from the installed tree moved elsewhere (it is relocatable)"
+mv "$prefix" "$scratch/moved"
+prefix=$scratch/moved
+export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
+export LD_LIBRARY_PATH=$prefix/lib
+pkg-config --cflags iwhal-sim | grep -q -- "-I$prefix"
 cc -std=c99 -Wall -Wextra -pedantic -Werror "$consumer/c_only/run_route.c" "$consumer/firmware/route.c" \
   -o "$scratch/run_route_pc" $(pkg-config --cflags --libs iwhal-sim)
 b=$("$scratch/run_route_pc" "$scenario")

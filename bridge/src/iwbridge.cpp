@@ -60,6 +60,7 @@ const char kUsage[] =
     "usage: iwbridge --mode virtual --world SCENARIO --pty LINK [--lockstep] [--robot ID]\n"
     "       [--seed N] [--no-noise] [--watchdog-ms 250] [--exit-on-hangup] [--lcm URL]\n"
     "       [--capture FILE.lcmlog [--capture-limit-mb N]] [--fault kind=K,...]... [--json]\n"
+    "       [--firmware-lib LIB.so]... (firmware for the scenario's other robots)\n"
     "       iwbridge --mode virtual|augmented --server CHAIR.xml --lcm URL --pty LINK ...\n"
     "       [--server-timeout-ms 2000]\n"
     "       iwbridge --mode augmented|real --boards TTY [--baud 115200] ... [--lockstep]\n"
@@ -258,7 +259,7 @@ int main(int argc, char** argv) {
                     {"no-noise", false}, {"lockstep", false}, {"exit-on-hangup", false},
                     {"lcm", true}, {"capture", true}, {"capture-limit-mb", true}, {"boards", true},
                     {"watchdog-ms", true}, {"server", true}, {"server-timeout-ms", true},
-                    {"baud", true}, {"json", false}, {"fault", true}});
+                    {"baud", true}, {"json", false}, {"fault", true}, {"firmware-lib", true}});
   if (!args.parse(argc - 1, argv + 1)) return args.exit_code();
   if (!args.positional().empty()) return args.fail("unexpected argument '%s'", args.positional()[0]);
   auto text = [&](const char* name) { const char* v = args.value(name); return std::string(v ? v : ""); };
@@ -279,6 +280,11 @@ int main(int argc, char** argv) {
   if (args.has("seed")) opts.override_seed = 1, opts.seed = seed;
   if (args.has("no-noise")) opts.noise = 0;
   const int robot = (int)robot_id;
+  for (const char* lib : args.values("firmware-lib")) {  // for the scenario's other robots
+    char msg[512];
+    if (iwh_firmware_load_library(lib, msg, sizeof msg) != 0)
+      return args.fail("--firmware-lib %s: %s", lib, msg);
+  }
   if (mode != "virtual" && mode != "augmented" && mode != "real")
     return args.fail(mode.empty() ? "--mode is needed" : "--mode %s: not virtual, augmented or real",
                      mode.c_str());
