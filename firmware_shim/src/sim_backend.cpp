@@ -75,19 +75,6 @@ Instance* find(const iwh_sim* sim, int robot_id) {
   return nullptr;
 }
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-iws_status fail(iws_error* err, iws_status status, const char* fmt, ...) {
-  if (err) {
-    err->status = status;
-    va_list ap;
-    va_start(ap, fmt);
-    std::vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-  }
-  return status;
-}
 
 bool parse_params(const char* text, std::map<std::string, float>* out) {
   if (!text) return true;
@@ -161,7 +148,7 @@ extern "C" {
 
 iwh_sim* iwh_sim_create(iws_world* world, iws_error* err) {
   if (!world) {
-    fail(err, IWS_ERR_ARGUMENT, "iwh_sim_create: NULL world");
+    iws_error_set(err, IWS_ERR_ARGUMENT, "iwh_sim_create: NULL world");
     return nullptr;
   }
   iwh_sim* sim = new iwh_sim();
@@ -179,13 +166,13 @@ void iwh_sim_destroy(iwh_sim* sim) {
 
 iws_status iwh_sim_attach(iwh_sim* sim, int robot_id, iwh_firmware_main fw, const char* params,
                           iws_error* err) {
-  if (!sim || !fw) return fail(err, IWS_ERR_ARGUMENT, "iwh_sim_attach: NULL argument");
+  if (!sim || !fw) return iws_error_set(err, IWS_ERR_ARGUMENT, "iwh_sim_attach: NULL argument");
   if (!iws_world_robot_state(sim->world, robot_id))
-    return fail(err, IWS_ERR_ARGUMENT, "robot %d is not in the world", robot_id);
-  if (find(sim, robot_id)) return fail(err, IWS_ERR_VALUE, "robot %d already has firmware", robot_id);
+    return iws_error_set(err, IWS_ERR_ARGUMENT, "robot %d is not in the world", robot_id);
+  if (find(sim, robot_id)) return iws_error_set(err, IWS_ERR_VALUE, "robot %d already has firmware", robot_id);
   auto in = std::make_unique<Instance>();
   if (!parse_params(params, &in->params))
-    return fail(err, IWS_ERR_VALUE, "firmware parameters \"%s\": expected name=number,...",
+    return iws_error_set(err, IWS_ERR_VALUE, "firmware parameters \"%s\": expected name=number,...",
                 params);
   in->sim = sim;
   in->robot_id = robot_id;

@@ -12,13 +12,10 @@ namespace iws {
 __attribute__((format(printf, 3, 4)))
 #endif
 inline iws_status fail(iws_error* err, iws_status status, const char* fmt, ...) {
-  if (err) {
-    err->status = status;
-    va_list ap;
-    va_start(ap, fmt);
-    std::vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-  }
+  va_list ap;
+  va_start(ap, fmt);
+  iws_error_vset(err, status, fmt, ap);  // the one writer (world.cpp)
+  va_end(ap);
   return status;
 }
 

@@ -166,6 +166,22 @@ extern "C" {
 
 const char* iws_version(void) { return "0.1.0"; }
 
+iws_status iws_error_vset(iws_error* err, iws_status status, const char* fmt, va_list ap) {
+  if (err) {
+    err->status = status;
+    std::vsnprintf(err->message, sizeof err->message, fmt, ap);
+  }
+  return status;
+}
+
+iws_status iws_error_set(iws_error* err, iws_status status, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  iws_error_vset(err, status, fmt, ap);
+  va_end(ap);
+  return status;
+}
+
 const char* iws_status_name(iws_status s) {
   switch (s) {
     case IWS_OK: return "ok";

@@ -14,24 +14,6 @@
 
 
 namespace iws {
-namespace {
-
-// Fills the caller's iws_error (libiwsim's error.hpp does the same for the library).
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-iws_status fail(iws_error* err, iws_status status, const char* fmt, ...) {
-  if (err) {
-    err->status = status;
-    va_list ap;
-    va_start(ap, fmt);
-    std::vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-  }
-  return status;
-}
-
-}  // namespace
 
 bool parse_number(const char* s, double* out) {
   if (!s) return false;
@@ -53,25 +35,25 @@ bool XmlDoc::load_file(const char* path, iws_error* err) {
   source_ = path ? path : "(null)";
   struct stat st;
   if (!path || stat(path, &st) != 0) {
-    fail(err, IWS_ERR_IO, "%s: cannot open: %s", source_.c_str(), std::strerror(errno));
+    iws_error_set(err, IWS_ERR_IO, "%s: cannot open: %s", source_.c_str(), std::strerror(errno));
     return false;
   }
   if (S_ISDIR(st.st_mode)) {
-    fail(err, IWS_ERR_IO, "%s: is a directory", source_.c_str());
+    iws_error_set(err, IWS_ERR_IO, "%s: is a directory", source_.c_str());
     return false;
   }
   if (!S_ISREG(st.st_mode)) {  // a FIFO or a device would block or never end
-    fail(err, IWS_ERR_IO, "%s: is not a regular file", source_.c_str());
+    iws_error_set(err, IWS_ERR_IO, "%s: is not a regular file", source_.c_str());
     return false;
   }
   if (st.st_size > (off_t)IWS_MAX_FILE_BYTES) {
-    fail(err, IWS_ERR_LIMIT, "%s: file is %lld bytes, over the limit of %u bytes", source_.c_str(),
+    iws_error_set(err, IWS_ERR_LIMIT, "%s: file is %lld bytes, over the limit of %u bytes", source_.c_str(),
          (long long)st.st_size, IWS_MAX_FILE_BYTES);
     return false;
   }
   std::FILE* f = std::fopen(path, "rb");
   if (!f) {
-    fail(err, IWS_ERR_IO, "%s: cannot open: %s", source_.c_str(), std::strerror(errno));
+    iws_error_set(err, IWS_ERR_IO, "%s: cannot open: %s", source_.c_str(), std::strerror(errno));
     return false;
   }
   text_.clear();
@@ -84,11 +66,11 @@ bool XmlDoc::load_file(const char* path, iws_error* err) {
   bool bad = std::ferror(f) != 0;
   std::fclose(f);
   if (bad) {
-    fail(err, IWS_ERR_IO, "%s: read error", source_.c_str());
+    iws_error_set(err, IWS_ERR_IO, "%s: read error", source_.c_str());
     return false;
   }
   if (text_.size() > IWS_MAX_FILE_BYTES) {
-    fail(err, IWS_ERR_LIMIT, "%s: file is over the limit of %u bytes", source_.c_str(),
+    iws_error_set(err, IWS_ERR_LIMIT, "%s: file is over the limit of %u bytes", source_.c_str(),
          IWS_MAX_FILE_BYTES);
     return false;
   }
@@ -98,7 +80,7 @@ bool XmlDoc::load_file(const char* path, iws_error* err) {
 bool XmlDoc::load_buffer(const char* data, size_t len, const char* source, iws_error* err) {
   source_ = source ? source : "<buffer>";
   if (len > IWS_MAX_FILE_BYTES) {
-    fail(err, IWS_ERR_LIMIT, "%s: %zu bytes, over the limit of %u bytes", source_.c_str(), len,
+    iws_error_set(err, IWS_ERR_LIMIT, "%s: %zu bytes, over the limit of %u bytes", source_.c_str(), len,
          IWS_MAX_FILE_BYTES);
     return false;
   }
@@ -114,7 +96,7 @@ bool XmlDoc::parse(iws_error* err) {
     if (text_.find_first_not_of('\0', nul) != std::string::npos) {
       int line, col;
       line_col((ptrdiff_t)nul, &line, &col);
-      fail(err, IWS_ERR_PARSE, "%s:%d:%d: NUL byte inside the document", source_.c_str(), line,
+      iws_error_set(err, IWS_ERR_PARSE, "%s:%d:%d: NUL byte inside the document", source_.c_str(), line,
            col);
       return false;
     }
@@ -125,7 +107,7 @@ bool XmlDoc::parse(iws_error* err) {
   if (!r) {
     int line, col;
     line_col(r.offset, &line, &col);
-    fail(err, IWS_ERR_PARSE, "%s:%d:%d: malformed XML: %s", source_.c_str(), line, col,
+    iws_error_set(err, IWS_ERR_PARSE, "%s:%d:%d: malformed XML: %s", source_.c_str(), line, col,
          r.description());
     return false;
   }
@@ -134,13 +116,13 @@ bool XmlDoc::parse(iws_error* err) {
       size_t at = text_.find("<!DOCTYPE");
       int line, col;
       line_col(at == std::string::npos ? 0 : (ptrdiff_t)at, &line, &col);
-      fail(err, IWS_ERR_PARSE, "%s:%d:%d: DOCTYPE is not allowed (entities are never expanded)",
+      iws_error_set(err, IWS_ERR_PARSE, "%s:%d:%d: DOCTYPE is not allowed (entities are never expanded)",
            source_.c_str(), line, col);
       return false;
     }
   }
   if (!doc_.document_element()) {
-    fail(err, IWS_ERR_PARSE, "%s:1:1: no root element", source_.c_str());
+    iws_error_set(err, IWS_ERR_PARSE, "%s:1:1: no root element", source_.c_str());
     return false;
   }
   return no_duplicate_attributes(err);
@@ -241,7 +223,7 @@ iws_status XmlDoc::fail_at(iws_error* err, iws_status st, pugi::xml_node node, c
   va_start(ap, fmt);
   std::vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  return fail(err, st, "%s: %s", where(node, attr).c_str(), msg);
+  return iws_error_set(err, st, "%s: %s", where(node, attr).c_str(), msg);
 }
 
 bool XmlDoc::number(pugi::xml_node node, const char* name, bool required, double* out,

@@ -9,6 +9,8 @@
 #ifndef IWSIM_BASE_H
 #define IWSIM_BASE_H
 
+#include <stdarg.h>
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -55,6 +57,16 @@ typedef struct iws_error {
   iws_status status;
   char message[512];
 } iws_error;
+
+/** Fills `err` (if not NULL) with `status` and a printf-style message, for programs and libraries
+ *  built on iwsim that report errors the same way; returns `status`. */
+IWS_API iws_status iws_error_set(iws_error* err, iws_status status, const char* fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+/** iws_error_set with a va_list. */
+IWS_API iws_status iws_error_vset(iws_error* err, iws_status status, const char* fmt, va_list ap);
 
 /** A point or vector in the plane, m. */
 typedef struct iws_vec2 {
