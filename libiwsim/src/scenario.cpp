@@ -43,6 +43,7 @@ struct JoystickEvent {
 
 struct iws_scenario {
   std::string name, path;
+  std::string base_dir;  // where a relative Map is
   iws_map* map = nullptr;
   uint64_t seed = 1;
   int noise = 1;
@@ -231,7 +232,7 @@ iws_status parse(const XmlDoc& doc, iws_scenario* sc, iws_error* err) {
                        kMaxCycles);
   // The map, relative to the scenario's folder.
   std::string map_path = map_attr.value();
-  if (map_path.empty() || map_path[0] != '/') map_path = dir_of(sc->path) + "/" + map_path;
+  if (map_path.empty() || map_path[0] != '/') map_path = sc->base_dir + "/" + map_path;
   iws_error merr;
   if (iws_map_load_lab(map_path.c_str(), &sc->map, &merr) != IWS_OK)
     return doc.fail_at(err, merr.status, root, "Map", "Map: %s", merr.message);
@@ -404,16 +405,31 @@ void iws_scenario_joystick(const iws_scenario* sc, int robot_id, uint64_t t_us, 
   if (y) *y = jy;
 }
 
-iws_scenario* iws_scenario_load(const char* path, iws_error* err) {
-  XmlDoc doc;
-  if (!doc.load_file(path, err)) return nullptr;
+namespace {
+iws_scenario* parse_new(const XmlDoc& doc, const std::string& path, const std::string& base_dir,
+                        iws_error* err) {
   iws_scenario* sc = new iws_scenario();
   sc->path = path;
+  sc->base_dir = base_dir;
   if (parse(doc, sc, err) != IWS_OK) {
     delete sc;
     return nullptr;
   }
   return sc;
+}
+}  // namespace
+
+iws_scenario* iws_scenario_load(const char* path, iws_error* err) {
+  XmlDoc doc;
+  if (!path || !doc.load_file(path, err)) return nullptr;
+  return parse_new(doc, path, dir_of(path), err);
+}
+
+iws_scenario* iws_scenario_load_buffer(const char* data, size_t len, const char* source,
+                                       const char* base_dir, iws_error* err) {
+  XmlDoc doc;
+  if (!doc.load_buffer(data, len, source, err)) return nullptr;
+  return parse_new(doc, source ? source : "<buffer>", base_dir ? base_dir : ".", err);
 }
 
 void iws_scenario_destroy(iws_scenario* sc) { delete sc; }

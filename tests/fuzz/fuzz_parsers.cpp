@@ -83,6 +83,29 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     iws_map_destroy(room);
   }
+  // Scenarios (their Map relative to the shipped scenarios' folder), and a fault from the bytes.
+  static const char* scenario_dir = std::getenv("IWSIM_FUZZ_SCENARIO_DIR");
+  if (scenario_dir && !std::memchr(text, '<', size)) {  // a --fault spec, on the door scenario
+    const std::string door = std::string(scenario_dir) + "/door.xml";
+    if (iws_scenario* sc = iws_scenario_load(door.c_str(), &err)) {
+      const std::string spec(text, strnlen(text, size));
+      if (iws_scenario_add_fault(sc, spec.c_str(), "fuzz", &err) == IWS_OK) {
+        const iws_fault f = iws_scenario_fault(sc, iws_scenario_fault_count(sc) - 1);
+        if (!(f.to > f.from) || f.robot < 1 || f.kind < IWS_FAULT_STUCK || f.kind > IWS_FAULT_BOARD_SILENT)
+          __builtin_trap();  // accepted means within its documented ranges
+      }
+      iws_scenario_destroy(sc);
+    }
+  }
+  if (iws_scenario* sc = iws_scenario_load_buffer(text, size, "fuzz", scenario_dir, &err)) {
+    iws_world* w = nullptr;
+    if (iws_scenario_create_world(sc, nullptr, &w, &err) == IWS_OK) {
+      for (int k = 0; k < 2; ++k) iws_world_step(w);
+      iws_world_destroy(w);
+    }
+    for (int i = 0; i < iws_scenario_fault_count(sc); ++i) (void)iws_scenario_fault(sc, i);
+    iws_scenario_destroy(sc);
+  }
   // iwsimd's messages: roots, Actions, viewer bodies and removals.
   std::string root, body;
   iwsd::parse_root(text, size, &root);

@@ -50,10 +50,12 @@ for t in $targets; do
   mkdir -p "$corpus"
   if [ "$t" = fuzz_parsers ]; then
     find "$src/tests/data" "$src/maps" -name '*.xml' -size -64k -exec cp -t "$corpus" {} +
-    find "$src/tests/fuzz/regressions" "$src/tests/fuzz/seeds/actions" -maxdepth 1 -type f -exec cp -t "$corpus" {} +
+    find "$src/tests/fuzz/regressions" "$src/tests/fuzz/seeds/actions" "$src/tests/fuzz/seeds/faults" \
+      -maxdepth 1 -type f -exec cp -t "$corpus" {} +
   else
     cp -t "$corpus" "$src"/tests/fuzz/seeds/lcm/* "$src"/tests/fuzz/regressions/lcm/*
   fi
+  export IWSIM_FUZZ_SCENARIO_DIR=$src/maps/scenarios
   echo "== $t: $runs inputs"
   "$scratch/$t" -seed=1 -artifact_prefix="$scratch/$t-" -runs="$runs" -max_len=8192 -timeout=10 \
     -rss_limit_mb=2048 "$corpus" 2>&1 | tail -n 3

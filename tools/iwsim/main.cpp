@@ -44,8 +44,9 @@ static int dispatch(int argc, char** argv) {
   if (!std::strcmp(cmd, "map")) {
     if (argc >= 3 && !std::strcmp(argv[2], "check")) return iwcli::cmd_map_check(argc - 3, argv + 3);
     if (argc >= 3 && !std::strcmp(argv[2], "info")) return iwcli::cmd_map_info(argc - 3, argv + 3);
-    std::fprintf(stderr, "usage: iwsim map check FILE... | iwsim map info FILE [--json]\n");
-    return argc >= 3 && !std::strcmp(argv[2], "--help") ? 0 : 2;
+    const bool help = argc >= 3 && !std::strcmp(argv[2], "--help");
+    std::fprintf(help ? stdout : stderr, "usage: iwsim map check FILE... | iwsim map info FILE [--json]\n");
+    return help ? 0 : 2;
   }
   if (!std::strcmp(cmd, "trace")) return iwcli::cmd_trace(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "bench")) return iwcli::cmd_bench(argc - 2, argv + 2);

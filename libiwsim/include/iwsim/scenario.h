@@ -62,6 +62,10 @@ typedef struct iws_fault {
 } iws_fault;
 
 IWS_API iws_scenario* iws_scenario_load(const char* path, iws_error* err);
+/** A scenario from memory (`len` bytes, at most IWS_MAX_FILE_BYTES); `source` names it in
+ *  messages; a relative Map is looked for in `base_dir` (NULL: the working directory). */
+IWS_API iws_scenario* iws_scenario_load_buffer(const char* data, size_t len, const char* source,
+                                               const char* base_dir, iws_error* err);
 IWS_API void iws_scenario_destroy(iws_scenario* sc);
 
 IWS_API const char* iws_scenario_name(const iws_scenario* sc);
