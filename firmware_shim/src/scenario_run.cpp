@@ -11,10 +11,11 @@
 
 namespace {
 
-void set_error(iws_error* err, iws_status st, const std::string& msg) {
-  if (!err) return;
-  err->status = st;
-  std::snprintf(err->message, sizeof err->message, "%s", msg.c_str());
+// "joystick, avoid, door": the registry's names, for a message.
+std::string registered_names() {
+  std::string names;
+  for (int k = 0; k < iwh_firmware_count(); ++k) names += (k ? ", " : "") + std::string(iwh_firmware_name(k));
+  return names.empty() ? std::string("none") : names;
 }
 
 struct Progress {
@@ -57,7 +58,7 @@ iwh_run_options iwh_run_options_default(void) { return iwh_run_options{0, 0, -1,
 
 iwh_sim* iwh_scenario_start(const iws_scenario* sc, const iwh_run_options* opts, iws_error* err) {
   if (!sc) {
-    set_error(err, IWS_ERR_ARGUMENT, "iwh_scenario_start: NULL scenario");
+    iws_error_set(err, IWS_ERR_ARGUMENT, "iwh_scenario_start: NULL scenario");
     return nullptr;
   }
   iws_scenario_world_options wo{0, 0, -1, 0};
@@ -75,23 +76,18 @@ iwh_sim* iwh_scenario_start(const iws_scenario* sc, const iwh_run_options* opts,
     if (!*name || (opts && opts->external_robot == id)) continue;
     iwh_firmware_main fw = iwh_firmware_find(name);
     if (!fw) {
-      set_error(err, IWS_ERR_VALUE,
-                std::string(iws_scenario_robot_firmware_at(sc, id)) + ": robot " + std::to_string(id) +
-                    ": no firmware named \"" + name + "\" (registered: " +
-                    [] {
-                      std::string names;
-                      for (int k = 0; k < iwh_firmware_count(); ++k)
-                        names += (k ? ", " : "") + std::string(iwh_firmware_name(k));
-                      return names.empty() ? std::string("none") : names;
-                    }() +
-                    "; nor a symbol of a --firmware-lib)");
+      iws_error_set(err, IWS_ERR_VALUE,
+                    "%s: robot %d: no firmware named \"%s\" (registered: %s; nor a symbol of a "
+                    "--firmware-lib)",
+                    iws_scenario_robot_firmware_at(sc, id), id, name, registered_names().c_str());
       iwh_sim_destroy(sim);
       return nullptr;
     }
     char params[8192];
-    if (iws_scenario_firmware_params(sc, id, params, sizeof params) < 0 ||
-        iwh_sim_attach(sim, id, fw, params, err) != IWS_OK) {
-      if (err && err->status == IWS_OK) set_error(err, IWS_ERR_LIMIT, "robot parameters too long");
+    const bool fits = iws_scenario_firmware_params(sc, id, params, sizeof params) >= 0;
+    if (!fits) iws_error_set(err, IWS_ERR_LIMIT, "robot %d: its firmware parameters are over %zu bytes", id,
+                             sizeof params);
+    if (!fits || iwh_sim_attach(sim, id, fw, params, err) != IWS_OK) {
       iwh_sim_destroy(sim);
       return nullptr;
     }
