@@ -89,8 +89,8 @@ iws_status iws_robot_def_check(const iws_robot_def* d, iws_error* err) {
   if (!d) return fail(err, IWS_ERR_ARGUMENT, "robot definition is NULL");
   if (std::memchr(d->name, '\0', sizeof d->name) == nullptr)
     return fail(err, IWS_ERR_VALUE, "Name is longer than %d characters", IWS_MAX_NAME);
-  if (d->id < 0 || d->id > 65535)
-    return fail(err, IWS_ERR_VALUE, "Id %d is outside [0, 65535]", d->id);
+  if (d->id < 0 || d->id > IWS_MAX_ROBOTS)
+    return fail(err, IWS_ERR_VALUE, "Id %d is outside [0, %d]", d->id, IWS_MAX_ROBOTS);
   const int type = iws::enum_value(d->type);
   if (type != IWS_ROBOT_SIMULATED && type != IWS_ROBOT_REAL && type != IWS_ROBOT_DOOR)
     return fail(err, IWS_ERR_VALUE, "Type %d is none of Simulated, Real, Door", type);

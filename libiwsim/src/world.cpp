@@ -88,12 +88,33 @@ size_t cells_bound(double extent, double cell, const iws::GridShape& grid) {
 
 // SensorLanes::model points into defs, whose elements move when one is inserted or erased; ids
 // follows models.
-void relink_models(iws_world* w) {
+// Points each model at its definition's sensor models, from index `from` on (the vectors are
+// reserved for max_robots at creation, so nothing before an insertion moves).
+void relink_models(iws_world* w, size_t from = 0) {
   w->ids.resize(w->models.size());
-  for (size_t i = 0; i < w->models.size(); ++i) {
+  for (size_t i = from; i < w->models.size(); ++i) {
     iws::RobotModel& m = w->models[i];
     w->ids[i] = m.id;
     for (int k = 0; k < m.sensor_count; ++k) m.lanes.model[k] = &w->defs[i].sensors[k].model;
+  }
+}
+
+// One robot's share of the dynamic index: its indexed box and the list entries it may need.
+void fit_robot(iws_world* w, iws::RobotModel& m) {
+  const double cell = w->bodies.shape().cell;
+  // One step moves a body by at most MaxSpeed * dt; half a cell more is ample for the box
+  // around both bodies. A Real robot that jumps farther is indexed by its two bodies.
+  m.union_extent = std::hypot(m.width, m.height) + 0.5 * cell;
+  m.cells_bound = cells_bound(m.union_extent, cell, w->bodies.shape());
+  w->body_items += 2 * (size_t)m.cells_bound;
+}
+
+// The storage the step fills, reserved outside it: grown geometrically, so adding n robots one
+// by one costs O(n) in all.
+void reserve_body_items(iws_world* w) {
+  if (w->body_items > w->body_items_reserved) {
+    w->body_items_reserved = std::max(w->body_items, 2 * w->body_items_reserved);
+    w->bodies.reserve_items(w->body_items_reserved);
   }
 }
 
@@ -124,17 +145,35 @@ void refit_indexes(iws_world* w, bool rebuild) {
     while ((double)dyn.nx * dyn.ny > iws::StaticIndex::kMaxCells)
       dyn = iws::GridShape::over(w->width, w->height, cell *= 2);
     w->bodies.reset(dyn);
+    w->placement.valid = false;
   }
-  const double cell = w->bodies.shape().cell;
-  size_t reserved = 0;
-  for (iws::RobotModel& m : w->models) {
-    // One step moves a body by at most MaxSpeed * dt; half a cell more is ample for the box
-    // around both bodies. A Real robot that jumps farther is indexed by its two bodies.
-    m.union_extent = std::hypot(m.width, m.height) + 0.5 * cell;
-    m.cells_bound = cells_bound(m.union_extent, cell, w->bodies.shape());
-    reserved += 2 * m.cells_bound;
-  }
-  w->bodies.reserve_items(reserved);
+  w->body_items = 0;
+  for (iws::RobotModel& m : w->models) fit_robot(w, m);
+  reserve_body_items(w);
+}
+
+// Robot i's body where it stands.
+iws::Obb standing_body(const iws_world* w, size_t i) {
+  const iws_robot_def& d = w->defs[i];
+  const iws_robot_state& s = w->state.robots[i].pub;
+  return iws::body_at(s.x, s.y, s.dir, d.width, d.height, d.com, d.shape);
+}
+
+void place(const iws_world* w, int32_t id, const iws::Aabb& box) {
+  int ix0, iy0, ix1, iy1;
+  w->placement.shape.range(box, &ix0, &iy0, &ix1, &iy1);
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix)
+      w->placement.cells[(size_t)(iy * w->placement.shape.nx + ix)].push_back({id, box});
+}
+
+void build_placement(const iws_world* w) {
+  iws_world::Placement& p = w->placement;
+  p.shape = w->bodies.shape();
+  p.cells.assign((size_t)p.shape.ncells(), {});
+  p.seen.resize(w->ids.empty() ? 1 : (size_t)w->def.max_robots);
+  for (size_t i = 0; i < w->models.size(); ++i) place(w, w->ids[i], standing_body(w, i).box);
+  p.valid = true;
 }
 
 iws_robot_state initial_state(const iws_robot_def& d) {
@@ -215,8 +254,8 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     return fail(err, IWS_ERR_VALUE, "dt %g must be > 0 s", def->dt);
   if (!(def->message_range >= 0) || !std::isfinite(def->message_range))
     return fail(err, IWS_ERR_VALUE, "message_range %g must be >= 0 m", def->message_range);
-  if (def->max_robots < 1 || def->max_robots > 65535)
-    return fail(err, IWS_ERR_VALUE, "max_robots %d is outside [1, 65535]", def->max_robots);
+  if (def->max_robots < 1 || def->max_robots > IWS_MAX_ROBOTS)
+    return fail(err, IWS_ERR_VALUE, "max_robots %d is outside [1, %d]", def->max_robots, IWS_MAX_ROBOTS);
   if (!(def->cell_size > 0) || !std::isfinite(def->cell_size))
     return fail(err, IWS_ERR_VALUE, "cell_size %g must be > 0 m", def->cell_size);
   try {
@@ -258,11 +297,16 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
   if ((int)w->models.size() >= w->def.max_robots)
     return fail(err, IWS_ERR_LIMIT, "the world is full (%d robots)", w->def.max_robots);
   if (d.id == 0) {
-    d.id = 1;
-    for (const iws::RobotModel& m : w->models) {  // ascending: the first gap
-      if (m.id != d.id) break;
-      ++d.id;
+    // The lowest free id: ids are ascending and distinct, so ids[i] == i + 1 holds for a prefix
+    // and the first gap is where it stops holding (n + 1 when there is none).
+    const std::vector<int32_t>& ids = w->ids;
+    size_t lo = 0, hi = ids.size();
+    while (lo < hi) {
+      const size_t mid = lo + (hi - lo) / 2;
+      if (ids[mid] == (int32_t)mid + 1) lo = mid + 1;
+      else hi = mid;
     }
+    d.id = (int)lo + 1;
   } else if (w->index_of(d.id) >= 0) {
     return fail(err, IWS_ERR_VALUE, "robot Id %d is taken", d.id);
   }
@@ -292,12 +336,18 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     std::memset(&s, 0, sizeof s);
     s.pub = initial_state(d);
     s.rng = iws::Rng::seeded(w->def.seed, (uint64_t)d.id);
-    size_t at = 0;
-    while (at < w->models.size() && w->models[at].id < d.id) ++at;
+    const size_t at = (size_t)(std::lower_bound(w->ids.begin(), w->ids.end(), d.id) - w->ids.begin());
+    const bool rebuild = m.sense_radius > w->sensing.reach || m.near_radius > w->near_reach;
     w->models.insert(w->models.begin() + (long)at, m);
     w->defs.insert(w->defs.begin() + (long)at, d);
-    relink_models(w);
-    refit_indexes(w, m.sense_radius > w->sensing.reach || m.near_radius > w->near_reach);
+    w->ids.insert(w->ids.begin() + (long)at, d.id);
+    relink_models(w, at);
+    if (rebuild) {
+      refit_indexes(w, true);
+    } else {
+      fit_robot(w, w->models[at]);
+      reserve_body_items(w);
+    }
     w->state.robots.insert(w->state.robots.begin() + (long)at, s);
     iws::Inbox empty;
     empty.count = empty.bytes = 0;
@@ -305,10 +355,62 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     w->scratch.resize(w->models.size());
     w->views.resize(w->models.size());
     w->bodies_valid = false;
+    if (w->placement.valid) place(w, d.id, standing_body(w, at).box);
   } catch (const std::bad_alloc&) {
+    w->placement.valid = false;
     return fail(err, IWS_ERR_MEMORY, "out of memory adding a robot");
   }
   if (out_id) *out_id = d.id;
+  return IWS_OK;
+}
+
+iws_status iws_world_add_robots(iws_world* w, const iws_robot_def* defs, int n, int* out_ids,
+                                iws_error* err) {
+  if (!w || (!defs && n > 0) || n < 0) return fail(err, IWS_ERR_ARGUMENT, "iws_world_add_robots: bad arguments");
+  if ((size_t)n > (size_t)w->def.max_robots - w->models.size())
+    return fail(err, IWS_ERR_LIMIT, "%d robots do not fit: the world holds %zu of %d", n,
+                w->models.size(), w->def.max_robots);
+  try {
+    // All or none: every definition and the explicit ids are checked before anything is added.
+    std::vector<int32_t> given;
+    for (int k = 0; k < n; ++k) {
+      iws_robot_def d = defs[k];
+      if (d.sensor_count == 0) iws_robot_def_default_sensors(&d);
+      const iws_status st = iws_robot_def_check(&d, err);
+      if (st != IWS_OK) {
+        if (err) {
+          char msg[sizeof err->message];
+          std::snprintf(msg, sizeof msg, "%s", err->message);
+          fail(err, st, "robot %d of %d: %s", k, n, msg);
+        }
+        return st;
+      }
+      if (d.id != 0) {
+        if (w->index_of(d.id) >= 0) return fail(err, IWS_ERR_VALUE, "robot %d of %d: Id %d is taken", k, n, d.id);
+        given.push_back(d.id);
+      }
+    }
+    std::sort(given.begin(), given.end());
+    for (size_t k = 1; k < given.size(); ++k)
+      if (given[k] == given[k - 1]) return fail(err, IWS_ERR_VALUE, "Id %d is given twice", given[k]);
+    // Explicit ids first, so a robot with id 0 never takes an id the batch names.
+    std::vector<int> ids((size_t)n, 0);
+    std::vector<int> added;
+    added.reserve((size_t)n);
+    for (int pass = 0; pass < 2; ++pass)
+      for (int k = 0; k < n; ++k) {
+        if ((defs[k].id != 0) != (pass == 0)) continue;
+        const iws_status st = iws_world_add_robot(w, &defs[k], &ids[(size_t)k], err);
+        if (st != IWS_OK) {  // only out of memory gets here: take back what was added
+          for (int id : added) iws_world_remove_robot(w, id);
+          return st;
+        }
+        added.push_back(ids[(size_t)k]);
+      }
+    if (out_ids) std::copy(ids.begin(), ids.end(), out_ids);
+  } catch (const std::bad_alloc&) {
+    return fail(err, IWS_ERR_MEMORY, "out of memory adding robots");
+  }
   return IWS_OK;
 }
 
@@ -324,6 +426,7 @@ iws_status iws_world_remove_robot(iws_world* w, int id) {
   w->scratch.resize(w->models.size());
   w->views.resize(w->models.size());
   w->bodies_valid = false;
+  w->placement.valid = false;
   return IWS_OK;
 }
 
@@ -384,6 +487,7 @@ iws_status iws_world_place(iws_world* w, int id, double x, double y, double dir)
   s.pub.motor_out[0] = s.pub.motor_out[1] = 0;
   s.has_cmd = 0;
   w->bodies_valid = false;
+  w->placement.valid = false;
   return IWS_OK;
 }
 
@@ -441,11 +545,23 @@ extern "C" int iws_world_pose_is_free(const iws_world* w, const iws_robot_def* d
   if (iws::touches_limits(w->width, w->height, b) ||
       iws::touches_walls(w->statics, b, nullptr, nullptr))
     return 0;
-  for (size_t i = 0; i < w->models.size(); ++i) {
-    const iws_robot_def& od = w->defs[i];
-    const iws_robot_state& os = w->state.robots[i].pub;
-    if (iws::obb_overlap(b, iws::body_at(os.x, os.y, os.dir, od.width, od.height, od.com, od.shape)))
-      return 0;
+  try {
+    if (!w->placement.valid) build_placement(w);
+  } catch (const std::bad_alloc&) {
+    w->placement.valid = false;
+    return -1;
   }
+  iws_world::Placement& p = w->placement;
+  p.seen.next();
+  int ix0, iy0, ix1, iy1;
+  p.shape.range(b.box, &ix0, &iy0, &ix1, &iy1);
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix)
+      for (const iws_world::Placement::Entry& e : p.cells[(size_t)(iy * p.shape.nx + ix)]) {
+        if (!e.box.overlaps(b.box)) continue;
+        const int i = w->index_of(e.id);
+        if (i < 0 || !p.seen.first_visit(i)) continue;
+        if (iws::obb_overlap(b, standing_body(w, (size_t)i))) return 0;
+      }
   return 1;
 }

@@ -111,6 +111,7 @@ struct iws_world {
   // Per-step scratch, sized when robots are added (never inside a step).
   iws::BigVector<iws::RobotScratch> scratch;
   iws::DynamicIndex bodies;
+  size_t body_items = 0, body_items_reserved = 0;  // list entries the bodies may need; reserved
   // scratch[i].next again, compactly, as the sensor scan reads it (it looks up every nearby body).
   iws::BigVector<iws::BodyView> views;
   iws::Stamps edge_seen, polygon_seen, robot_seen;
@@ -122,6 +123,22 @@ struct iws_world {
   // four per robot, the most one robot can gather.
   iws::NearSet near;
   std::vector<int32_t> speakers;
+
+  // iws_world_pose_is_free's index of the robots' bodies where they stand: cells of robot ids,
+  // built on the first query after a change that moves bodies (a step, a pose set, a removal,
+  // a restore, an index rebuild), then kept up by iws_world_add_robot, so placing n robots with
+  // a check before each costs O(n) in all, not O(n^2).
+  struct Placement {
+    bool valid = false;
+    iws::GridShape shape;
+    struct Entry {
+      int32_t id;
+      iws::Aabb box;  // its body's box: most candidates stop here
+    };
+    std::vector<std::vector<Entry>> cells;
+    iws::Stamps seen;
+  };
+  mutable Placement placement;
 
   int index_of(int id) const;  // -1 when absent
 };

@@ -217,6 +217,7 @@ iws_status iws_world_restore(iws_world* w, const void* buf, size_t len, iws_erro
   }
   w->state = std::move(copy);
   w->bodies_valid = false;
+  w->placement.valid = false;
   return IWS_OK;
 }
 

@@ -354,6 +354,7 @@ void deliver_messages(iws_world& w) {
 extern "C" void iws_world_step(iws_world* w) {
   using namespace iws;
   if (!w) return;
+  w->placement.valid = false;  // bodies move: iws_world_pose_is_free indexes them again
   const size_t n = w->models.size();
   for (size_t i = 0; i < n; ++i) {
     const RobotModel& d = w->models[i];

@@ -113,6 +113,10 @@ def test_bench_json_reports_every_case(iwsim):
         if c["case"] != "slalom-fw":
             assert c["best_chunk_steps_per_second"] >= c["median_chunk_steps_per_second"] > 0
     assert [c["robots"] for c in out["cases"]] == [1, 100, 1000, 1]
+    # The large cases run when named; the build time is reported (a figure, not a limit).
+    big = json.loads(iwsim("bench", "--json", "--steps", "2", "--case", "crowd-10k", check=0).stdout)
+    (c,) = big["cases"]
+    assert c["robots"] == 10000 and c["steps"] == 2 and c["build_seconds"] > 0 and len(c["hash"]) == 16
 
 
 SLALOM = "maps/scenarios/liacc_slalom.xml"

@@ -39,21 +39,23 @@ bool add(Case* c, iws_robot_def def, std::string* err) {
   return true;
 }
 
-bool crowd(const std::string& maps, uint64_t seed, int n, Case* out, std::string* err) {
-  if (!make_world(maps + "/generated/crowd_world.xml", seed, n, out, err)) return false;
+// Chairs placed on a lattice of spots `spacing` m apart from (4.5, 4.5) m, `side` by `side`,
+// visited in a fixed shuffled order so they spread out; a spot whose chair would touch something
+// is passed over (iws_world_pose_is_free, against the chairs placed so far).
+bool crowd(const std::string& lab, uint64_t seed, int n, double spacing, int side, Case* out,
+           std::string* err) {
+  if (!make_world(lab, seed, n, out, err)) return false;
   iws_robot_def chair = iws_robot_def_prototype(IWS_PRESET_SRF08);
   // Crowd chairs carry what a real chair has: sonars and encoders, no compass or GPS. Their
   // SRF08s are set to 3 m with the part's range register (the default is 6 m).
   chair.nav.sensors = 0;
   for (int k = 0; k < chair.sensor_count; ++k) chair.sensors[k].model.max_range = 3.0;
-  // Candidate spots on a 4 m lattice, visited in a fixed shuffled order so chairs spread out.
   std::vector<std::pair<uint64_t, int>> spots;
-  const int side = 49;
   for (int k = 0; k < side * side; ++k) spots.push_back({mix((uint64_t)k), k});
   std::sort(spots.begin(), spots.end());
   for (const auto& s : spots) {
     if ((int)out->ids.size() == n) break;
-    double x = 4.0 + 4.0 * (s.second % side) + 0.5, y = 4.0 + 4.0 * (s.second / side) + 0.5;
+    double x = 4.0 + spacing * (s.second % side) + 0.5, y = 4.0 + spacing * (s.second / side) + 0.5;
     double dir = (double)(s.first % 360) * (3.14159265358979323846 / 180.0) - 3.14159265358979;
     if (iws_world_pose_is_free(out->world, &chair, x, y, dir) != 1) continue;
     chair.x = x;
@@ -76,6 +78,8 @@ const std::vector<std::string>& case_names() {
   return names;
 }
 
+
+
 bool build_case(const std::string& name, const std::string& maps, uint64_t seed, Case* out,
                 std::string* err) {
   if (name == "liacc-1") {
@@ -85,8 +89,15 @@ bool build_case(const std::string& name, const std::string& maps, uint64_t seed,
     chair.y = 6.1;
     return add(out, chair, err);
   }
-  if (name == "crowd-100") return crowd(maps, seed, 100, out, err);
-  if (name == "crowd-1000") return crowd(maps, seed, 1000, out, err);
+  // crowd-100 and -1000: spots 4 m apart in the 200 m hall. crowd-10k: 1.7 m apart in the same
+  // hall (10,000 chairs, 4 m^2 each); crowd-100k: the same in the 640 m hall, which has as many
+  // walls per area (tools/gen_world.py --size 640).
+  const std::string hall = maps + "/generated/crowd_world.xml";
+  if (name == "crowd-100") return crowd(hall, seed, 100, 4.0, 49, out, err);
+  if (name == "crowd-1000") return crowd(hall, seed, 1000, 4.0, 49, out, err);
+  if (name == "crowd-10k") return crowd(hall, seed, 10000, 1.7, 113, out, err);
+  if (name == "crowd-100k")
+    return crowd(maps + "/generated/crowd_world_640.xml", seed, 100000, 1.7, 371, out, err);
   *err = "unknown case '" + name + "'";
   return false;
 }

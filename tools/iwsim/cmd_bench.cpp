@@ -68,6 +68,8 @@ long default_steps(const std::string& name) {
   if (name == "slalom-fw") return 200000;
   if (name == "liacc-1") return 400000;
   if (name == "crowd-100") return 20000;
+  if (name == "crowd-10k") return 200;
+  if (name == "crowd-100k") return 20;
   return 2000;
 }
 
@@ -77,7 +79,8 @@ int cmd_bench(int argc, char** argv) {
   Args args("iwsim bench",
             "usage: iwsim bench [--json] [--case NAME]... [--steps N]\n"
             "  the speed of named cases (a benchmark: figures, no pass or fail)\n"
-            "cases: liacc-1 crowd-100 crowd-1000 slalom-fw\n",
+            "cases: liacc-1 crowd-100 crowd-1000 slalom-fw (the default: all four)\n"
+            "       crowd-10k crowd-100k (only when named: 0.25 and 2.5 GB of memory)\n",
             {{"json", false}, {"case", true}, {"steps", true}});
   if (!args.parse(argc, argv)) return args.exit_code();
   if (!args.positional().empty()) return args.fail("unexpected argument '%s'", args.positional()[0]);
@@ -118,10 +121,12 @@ int cmd_bench(int argc, char** argv) {
     }
     Case c;
     std::string err;
+    const auto built0 = Clock::now();
     if (!build_case(name, maps_dir(), 1, &c, &err)) {
       std::fprintf(stderr, "iwsim bench: %s\n", err.c_str());
       return 2;
     }
+    const double build_secs = seconds_since(built0);  // the map, and each chair checked and added
     const long steps = steps_override > 0 ? steps_override : default_steps(name);
     const double dt = iws_world_get_def(c.world)->dt;
     for (long s = 0; s < steps / 20; ++s) {  // warm-up, excluded from the timing
@@ -155,13 +160,13 @@ int cmd_bench(int argc, char** argv) {
     out.key("times_real_time").num(sps * dt);
     out.key("robot_steps_per_second").num(sps * (double)c.ids.size());
     out.key("best_chunk_steps_per_second").num(best).key("median_chunk_steps_per_second").num(median);
-    out.key("blocked_moves").integer((long long)k.blocked_moves);
+    out.key("blocked_moves").integer((long long)k.blocked_moves).key("build_seconds").num(build_secs);
     out.key("hash").hex64(hash).end_object();
     if (!json)
       std::printf("%-11s %5zu robots %8ld steps %8.3f s %12.0f steps/s %10.0fx real time  "
-                  "hash %016llx  (chunks: best %.0f, median %.0f steps/s)\n",
+                  "hash %016llx  (chunks: best %.0f, median %.0f steps/s; built in %.2f s)\n",
                   name.c_str(), c.ids.size(), steps, secs, sps, sps * dt,
-                  (unsigned long long)hash, best, median);
+                  (unsigned long long)hash, best, median, build_secs);
   }
   out.end_array().end_object();
   if (json) std::printf("%s\n", out.text().c_str());

@@ -76,6 +76,8 @@ typedef struct iws_vec2 {
 /** Size limits, stated once. Files larger than IWS_MAX_FILE_BYTES are refused unread. */
 #define IWS_MAX_FILE_BYTES (4u * 1024u * 1024u)
 #define IWS_MAX_SENSORS 32          /* proximity sensors per robot */
+#define IWS_MAX_ROBOTS 1048576      /* robots in one world, and the largest robot Id: at about
+                                       24 KB a robot, 2^20 robots need some 25 GB */
 #define IWS_MAX_NAME 20             /* robot and map name length, characters, excluding the NUL */
 #define IWS_MAX_CORNERS 4096        /* corners of one wall */
 #define IWS_MAX_MAP_CORNERS 262144  /* corners of all a map's walls together */

@@ -36,7 +36,7 @@ typedef struct iws_world_def {
   uint64_t seed;         /* seeds every noise stream. Default 1 */
   int noise;             /* 1: noise as each sensor defines it; 0: every noise off. Default 1 */
   double message_range;  /* m: a message reaches robots whose centre is within it. Default 8 */
-  int max_robots;        /* capacity, fixed at creation, 1..65535. Default 64 */
+  int max_robots;        /* capacity, fixed at creation, 1..IWS_MAX_ROBOTS. Default 64 */
   double cell_size;      /* m, > 0: spatial index cell, a hint: doubled as needed to keep the
                             index under 2^20 cells. Results never depend on it. Default 2 */
 } iws_world_def;
@@ -54,6 +54,11 @@ IWS_API void iws_world_destroy(iws_world* world);
  *  collision in the next step. */
 IWS_API iws_status iws_world_add_robot(iws_world* world, const iws_robot_def* def, int* out_id,
                                        iws_error* err);
+/** Adds n robots at once, all or none: every definition is checked first (and the ids together:
+ *  none taken, none twice), then all are added; out_ids (may be NULL) gets their ids. Adding
+ *  costs amortised constant time per robot when ids are 0 or ascending past the world's. */
+IWS_API iws_status iws_world_add_robots(iws_world* world, const iws_robot_def* defs, int n,
+                                        int* out_ids, iws_error* err);
 IWS_API iws_status iws_world_remove_robot(iws_world* world, int id);
 IWS_API int iws_world_robot_count(const iws_world* world);
 /** Ids of the robots in ascending order; returns the count (writes at most cap). */
