@@ -16,6 +16,10 @@ namespace {
 
 using namespace scan;
 
+// m: added to the last readings' reach for the first pass's radius (bodies move a few cm a step;
+// a little more keeps a sensor whose nearest thing moved off from needing another pass).
+constexpr double kPredictionMargin = 0.35;
+
 // Gathers the wall edges and the edges of other bodies that any sensor of robot i could see:
 // everything whose box meets the square of side 2 * radius around its centre, and `within` (the
 // sensors' sectors). Appends without branches (write slot n, then n += keep), since whether a
@@ -216,9 +220,11 @@ double nearest_disc2(const NearSet& ns, const SensorColumns& c, int k, double be
 
 #if IWS_X86_SIMD
 
-// The exact distance of every candidate of every cone sensor, in batches of eight (one AVX-512
-// pass or two AVX2 ones), folded into best2 (the same minimum as nearest_segment2's: over all
-// candidates instead of the unpruned ones).
+// The cone sensors' exact distances, in batches of eight (one AVX-512 pass or two AVX2 ones),
+// folded into best2: first each sensor's candidate with the nearest box, then only the candidates
+// whose box is nearer than that sensor's best so far (a box's distance bounds its segment's from
+// below, so a candidate whose box is not nearer cannot lower the minimum). The same minimum as
+// nearest_segment2's, bit for bit.
 void cone_segments_wide(const NearSet& ns, const SensorColumns& c, const SensorLanes& g, int count,
                         const bool* skip, NearSet::Width width, double* best2) {
   PairBatch b;
@@ -236,19 +242,34 @@ void cone_segments_wide(const NearSet& ns, const SensorColumns& c, const SensorL
     }
     b.n = 0;
   };
+  auto push = [&](int k, int32_t j) {
+    const Vec& a = ns.a[(size_t)j];
+    const Vec& e = ns.b[(size_t)j];
+    const int lane = b.n++;
+    b.px[lane] = c.px[k], b.py[lane] = c.py[k], b.rx[lane] = c.rx[k], b.ry[lane] = c.ry[k];
+    b.lx[lane] = c.lx[k], b.ly[lane] = c.ly[k];
+    b.ax[lane] = a.x(), b.ay[lane] = a.y(), b.bx[lane] = e.x(), b.by[lane] = e.y();
+    b.sensor[lane] = k;
+    if (b.n == PairBatch::kSize) flush();
+  };
+  int32_t first[IWS_MAX_SENSORS];
   for (int k = 0; k < count; ++k) {
-    if ((skip && skip[k]) || g.geometry[k] != IWS_GEOMETRY_CONE) continue;
+    first[k] = -1;
+    if ((skip && skip[k]) || g.geometry[k] != IWS_GEOMETRY_CONE || c.count[k] == 0) continue;
+    const double* cb = &ns.cand_bound[ns.list_at(k)];
+    int32_t f = 0;
+    for (int32_t q = 1; q < c.count[k]; ++q) f = cb[q] < cb[f] ? q : f;
+    first[k] = f;
+    push(k, ns.cand[ns.list_at(k) + (size_t)f]);
+  }
+  if (b.n > 0) flush();
+  for (int k = 0; k < count; ++k) {
+    if (first[k] < 0) continue;
     const int32_t* cj = &ns.cand[ns.list_at(k)];
-    for (int32_t q = 0; q < c.count[k]; ++q) {
-      const Vec& a = ns.a[(size_t)cj[q]];
-      const Vec& e = ns.b[(size_t)cj[q]];
-      const int lane = b.n++;
-      b.px[lane] = c.px[k], b.py[lane] = c.py[k], b.rx[lane] = c.rx[k], b.ry[lane] = c.ry[k];
-      b.lx[lane] = c.lx[k], b.ly[lane] = c.ly[k];
-      b.ax[lane] = a.x(), b.ay[lane] = a.y(), b.bx[lane] = e.x(), b.by[lane] = e.y();
-      b.sensor[lane] = k;
-      if (b.n == PairBatch::kSize) flush();
-    }
+    const double* cb = &ns.cand_bound[ns.list_at(k)];
+    const double bound = best2[k];  // the first candidate's exact distance
+    for (int32_t q = 0; q < c.count[k]; ++q)
+      if (q != first[k] && cb[q] < bound) push(k, cj[q]);
   }
   if (b.n > 0) flush();
 }
@@ -304,18 +325,16 @@ void NearSet::reserve(size_t segments, size_t discs) {
   disc_box.resize(discs);
 }
 
-// Every sensor's nearest distance, exact. With near_radius < sense_radius, a first pass over what
-// lies within near_radius of the centre settles each sensor whose answer d has d <= near_radius -
-// |mount|: anything not gathered lies wholly outside the square of half-side near_radius, hence
-// farther than near_radius from the centre and than d from the apex, so it cannot be nearer. The
-// others are scanned again over everything within sense_radius. A minimum over a superset holding
-// every candidate that could win is the same minimum, bit for bit.
+// Every sensor's nearest distance, exact, in up to three passes of growing radius: each settles the
+// sensors whose answer d has d <= radius - |mount| (anything not gathered lies wholly outside the
+// square of half-side radius, hence farther than d from the apex, so it cannot be nearer), and
+// the next scans the others again over more. A minimum over a superset holding every candidate
+// that could win is the same minimum, bit for bit.
 void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& pos, const Vec& u,
                       const Vec& v, double* dist2) {
   SensorColumns c;
   place(m, w.near.width, pos, u, v, &c);
-  bool settled[IWS_MAX_SENSORS];
-  const bool two_pass = m.near_radius < m.sense_radius;
+  bool settled[IWS_MAX_SENSORS] = {};
   // What the sensors' sectors cover: nothing outside can be a candidate of any of them.
   auto sectors = [&](const bool* skip) {
     Aabb u{INFINITY, INFINITY, -INFINITY, -INFINITY};
@@ -324,21 +343,39 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
         u = Aabb{min2(u.x0, c.x0[k]), min2(u.y0, c.y0[k]), max2(u.x1, c.x1[k]), max2(u.y1, c.y1[k])};
     return u;
   };
-  if (two_pass) {
-    gather_near(w, i, pos, m.near_radius, sectors(nullptr));
-    scan_all(w.near, m, c, u, v, nullptr, dist2);
+  // The passes' radii, ascending, the last the whole reach. A first radius predicted from the
+  // last readings (where the nearest things were a step ago, plus what a step can move) makes a
+  // dense crowd cost about what a sparse one does: most sensors settle on the few bodies nearest.
+  // The radii choose only how much is gathered, never the answer.
+  double radii[3];
+  int passes = 0;
+  const iws_robot_state& last = w.state.robots[i].pub;
+  double predicted = 0;
+  for (int k = 0; k < m.sensor_count && predicted >= 0; ++k) {
+    const double d = last.proximity[k].distance;
+    predicted = d >= 0 ? max2(predicted, d + m.lanes.at(SensorLanes::kMountDistance, k)) : -1;
+  }
+  predicted += kPredictionMargin;
+  if (predicted > kPredictionMargin && predicted < 0.75 * m.near_radius) radii[passes++] = predicted;
+  if (m.near_radius < m.sense_radius) radii[passes++] = m.near_radius;
+  radii[passes++] = m.sense_radius;
+  for (int p = 0; p < passes; ++p) {
+    const bool* skip = p > 0 ? settled : nullptr;
+    gather_near(w, i, pos, radii[p], sectors(skip));
+    scan_all(w.near, m, c, u, v, skip, dist2);
+    if (p + 1 == passes) break;
+    // Settled: an answer d with d <= radius - |mount|. Anything not gathered lies wholly outside
+    // the square of half-side `radius`, hence farther than d from the apex: it cannot be nearer.
     bool all = true;
     for (int k = 0; k < m.sensor_count; ++k) {
+      if (settled[k]) continue;
       // A nanometre of margin for the rounding of the rotated mount and of the boxes.
-      const double sure = m.near_radius - m.lanes.at(SensorLanes::kMountDistance, k) - 1e-9;
+      const double sure = radii[p] - m.lanes.at(SensorLanes::kMountDistance, k) - 1e-9;
       settled[k] = sure > 0 && dist2[k] <= sure * sure;
       all = all && settled[k];
     }
     if (all) return;
   }
-  // The second pass gathers only what the sectors of the sensors still open reach.
-  gather_near(w, i, pos, m.sense_radius, sectors(two_pass ? settled : nullptr));
-  scan_all(w.near, m, c, u, v, two_pass ? settled : nullptr, dist2);
 }
 
 void set_lanes(RobotModel* m, const iws_robot_def& d) {
