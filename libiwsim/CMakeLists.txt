@@ -28,7 +28,8 @@ set(IWSIM_SOURCES
   src/scan_avx512.cpp
   src/world_state_io.cpp
   src/rng.cpp
-  src/scenario.cpp)
+  src/scenario.cpp
+  src/step_pool.cpp)
 
 add_library(iwsim_objects OBJECT ${IWSIM_SOURCES})
 set_target_properties(iwsim_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
@@ -54,8 +55,11 @@ foreach(t iwsim iwsim_static)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${t} PRIVATE pugixml::static)
 endforeach()
-# A C program links the static library with the C compiler: name the C++ runtime it needs.
-target_link_libraries(iwsim_static INTERFACE m stdc++)
+# A C program links the static library with the C compiler: name the C++ runtime it needs (and
+# the threads a step may run on).
+find_package(Threads REQUIRED)
+target_link_libraries(iwsim PRIVATE Threads::Threads)
+target_link_libraries(iwsim_static INTERFACE m stdc++ Threads::Threads)
 add_library(iwsim::iwsim ALIAS iwsim)
 add_library(iwsim::iwsim_static ALIAS iwsim_static)
 

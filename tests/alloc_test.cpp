@@ -73,3 +73,18 @@ TEST_CASE("alloc: 10,000 steps allocate nothing", "[alloc]") {
   CHECK(g_allocs == 0);
   CHECK(iws_world_get_counters(crowd.world).messages_delivered > 0);
 }
+
+TEST_CASE("alloc: steps on four threads allocate nothing", "[alloc][threads]") {
+  iwcli::Case crowd;
+  std::string err;
+  REQUIRE(iwcli::build_case("crowd-10k", maps_dir(), 5, &crowd, &err, 4));
+  iws_world_step(crowd.world);  // the first step after building
+  g_allocs = 0;
+  g_counting = true;
+  for (int s = 0; s < 10; ++s) {
+    iwcli::wander(crowd.world, crowd.ids);
+    iws_world_step(crowd.world);
+  }
+  g_counting = false;
+  CHECK(g_allocs == 0);
+}

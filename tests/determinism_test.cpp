@@ -190,3 +190,48 @@ TEST_CASE("determinism: the spatial index's cell size and refits never change re
   CHECK(run(2.0, true, nullptr) == ref);
   CHECK(run(11.0, true, nullptr) == ref);
 }
+
+TEST_CASE("determinism: a step on 1, 2, 3 or 8 threads gives the same world, hash for hash",
+          "[determinism][threads]") {
+  // crowd-10k: enough robots that every count here really splits them (a pass runs on the pool
+  // from 512 robots a thread). Messages too, and a snapshot's bytes.
+  std::vector<uint64_t> hashes, sizes;
+  std::vector<std::vector<unsigned char>> snaps;
+  for (int threads : {1, 2, 3, 8}) {
+    iwcli::Case c;
+    std::string err;
+    INFO(err);
+    REQUIRE(iwcli::build_case("crowd-10k", maps_dir(), 5, &c, &err, threads));
+    for (int s = 0; s < 15; ++s) {
+      iwcli::wander(c.world, c.ids);
+      iws_world_say(c.world, c.ids[(size_t)(s * 37) % c.ids.size()], "hi", 2);
+      iws_world_step(c.world);
+    }
+    hashes.push_back(iws_world_hash(c.world));
+    const iws_world_counters k = iws_world_get_counters(c.world);
+    sizes.push_back(k.blocked_moves * 1000003ull + k.messages_sent);
+    std::vector<unsigned char> snap(iws_world_snapshot(c.world, nullptr, 0));
+    REQUIRE(iws_world_snapshot(c.world, snap.data(), snap.size()) == snap.size());
+    snaps.push_back(snap);
+  }
+  for (size_t k = 1; k < hashes.size(); ++k) {
+    CHECK(hashes[k] == hashes[0]);
+    CHECK(sizes[k] == sizes[0]);
+    CHECK(snaps[k] == snaps[0]);
+  }
+}
+
+TEST_CASE("determinism: the thread count is checked", "[determinism][threads]") {
+  MapPtr map = empty_map(10, 10);
+  iws_world_def def = iws_world_def_default();
+  iws_world* w = nullptr;
+  iws_error err;
+  def.threads = 0;
+  CHECK(iws_world_create(&def, map.get(), &w, &err) == IWS_ERR_VALUE);
+  def.threads = IWS_MAX_THREADS + 1;
+  CHECK(iws_world_create(&def, map.get(), &w, &err) == IWS_ERR_VALUE);
+  def.threads = IWS_MAX_THREADS;
+  REQUIRE(iws_world_create(&def, map.get(), &w, &err) == IWS_OK);
+  iws_world_step(w);
+  iws_world_destroy(w);
+}

@@ -43,8 +43,8 @@ std::vector<iws::NearSet::Width> widths() {
 // Steps two copies of a world, one scanned plainly and one at `width`, comparing every reading
 // after every step; returns how many readings saw something.
 long compare_widths(iwcli::Case& plain, iwcli::Case& wide, iws::NearSet::Width width, int steps) {
-  plain.world->near.width = iws::NearSet::kPlain;
-  wide.world->near.width = width;
+  for (auto& t : plain.world->per_thread) t.near.width = iws::NearSet::kPlain;
+  for (auto& t : wide.world->per_thread) t.near.width = width;
   long seen = 0;
   for (int s = 0; s < steps; ++s) {
     iwcli::wander(plain.world, plain.ids);

@@ -24,8 +24,9 @@ constexpr double kPredictionMargin = 0.35;
 // everything whose box meets the square of side 2 * radius around its centre, and `within` (the
 // sensors' sectors). Appends without branches (write slot n, then n += keep), since whether a
 // box meets the square is unpredictable.
-void gather_near(iws_world& w, size_t i, const Vec& centre, double radius, const Aabb& within) {
-  NearSet& ns = w.near;
+void gather_near(const iws_world& w, ThreadScratch& ts, size_t i, const Vec& centre, double radius,
+                 const Aabb& within) {
+  NearSet& ns = ts.near;
   const Aabb box{max2(centre.x() - radius, within.x0), max2(centre.y() - radius, within.y0),
                  min2(centre.x() + radius, within.x1), min2(centre.y() + radius, within.y1)};
   size_t n = 0, nd = 0;
@@ -56,12 +57,12 @@ void gather_near(iws_world& w, size_t i, const Vec& centre, double radius, const
   // second over a long reach; the stamps take each body once.
   int ix0, iy0, ix1, iy1;
   w.bodies.shape().range(box, &ix0, &iy0, &ix1, &iy1);
-  w.robot_seen.next();
+  ts.robot_seen.next();
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
       const int c = iy * w.bodies.shape().nx + ix;
       for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
-        if ((size_t)*r == i || !w.robot_seen.first_visit(*r)) continue;
+        if ((size_t)*r == i || !ts.robot_seen.first_visit(*r)) continue;
         const BodyView& body = w.views[(size_t)*r];
         if (!body.box.overlaps(box)) continue;
         if (body.radius > 0) {
@@ -330,10 +331,10 @@ void NearSet::reserve(size_t segments, size_t discs) {
 // square of half-side radius, hence farther than d from the apex, so it cannot be nearer), and
 // the next scans the others again over more. A minimum over a superset holding every candidate
 // that could win is the same minimum, bit for bit.
-void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& pos, const Vec& u,
-                      const Vec& v, double* dist2) {
+void sensor_distances(iws_world& w, ThreadScratch& ts, size_t i, const RobotModel& m, const Vec& pos,
+                      const Vec& u, const Vec& v, double* dist2) {
   SensorColumns c;
-  place(m, w.near.width, pos, u, v, &c);
+  place(m, ts.near.width, pos, u, v, &c);
   bool settled[IWS_MAX_SENSORS] = {};
   // What the sensors' sectors cover: nothing outside can be a candidate of any of them.
   auto sectors = [&](const bool* skip) {
@@ -361,8 +362,8 @@ void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& po
   radii[passes++] = m.sense_radius;
   for (int p = 0; p < passes; ++p) {
     const bool* skip = p > 0 ? settled : nullptr;
-    gather_near(w, i, pos, radii[p], sectors(skip));
-    scan_all(w.near, m, c, u, v, skip, dist2);
+    gather_near(w, ts, i, pos, radii[p], sectors(skip));
+    scan_all(ts.near, m, c, u, v, skip, dist2);
     if (p + 1 == passes) break;
     // Settled: an answer d with d <= radius - |mount|. Anything not gathered lies wholly outside
     // the square of half-side `radius`, hence farther than d from the apex: it cannot be nearer.

@@ -88,7 +88,9 @@ void set_lanes(RobotModel* m, const iws_robot_def& d);
 
 // Every sensor's squared exact distance (+inf: nothing in its cone) of robot i, at pose `pos`
 // with unit axes u (heading) and v (left), written to dist2[0 .. sensor_count).
-void sensor_distances(iws_world& w, size_t i, const RobotModel& m, const Vec& pos, const Vec& u,
-                      const Vec& v, double* dist2);
+// `ts` is the calling step thread's scratch (world_impl.hpp).
+struct ThreadScratch;
+void sensor_distances(iws_world& w, ThreadScratch& ts, size_t i, const RobotModel& m, const Vec& pos,
+                      const Vec& u, const Vec& v, double* dist2);
 
 }  // namespace iws

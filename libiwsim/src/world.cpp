@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <system_error>
 #include <new>
 
 #include "error.hpp"
@@ -51,8 +53,10 @@ void build_statics(iws_world* w, const iws_map* map) {
   for (int k = 0; k < 4; ++k)
     w->statics.edges.push_back(iws::Edge{c[k], c[(k + 1) & 3], -1, INFINITY});
   w->statics.build(W, H, w->def.cell_size);
-  w->edge_seen.resize(w->statics.edges.size());
-  w->polygon_seen.resize(w->statics.polygons.size());
+  for (iws::ThreadScratch& t : w->per_thread) {
+    t.edge_seen.resize(w->statics.edges.size());
+    t.polygon_seen.resize(w->statics.polygons.size());
+  }
   w->beacon_occluders.resize(w->beacons.size());
   for (size_t b = 0; b < w->beacons.size(); ++b)
     for (size_t e = 0; e < w->statics.edges.size(); ++e) {
@@ -244,6 +248,7 @@ iws_world_def iws_world_def_default(void) {
   d.message_range = 8.0;
   d.max_robots = 64;
   d.cell_size = 2.0;
+  d.threads = 1;
   return d;
 }
 
@@ -258,13 +263,18 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     return fail(err, IWS_ERR_VALUE, "max_robots %d is outside [1, %d]", def->max_robots, IWS_MAX_ROBOTS);
   if (!(def->cell_size > 0) || !std::isfinite(def->cell_size))
     return fail(err, IWS_ERR_VALUE, "cell_size %g must be > 0 m", def->cell_size);
+  if (def->threads < 1 || def->threads > IWS_MAX_THREADS)
+    return fail(err, IWS_ERR_VALUE, "threads %d is outside [1, %d]", def->threads, IWS_MAX_THREADS);
+  std::unique_ptr<iws_world> owner;
   try {
-    iws_world* w = new iws_world();
+    owner.reset(new iws_world());
+    iws_world* w = owner.get();
     w->def = *def;
     w->width = map->width;
     w->height = map->height;
     w->beacons = map->beacons;
     w->targets = map->targets;
+    w->per_thread.resize((size_t)def->threads);
     build_statics(w, map);
     refit_indexes(w, true);
     w->models.reserve((size_t)def->max_robots);
@@ -274,14 +284,19 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
     w->scratch.reserve((size_t)def->max_robots);
     w->views.reserve((size_t)def->max_robots);
     // Near segments: every static edge plus four per robot, the most one robot can gather.
-    w->near.reserve(w->statics.edges.size() + 4 * (size_t)def->max_robots, (size_t)def->max_robots);
-    w->near.width = iws::NearSet::widest();
+    for (iws::ThreadScratch& t : w->per_thread) {
+      t.near.reserve(w->statics.edges.size() + 4 * (size_t)def->max_robots, (size_t)def->max_robots);
+      t.near.width = iws::NearSet::widest();
+      t.robot_seen.resize((size_t)def->max_robots);
+    }
     w->speakers.reserve((size_t)def->max_robots);
-    w->robot_seen.resize((size_t)def->max_robots);
-    *out = w;
+    if (def->threads > 1) w->pool.reset(new iws::StepPool(def->threads));
+    *out = owner.release();
     return IWS_OK;
   } catch (const std::bad_alloc&) {
     return fail(err, IWS_ERR_MEMORY, "out of memory building the world");
+  } catch (const std::system_error& e) {  // the threads could not be started
+    return fail(err, IWS_ERR_MEMORY, "cannot start %d step threads: %s", def->threads, e.what());
   }
 }
 

@@ -4,6 +4,7 @@
 // state, which is all that the hash and snapshots cover. `RobotScratch` is recomputed every step.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "big_alloc.hpp"
@@ -11,6 +12,7 @@
 #include "iwsim/world.h"
 #include "rng.hpp"
 #include "sensor_scan.hpp"
+#include "step_pool.hpp"
 #include "spatial_index.hpp"
 
 namespace iws {
@@ -84,6 +86,15 @@ struct alignas(64) BodyView {
   double radius;  // > 0: a disc of this radius about centre
 };
 
+// What one step thread uses while it works on its robots: what a robot whose sensors are read
+// might see (sized once to every static edge plus four per robot, the most one robot can gather),
+// the visit stamps of the collision and sensor tests, and its share of the counters.
+struct ThreadScratch {
+  NearSet near;
+  Stamps edge_seen, polygon_seen, robot_seen;
+  uint64_t blocked_moves = 0, real_contacts = 0;
+};
+
 struct RobotScratch {
   Obb cur, next;
   double nx, ny, ndir;   // next pose
@@ -114,14 +125,14 @@ struct iws_world {
   size_t body_items = 0, body_items_reserved = 0;  // list entries the bodies may need; reserved
   // scratch[i].next again, compactly, as the sensor scan reads it (it looks up every nearby body).
   iws::BigVector<iws::BodyView> views;
-  iws::Stamps edge_seen, polygon_seen, robot_seen;
   // scratch[i].next holds each robot's body at its current pose (the last step's result). Any
   // change outside the step (add, remove, place, restore) clears it and the step rebuilds them.
   bool bodies_valid = false;
   std::vector<iws::Rng> sense_rngs;  // iws_world_sense: the noise streams as they were
-  // What the robot whose sensors are being read might see. Sized once to every static edge plus
-  // four per robot, the most one robot can gather.
-  iws::NearSet near;
+  // Each step thread's scratch (one per iws_world_def.threads; the caller's thread is 0), sized
+  // at creation. The pool runs the step's per-robot passes; it is null for one thread.
+  std::vector<iws::ThreadScratch> per_thread;
+  std::unique_ptr<iws::StepPool> pool;
   std::vector<int32_t> speakers;
 
   // iws_world_pose_is_free's index of the robots' bodies where they stand: cells of robot ids,

@@ -55,16 +55,16 @@ void next_pose(const iws_world& w, const RobotModel& m, RobotState& rs, RobotScr
 
 // --- collisions ----------------------------------------------------------------------------
 
-bool touches_bodies(iws_world& w, int i, const Obb& b) {
+bool touches_bodies(const iws_world& w, ThreadScratch& ts, int i, const Obb& b) {
   const DynamicIndex& dyn = w.bodies;
   int ix0, iy0, ix1, iy1;
   dyn.shape().range(b.box, &ix0, &iy0, &ix1, &iy1);
-  w.robot_seen.next();
+  ts.robot_seen.next();
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
       const int c = iy * dyn.shape().nx + ix;
       for (const int32_t* r = dyn.begin(c); r != dyn.end(c); ++r) {
-        if (*r == i || !w.robot_seen.first_visit(*r)) continue;
+        if (*r == i || !ts.robot_seen.first_visit(*r)) continue;
         const RobotScratch& o = w.scratch[(size_t)*r];
         if (obb_overlap(b, o.cur) || obb_overlap(b, o.next)) return true;
       }
@@ -103,7 +103,8 @@ void index_bodies(iws_world& w, size_t n) {
 
 // --- commit --------------------------------------------------------------------------------
 
-void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc) {
+void commit(const iws_world& w, ThreadScratch& ts, const RobotModel& m, RobotState& rs,
+            RobotScratch& sc) {
   iws_robot_state& s = rs.pub;
   const bool real = m.type == IWS_ROBOT_REAL;
   // A blocked disc still turns: turning in place leaves its outline where it was, so the turn
@@ -115,8 +116,8 @@ void commit(iws_world& w, const RobotModel& m, RobotState& rs, RobotScratch& sc)
   s.contact = sc.touch;
   if (s.collision && !was) ++s.collisions;
   if (sc.touch) {
-    if (real) ++w.state.counters.real_contacts;
-    else ++w.state.counters.blocked_moves;
+    if (real) ++ts.real_contacts;
+    else ++ts.blocked_moves;
   }
   if (!moves) {
     sc.next = sc.cur;  // the body stays where it was
@@ -284,10 +285,9 @@ void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs, const Ob
   }
 }
 
-// Every robot's readings from its body in scratch.next and the views.
-void sense_all(iws_world& w) {
-  const size_t n = w.models.size();
-  for (size_t i = 0; i < n; ++i) {
+// Robots [b, e)'s readings from their bodies in scratch.next and the views.
+void sense_range(iws_world& w, ThreadScratch& ts, size_t b, size_t e) {
+  for (size_t i = b; i < e; ++i) {
     RobotState& rs = w.state.robots[i];
     const RobotModel& m = w.models[i];
     const Vec pos(rs.pub.x, rs.pub.y);
@@ -295,7 +295,7 @@ void sense_all(iws_world& w) {
     const Vec& v = w.scratch[i].next.v;
     if (m.sensor_count > 0) {
       double dist2[IWS_MAX_SENSORS];
-      sensor_distances(w, i, m, pos, u, v, dist2);
+      sensor_distances(w, ts, i, m, pos, u, v, dist2);
       read_proximity(w, m, rs, dist2);
     }
     read_navigation(w, m, rs, w.scratch[i].next);
@@ -348,6 +348,84 @@ void deliver_messages(iws_world& w) {
   for (int32_t si : w.speakers) st.robots[(size_t)si].say_length = 0;
 }
 
+// The step's per-robot passes. Each reads the world as the previous pass left it and writes only
+// robot i's slots (and its thread's scratch), so splitting robots over threads changes nothing.
+void pass_next(iws_world& w, size_t b, size_t e) {
+  for (size_t i = b; i < e; ++i) {
+    const RobotModel& d = w.models[i];
+    RobotScratch& sc = w.scratch[i];
+    iws_robot_state& s = w.state.robots[i].pub;
+    // The last step's final body is this step's current one: the same Obb::at of the same pose.
+    if (w.bodies_valid) sc.cur = sc.next;
+    else sc.cur = body_at(s.x, s.y, s.dir, d.width, d.height, d.com, d.shape);
+    next_pose(w, w.models[i], w.state.robots[i], sc);
+    sc.next = body_at(sc.nx, sc.ny, sc.ndir, d.width, d.height, d.com, d.shape);
+  }
+}
+
+// Every decision reads only the current and next bodies, never a committed pose: the result is
+// the same whatever order robots were added in.
+void pass_touch(iws_world& w, ThreadScratch& ts, size_t b, size_t e) {
+  for (size_t i = b; i < e; ++i) {
+    RobotScratch& sc = w.scratch[i];
+    // Both kinds are looked for, so a referee knows what was hit. Before, a robot touching a wall
+    // skipped the bodies' test; that case is rare, so asking both costs next to nothing.
+    const bool wall = touches_limits(w.width, w.height, sc.next) ||
+                      touches_walls(w.statics, sc.next, &ts.edge_seen, &ts.polygon_seen);
+    sc.touch = (wall ? IWS_CONTACT_WALL : 0) | (touches_bodies(w, ts, (int)i, sc.next) ? IWS_CONTACT_BODY : 0);
+  }
+}
+
+void pass_commit(iws_world& w, ThreadScratch& ts, size_t b, size_t e) {
+  for (size_t i = b; i < e; ++i) {
+    commit(w, ts, w.models[i], w.state.robots[i], w.scratch[i]);
+    set_view(w, i);
+  }
+}
+
+enum class Pass { kNext, kTouch, kCommit, kSense };
+
+struct PassJob {
+  iws_world* w;
+  Pass pass;
+};
+
+void run_pass(void* ctx, size_t b, size_t e, int thread) {
+  const PassJob& job = *static_cast<const PassJob*>(ctx);
+  iws_world& w = *job.w;
+  ThreadScratch& ts = w.per_thread[(size_t)thread];
+  switch (job.pass) {
+    case Pass::kNext: pass_next(w, b, e); break;
+    case Pass::kTouch: pass_touch(w, ts, b, e); break;
+    case Pass::kCommit: pass_commit(w, ts, b, e); break;
+    case Pass::kSense: sense_range(w, ts, b, e); break;
+  }
+}
+
+// Robots per thread below which a pass runs in the calling thread: waking the pool costs some
+// tens of microseconds a pass, more than a few hundred robots' work (measured with iwsim bench
+// --threads: liacc-1 fell from 940,000 to 5,000 steps/s on two threads, crowd-1000 gained nothing).
+constexpr size_t kMinRobotsPerThread = 512;
+
+// Runs a pass over every robot: on the world's threads, or in this one.
+void for_robots(iws_world& w, Pass pass) {
+  PassJob job{&w, pass};
+  const size_t n = w.models.size();
+  if (w.pool && n >= kMinRobotsPerThread * (size_t)w.pool->threads()) w.pool->run(n, run_pass, &job);
+  else run_pass(&job, 0, n, 0);
+}
+
+// The counters the threads kept apart, into the world's (sums: the same for every split).
+void gather_counters(iws_world& w) {
+  for (ThreadScratch& ts : w.per_thread) {
+    w.state.counters.blocked_moves += ts.blocked_moves;
+    w.state.counters.real_contacts += ts.real_contacts;
+    ts.blocked_moves = ts.real_contacts = 0;
+  }
+}
+
+void sense_all(iws_world& w) { for_robots(w, Pass::kSense); }
+
 }  // namespace
 }  // namespace iws
 
@@ -355,32 +433,11 @@ extern "C" void iws_world_step(iws_world* w) {
   using namespace iws;
   if (!w) return;
   w->placement.valid = false;  // bodies move: iws_world_pose_is_free indexes them again
-  const size_t n = w->models.size();
-  for (size_t i = 0; i < n; ++i) {
-    const RobotModel& d = w->models[i];
-    RobotScratch& sc = w->scratch[i];
-    iws_robot_state& s = w->state.robots[i].pub;
-    // The last step's final body is this step's current one: the same Obb::at of the same pose.
-    if (w->bodies_valid) sc.cur = sc.next;
-    else sc.cur = body_at(s.x, s.y, s.dir, d.width, d.height, d.com, d.shape);
-    next_pose(*w, w->models[i], w->state.robots[i], sc);
-    sc.next = body_at(sc.nx, sc.ny, sc.ndir, d.width, d.height, d.com, d.shape);
-  }
-  index_bodies(*w, n);
-  // Every decision reads only the current and next bodies, never a committed pose: the result is
-  // the same whatever order robots were added in.
-  for (size_t i = 0; i < n; ++i) {
-    RobotScratch& sc = w->scratch[i];
-    // Both kinds are looked for, so a referee knows what was hit. Before, a robot touching a wall
-    // skipped the bodies' test; that case is rare, so asking both costs next to nothing.
-    const bool wall = touches_limits(w->width, w->height, sc.next) ||
-                      touches_walls(w->statics, sc.next, &w->edge_seen, &w->polygon_seen);
-    sc.touch = (wall ? IWS_CONTACT_WALL : 0) | (touches_bodies(*w, (int)i, sc.next) ? IWS_CONTACT_BODY : 0);
-  }
-  for (size_t i = 0; i < n; ++i) {
-    commit(*w, w->models[i], w->state.robots[i], w->scratch[i]);
-    set_view(*w, i);
-  }
+  for_robots(*w, Pass::kNext);
+  index_bodies(*w, w->models.size());
+  for_robots(*w, Pass::kTouch);
+  for_robots(*w, Pass::kCommit);
+  gather_counters(*w);
   // Sensors see the committed bodies (scratch.next now holds each robot's final body).
   sense_all(*w);
   deliver_messages(*w);

@@ -11,7 +11,7 @@ namespace {
 
 uint64_t mix(uint64_t x) { return iws_splitmix64(&x); }  // a deterministic shuffle key
 
-bool make_world(const std::string& path, uint64_t seed, int max_robots, Case* out,
+bool make_world(const std::string& path, uint64_t seed, int max_robots, int threads, Case* out,
                 std::string* err) {
   iws_error e;
   iws_map* map = nullptr;
@@ -22,6 +22,7 @@ bool make_world(const std::string& path, uint64_t seed, int max_robots, Case* ou
   iws_world_def def = iws_world_def_default();
   def.seed = seed;
   def.max_robots = max_robots;
+  def.threads = threads;
   iws_status st = iws_world_create(&def, map, &out->world, &e);
   iws_map_destroy(map);
   if (st != IWS_OK) *err = e.message;
@@ -42,9 +43,9 @@ bool add(Case* c, iws_robot_def def, std::string* err) {
 // Chairs placed on a lattice of spots `spacing` m apart from (4.5, 4.5) m, `side` by `side`,
 // visited in a fixed shuffled order so they spread out; a spot whose chair would touch something
 // is passed over (iws_world_pose_is_free, against the chairs placed so far).
-bool crowd(const std::string& lab, uint64_t seed, int n, double spacing, int side, Case* out,
-           std::string* err) {
-  if (!make_world(lab, seed, n, out, err)) return false;
+bool crowd(const std::string& lab, uint64_t seed, int n, double spacing, int side, int threads,
+           Case* out, std::string* err) {
+  if (!make_world(lab, seed, n, threads, out, err)) return false;
   iws_robot_def chair = iws_robot_def_prototype(IWS_PRESET_SRF08);
   // Crowd chairs carry what a real chair has: sonars and encoders, no compass or GPS. Their
   // SRF08s are set to 3 m with the part's range register (the default is 6 m).
@@ -81,9 +82,9 @@ const std::vector<std::string>& case_names() {
 
 
 bool build_case(const std::string& name, const std::string& maps, uint64_t seed, Case* out,
-                std::string* err) {
+                std::string* err, int threads) {
   if (name == "liacc-1") {
-    if (!make_world(maps + "/IW_LIACC.xml", seed, 1, out, err)) return false;
+    if (!make_world(maps + "/IW_LIACC.xml", seed, 1, threads, out, err)) return false;
     iws_robot_def chair = iws_robot_def_prototype(IWS_PRESET_SRF08);
     chair.x = 10.0;  // checkpoint 1 of the seed's slalom (section 7.3)
     chair.y = 6.1;
@@ -93,11 +94,11 @@ bool build_case(const std::string& name, const std::string& maps, uint64_t seed,
   // hall (10,000 chairs, 4 m^2 each); crowd-100k: the same in the 640 m hall, which has as many
   // walls per area (tools/gen_world.py --size 640).
   const std::string hall = maps + "/generated/crowd_world.xml";
-  if (name == "crowd-100") return crowd(hall, seed, 100, 4.0, 49, out, err);
-  if (name == "crowd-1000") return crowd(hall, seed, 1000, 4.0, 49, out, err);
-  if (name == "crowd-10k") return crowd(hall, seed, 10000, 1.7, 113, out, err);
+  if (name == "crowd-100") return crowd(hall, seed, 100, 4.0, 49, threads, out, err);
+  if (name == "crowd-1000") return crowd(hall, seed, 1000, 4.0, 49, threads, out, err);
+  if (name == "crowd-10k") return crowd(hall, seed, 10000, 1.7, 113, threads, out, err);
   if (name == "crowd-100k")
-    return crowd(maps + "/generated/crowd_world_640.xml", seed, 100000, 1.7, 371, out, err);
+    return crowd(maps + "/generated/crowd_world_640.xml", seed, 100000, 1.7, 371, threads, out, err);
   *err = "unknown case '" + name + "'";
   return false;
 }

@@ -19,9 +19,10 @@ struct Case {
 // "crowd-1000", "crowd-10k" (prototype chairs with 8 SRF08 sonars set to 3 m, no compass or GPS, in
 // maps/generated/crowd_world.xml; 10k at 4 m^2 a chair), "crowd-100k" (the same density in
 // maps/generated/crowd_world_640.xml).
-// `maps` is the maps folder. False with *err set when the case is unknown or a map fails.
+// `maps` is the maps folder; `threads` the world's step threads (iws_world_def.threads). False
+// with *err set when the case is unknown or a map fails.
 bool build_case(const std::string& name, const std::string& maps, uint64_t seed, Case* out,
-                std::string* err);
+                std::string* err, int threads = 1);
 // The cases `iwsim bench` runs by default (the large crowd-10k and crowd-100k only when named).
 const std::vector<std::string>& case_names();
 

@@ -77,16 +77,20 @@ long default_steps(const std::string& name) {
 
 int cmd_bench(int argc, char** argv) {
   Args args("iwsim bench",
-            "usage: iwsim bench [--json] [--case NAME]... [--steps N]\n"
+            "usage: iwsim bench [--json] [--case NAME]... [--steps N] [--threads T]\n"
             "  the speed of named cases (a benchmark: figures, no pass or fail)\n"
             "cases: liacc-1 crowd-100 crowd-1000 slalom-fw (the default: all four)\n"
             "       crowd-10k crowd-100k (only when named: 0.25 and 2.5 GB of memory)\n",
-            {{"json", false}, {"case", true}, {"steps", true}});
+            {{"json", false}, {"case", true}, {"steps", true}, {"threads", true}});
   if (!args.parse(argc, argv)) return args.exit_code();
   if (!args.positional().empty()) return args.fail("unexpected argument '%s'", args.positional()[0]);
   const bool json = args.has("json");
   long long steps_ll = 0;
-  if (!args.integer("steps", 1, 1000000000LL, &steps_ll)) return 2;
+  long long threads_ll = 1;
+  if (!args.integer("steps", 1, 1000000000LL, &steps_ll) ||
+      !args.integer("threads", 1, IWS_MAX_THREADS, &threads_ll))
+    return 2;
+  const int threads = (int)threads_ll;
   const long steps_override = (long)steps_ll;
   std::vector<std::string> names;
   for (const char* c : args.values("case")) names.push_back(c);
@@ -122,7 +126,7 @@ int cmd_bench(int argc, char** argv) {
     Case c;
     std::string err;
     const auto built0 = Clock::now();
-    if (!build_case(name, maps_dir(), 1, &c, &err)) {
+    if (!build_case(name, maps_dir(), 1, &c, &err, threads)) {
       std::fprintf(stderr, "iwsim bench: %s\n", err.c_str());
       return 2;
     }
@@ -156,7 +160,7 @@ int cmd_bench(int argc, char** argv) {
     const uint64_t hash = iws_world_hash(c.world);
     const iws_world_counters k = iws_world_get_counters(c.world);
     out.begin_object().key("case").str(name).key("robots").integer((long long)c.ids.size());
-    out.key("steps").integer(steps).key("seconds").num(secs).key("steps_per_second").num(sps);
+    out.key("threads").integer(threads).key("steps").integer(steps).key("seconds").num(secs).key("steps_per_second").num(sps);
     out.key("times_real_time").num(sps * dt);
     out.key("robot_steps_per_second").num(sps * (double)c.ids.size());
     out.key("best_chunk_steps_per_second").num(best).key("median_chunk_steps_per_second").num(median);

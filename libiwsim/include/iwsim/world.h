@@ -39,7 +39,12 @@ typedef struct iws_world_def {
   int max_robots;        /* capacity, fixed at creation, 1..IWS_MAX_ROBOTS. Default 64 */
   double cell_size;      /* m, > 0: spatial index cell, a hint: doubled as needed to keep the
                             index under 2^20 cells. Results never depend on it. Default 2 */
+  int threads;           /* threads a step runs on, 1..IWS_MAX_THREADS, started with the world.
+                            Results, the state hash included, are the same for every count.
+                            Default 1 */
 } iws_world_def;
+
+#define IWS_MAX_THREADS 64
 
 IWS_API iws_world_def iws_world_def_default(void);
 
