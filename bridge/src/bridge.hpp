@@ -38,7 +38,14 @@ struct Readings {
 };
 
 struct Bridge {
-  // The world: in-process (a scenario), or the world server over LCM (--server).
+  Bridge() = default;
+  Bridge(const Bridge&) = delete;
+  Bridge& operator=(const Bridge&) = delete;
+  ~Bridge() {  // every way out of main, the early ones included
+    if (sim) iwh_sim_destroy(sim);
+    if (sc) iws_scenario_destroy(sc);
+  }
+  // The world: in-process (a scenario), or the world server over LCM (--server). Owned.
   iws_scenario* sc = nullptr;
   iwh_sim* sim = nullptr;
   iws_world* world = nullptr;

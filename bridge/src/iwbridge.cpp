@@ -431,7 +431,5 @@ int main(int argc, char** argv) {
                 (unsigned long long)b.watchdog_trips, (unsigned long long)b.hangups,
                 (unsigned long long)b.tx.coalesced(), (unsigned long long)b.tx.dropped(), robot,
                 collisions, x, y, hash);
-  if (b.sim) iwh_sim_destroy(b.sim);
-  if (b.sc) iws_scenario_destroy(b.sc);
   return 0;
 }

@@ -626,4 +626,6 @@ def test_the_venv_decodes_a_capture_with_the_generated_types_without_pythonpath(
                        env=env, cwd=tmp_path, timeout=60)
     assert p.returncode == 0, p.stderr
     where, count, moved = p.stdout.split()
-    assert where.startswith(os.environ["IWSIM_LCM_PYTHON"]) and int(count) >= 6 and moved == "True"
+    # The build configured last named itself (a sanitizer build does not: it leaves the main one).
+    named = next((root / ".venv/lib").glob("python3*/site-packages/iwsim_lcmtypes.pth")).read_text().strip()
+    assert where.startswith(named) and int(count) >= 6 and moved == "True"
