@@ -309,6 +309,8 @@ def test_every_program_has_the_command_line_habits(root, tmp_path):
         assert v.returncode == 0 and v.stdout.strip() == f"{tool} 0.1.0", (tool, v.stdout, v.stderr)
         assert run(python, root / "tools" / tool, "--bogus").returncode == 2, tool
     assert run(root / "tools/iwcan", "--version").stdout.strip() == "iwcan 0.1.0"
+    assert run(root / "tools/campaign", "--version").stdout.strip() == "campaign 0.1.0"
+    assert run(root / "tools/campaign", "x.toml", "--out", tmp_path / "o", "--limit", "0").returncode == 2
     for script in ("demo", "test", "setup", "sanitize"):
         h = run(root / "tools" / script, "--help")
         assert h.returncode == 0 and h.stdout.startswith(f"tools/{script}:"), (script, h.stdout)

@@ -1,0 +1,119 @@
+# SPDX-License-Identifier: MIT
+"""A campaign's outputs: results.csv and results.parquet (one row per run, in run order), and
+summary.md: the pass rate with a 95% Wilson interval overall and per varied value, and the worst
+runs with the commands that make them again; plots of the pass rate against each varied value."""
+import csv
+import json
+import math
+import os
+
+Z = 1.959963984540054  # the normal quantile of 97.5%
+
+
+def wilson(k, n):
+    """The 95% Wilson score interval of k successes in n trials: (low, high)."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    d = 1 + Z * Z / n
+    centre = (p + Z * Z / (2 * n)) / d
+    half = Z * math.sqrt(p * (1 - p) / n + Z * Z / (4 * n * n)) / d
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+COLUMNS_FIRST = ["run", "seed", "reached", "passed", "collisions", "checkpoint_times", "path_length",
+                 "final_x", "final_y", "final_dir", "sim_time", "hash", "exit", "error", "reason",
+                 "wall_time", "command"]
+
+
+def columns(rows):
+    varied = sorted({k for r in rows for k in r if k.startswith("v.")})
+    return COLUMNS_FIRST[:2] + varied + COLUMNS_FIRST[2:]
+
+
+def write_tables(out_dir, rows):
+    cols = columns(rows)
+    with open(os.path.join(out_dir, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({c: r.get(c, "") for c in cols})
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    table = pa.table({c: [r.get(c) for r in rows] for c in cols})
+    pq.write_table(table, os.path.join(out_dir, "results.parquet"))
+
+
+def _bins(rows, key):
+    """(label, rows) groups of one varied key: each value, or five equal-count bins of a range."""
+    vals = sorted({r[key] for r in rows}, key=lambda v: (isinstance(v, str), v))
+    if len(vals) <= 8:
+        return [(repr(v) if isinstance(v, str) else f"{v:g}", [r for r in rows if r[key] == v]) for v in vals]
+    ordered = sorted(rows, key=lambda r: r[key])
+    groups = []
+    for b in range(5):
+        part = ordered[len(ordered) * b // 5: len(ordered) * (b + 1) // 5]
+        if part:
+            groups.append((f"{part[0][key]:.3g} .. {part[-1][key]:.3g}", part))
+    return groups
+
+
+def summary(spec, rows, out_dir):
+    n = len(rows)
+    k = sum(1 for r in rows if r["passed"])
+    lo, hi = wilson(k, n)
+    lines = [f"# Campaign {os.path.basename(spec['path'])}", "",
+             f"Base scenario `{spec['base']}`, campaign seed {spec['seed']}, {spec['mode']}, {n} runs.", "",
+             f"**Pass rate: {k} of {n} = {100 * k / max(n, 1):.1f}% (95% Wilson interval "
+             f"{100 * lo:.1f}-{100 * hi:.1f}%).**", "",
+             f"Reached every checkpoint: {sum(1 for r in rows if r['reached'])}; runs with a collision: "
+             f"{sum(1 for r in rows if (r.get('collisions') or 0) > 0)}; errors (bad input): "
+             f"{sum(1 for r in rows if r['exit'] not in (0, 1))}.", ""]
+    for key in sorted({c for r in rows for c in r if c.startswith("v.")}):
+        lines += [f"## By `{key[2:]}`", "", "| value | runs | passed | rate | 95% interval |",
+                  "| --- | --- | --- | --- | --- |"]
+        for label, group in _bins(rows, key):
+            gk = sum(1 for r in group if r["passed"])
+            glo, ghi = wilson(gk, len(group))
+            lines.append(f"| {label} | {len(group)} | {gk} | {100 * gk / len(group):.1f}% | "
+                         f"{100 * glo:.1f}-{100 * ghi:.1f}% |")
+        lines.append("")
+    worst = sorted((r for r in rows if not r["passed"]),
+                   key=lambda r: (-(r.get("collisions") or 0), len(json.loads(r.get("checkpoint_times") or "[]")),
+                                  r["run"]))[:10]
+    lines += ["## The worst runs", "", "| run | collisions | reason | command |", "| --- | --- | --- | --- |"]
+    for r in worst:
+        why = (r.get("reason") or r.get("error") or "").replace("|", "/")
+        lines.append(f"| {r['run']} | {r.get('collisions')} | {why} | `{r['command']}` |")
+    if not worst:
+        lines.append("| (none failed) | | | |")
+    with open(os.path.join(out_dir, "summary.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return k, n, lo, hi
+
+
+def plots(rows, out_dir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(os.path.join(out_dir, "plots"), exist_ok=True)
+    written = []
+    for key in sorted({c for r in rows for c in r if c.startswith("v.")}):
+        groups = _bins(rows, key)
+        rates = [sum(1 for r in g if r["passed"]) / len(g) for _, g in groups]
+        errs = [wilson(sum(1 for r in g if r["passed"]), len(g)) for _, g in groups]
+        fig, ax = plt.subplots(figsize=(7, 4))
+        x = range(len(groups))
+        ax.bar(x, rates, color="tab:blue")
+        ax.errorbar(x, rates, yerr=[[r - e[0] for r, e in zip(rates, errs)], [e[1] - r for r, e in zip(rates, errs)]],
+                    fmt="none", ecolor="black", capsize=3)
+        ax.set_xticks(list(x), [label for label, _ in groups], rotation=20, fontsize=8)
+        ax.set_ylim(0, 1.05)
+        ax.set_ylabel("pass rate (95% Wilson)")
+        ax.set_title(key[2:])
+        fig.tight_layout()
+        name = os.path.join(out_dir, "plots", "pass_" + key[2:].replace(".", "_") + ".png")
+        fig.savefig(name, dpi=80)
+        plt.close(fig)
+        written.append(name)
+    return written
