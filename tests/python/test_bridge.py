@@ -95,6 +95,15 @@ class Client:
     def close(self):
         os.close(self.fd)
 
+    def drive(self, cycles, left, right):
+        """HELLO, then `cycles` report sets, each answering a MOTORS of left, right; then closes."""
+        self.send(iwproto.HELLO, major=1, minor=0, board=0)
+        self.read_until_status()
+        for _ in range(cycles):
+            self.send(iwproto.MOTORS, left=left, right=right, enable=1)
+            self.read_until_status()
+        self.close()
+
 
 import sys  # noqa: E402
 
@@ -478,13 +487,7 @@ def test_real_mode_takes_a_chair_file_and_its_summary_is_the_published_pose(root
                      boards)
         real = launch([bridge, "--mode", "real", "--world", root / world, "--boards", boards, "--pty",
                        ctl, "--lockstep", "--capture", cap, "--json"], ctl)
-        c = Client(ctl)
-        c.send(iwproto.HELLO, major=1, minor=0, board=0)
-        c.read_until_status()
-        for _ in range(30):
-            c.send(iwproto.MOTORS, left=3000, right=4000, enable=1)
-            c.read_until_status()
-        c.close()
+        Client(ctl).drive(30, 3000, 4000)
         out, err = real.communicate(timeout=30)
         emu.communicate(timeout=30)
         assert real.returncode == 0, err
@@ -610,13 +613,7 @@ def test_the_venv_decodes_a_capture_with_the_generated_types_without_pythonpath(
     _, bridge, _ = tools()
     cap, link = tmp_path / "c.lcmlog", tmp_path / "boards"
     b = start_bridge(bridge, root, link, "--capture", cap)
-    c = Client(link)
-    c.send(iwproto.HELLO, major=1, minor=0, board=0)
-    c.read_until_status()
-    for _ in range(5):
-        c.send(iwproto.MOTORS, left=3000, right=3000, enable=1)
-        c.read_until_status()
-    c.close()
+    Client(link).drive(5, 3000, 3000)
     b.communicate(timeout=30)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "IWSIM_LCM_PYTHON")}
     code = ("import lcm, iwsim\n"
