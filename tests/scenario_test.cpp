@@ -237,3 +237,25 @@ TEST_CASE("manual: the scripted joystick drive reaches the corridor's end with 0
     CHECK(r.collisions == 0);
   }
 }
+
+TEST_CASE("scenario: a run's script leaves alone the joystick of a robot it has no event for",
+          "[scenario]") {
+  const std::string xml =
+      "<Scenario Map=\"IW_LIACC.xml\" Noise=\"Off\" TimeLimit=\"10\">"
+      "<Robot Name=\"C\" Id=\"1\" Height=\"0.66\" Width=\"1.04\" COM=\"0.81\" MaxSpeed=\"0.5\" "
+      "AccelerationCurve=\"0.2\" X=\"10.0\" Y=\"6.1\" DIR=\"0\" Firmware=\"joystick\"/></Scenario>";
+  iws_error err;
+  iws_scenario* sc = iws_scenario_load_buffer(xml.data(), xml.size(), "mem", maps_dir().c_str(), &err);
+  INFO(err.message);
+  REQUIRE(sc != nullptr);
+  float x = 5, y = 5;
+  CHECK(iws_scenario_joystick(sc, 1, 0, &x, &y) == 0);  // no event: 0, 0, and says so
+  CHECK((x == 0 && y == 0));
+  iwh_run* run = iwh_run_start(sc, nullptr, &err);
+  REQUIRE(run != nullptr);
+  REQUIRE(iwh_sim_set_joystick(iwh_run_sim(run), 1, 0, 1) == IWS_OK);  // the test drives it
+  for (int k = 0; k < 30; ++k) iwh_run_cycle(run);
+  CHECK(iwh_run_result(run, 0).x > 10.5);
+  iwh_run_destroy(run);
+  iws_scenario_destroy(sc);
+}

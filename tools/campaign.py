@@ -44,7 +44,9 @@ def load_rows(path):
                 r = json.loads(line)
             except json.JSONDecodeError:
                 continue
-            rows[r["run"]] = r
+            # Anything else that is not a row this tool wrote is dropped too: its run is made again.
+            if isinstance(r, dict) and isinstance(r.get("run"), int) and "exit" in r and "passed" in r:
+                rows[r["run"]] = r
     return rows
 
 

@@ -97,11 +97,11 @@ iwh_sim* iwh_scenario_start(const iws_scenario* sc, const iwh_run_options* opts,
 
 void iwh_scenario_script(const iws_scenario* sc, iwh_sim* sim, uint64_t t_us) {
   if (!sc || !sim) return;
-  for (int i = 0; i < iws_scenario_robot_count(sc); ++i) {  // the latest event at or before t wins
+  // The latest event at or before t wins; a robot with no event yet keeps what a test set.
+  for (int i = 0; i < iws_scenario_robot_count(sc); ++i) {
     const int id = iws_scenario_robot_id(sc, i);
     float x, y;
-    iws_scenario_joystick(sc, id, t_us, &x, &y);
-    iwh_sim_set_joystick(sim, id, x, y);
+    if (iws_scenario_joystick(sc, id, t_us, &x, &y)) iwh_sim_set_joystick(sim, id, x, y);
   }
   const int nf = iws_scenario_fault_count(sc);
   if (!nf) return;

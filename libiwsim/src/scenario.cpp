@@ -395,14 +395,17 @@ int iws_scenario_firmware_params(const iws_scenario* sc, int robot_id, char* out
   return -1;
 }
 
-void iws_scenario_joystick(const iws_scenario* sc, int robot_id, uint64_t t_us, float* x,
-                           float* y) {
+int iws_scenario_joystick(const iws_scenario* sc, int robot_id, uint64_t t_us, float* x, float* y) {
   float jx = 0, jy = 0;
+  int set = 0;
   if (sc)
-    for (const JoystickEvent& e : sc->joystick)
-      if (e.robot == robot_id && e.t_us <= t_us) jx = e.x, jy = e.y;
+    for (const JoystickEvent& e : sc->joystick) {
+      if (e.t_us > t_us) break;  // in time order
+      if (e.robot == robot_id) jx = e.x, jy = e.y, set = 1;
+    }
   if (x) *x = jx;
   if (y) *y = jy;
+  return set;
 }
 
 namespace {

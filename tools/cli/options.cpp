@@ -118,7 +118,8 @@ bool Args::unsigned64(const char* name, unsigned long long* out) {
   char* end = nullptr;
   errno = 0;
   const unsigned long long x = std::strtoull(v, &end, 10);
-  if (errno || end == v || *end || v[0] == '-' || v[0] == '+' || v[0] == ' ') {
+  // strtoull takes "-1" as 2^64-1 and skips leading space: only digits are a whole number here.
+  if (errno || end == v || *end || !(v[0] >= '0' && v[0] <= '9')) {
     fail("--%s %s: not a whole number in [0, 2^64-1]", name, v);
     return false;
   }

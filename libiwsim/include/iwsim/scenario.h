@@ -92,9 +92,10 @@ IWS_API iws_pass_rule iws_scenario_pass_rule(const iws_scenario* sc, int robot_i
  *  long). The same string whether the firmware runs in-process or over the serial backend. */
 IWS_API int iws_scenario_firmware_params(const iws_scenario* sc, int robot_id, char* out, size_t cap);
 
-/** The scripted joystick of robot `robot_id` at time t_us (0, 0 before any event). */
-IWS_API void iws_scenario_joystick(const iws_scenario* sc, int robot_id, uint64_t t_us, float* x,
-                                   float* y);
+/** The scripted joystick of robot `robot_id` at time t_us (0, 0 before any event). Returns 1 when
+ *  an event at or before t_us set it, 0 when the robot has none yet. */
+IWS_API int iws_scenario_joystick(const iws_scenario* sc, int robot_id, uint64_t t_us, float* x,
+                                  float* y);
 
 /** Declared faults (<Fault>), then those added with iws_scenario_add_fault, in that order. */
 IWS_API int iws_scenario_fault_count(const iws_scenario* sc);
