@@ -31,6 +31,8 @@ static void usage(std::FILE* f) {
                "        firmware and world in lockstep: checkpoints, collisions, path, final pose;\n"
                "        exit 0 every robot passed the scenario's <Pass>, 1 one failed, 2 bad input\n"
                "  params SCENARIO ROBOT_ID       the parameters that robot's firmware is given\n"
+               "  feasible SCENARIO [--json] [--witness FILE.csv]   is there a collision-free way\n"
+               "        of the robot's footprint through the checkpoints; exit 0 yes, 1 no\n"
                "  version                        (or --version)\n"
                "Each command takes --help.\n");
 }
@@ -52,6 +54,7 @@ static int dispatch(int argc, char** argv) {
   if (!std::strcmp(cmd, "bench")) return iwcli::cmd_bench(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "run")) return iwcli::cmd_run(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "params")) return iwcli::cmd_params(argc - 2, argv + 2);
+  if (!std::strcmp(cmd, "feasible")) return iwcli::cmd_feasible(argc - 2, argv + 2);
   if (!std::strcmp(cmd, "version") || !std::strcmp(cmd, "--version")) {
     std::printf("iwsim %s\n", iws_version());
     return 0;
