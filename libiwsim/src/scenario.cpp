@@ -47,6 +47,7 @@ struct iws_scenario {
   iws_map* map = nullptr;
   uint64_t seed = 1;
   int noise = 1;
+  double noise_scale = 1;  // NoiseScale: every noise of every robot multiplied by it
   double time_limit = 60;  // s
   double dt = 0.1;         // s
   std::vector<iws_checkpoint> checkpoints;
@@ -61,6 +62,19 @@ struct iws_scenario {
 namespace {
 
 using iws::XmlDoc;
+
+// NoiseScale: every Gaussian deviation of the robot (sensors, encoders, navigation, motors).
+void scale_noise(iws_robot_def* d, double k) {
+  if (k == 1) return;
+  if (d->sensor_count == 0) iws_robot_def_default_sensors(d);  // the defaults' noise scales too
+  for (int i = 0; i < d->sensor_count; ++i) {
+    d->sensors[i].model.noise_sd *= k;
+    d->sensors[i].model.noise_rel *= k;
+  }
+  d->encoder.slip_sd *= k;
+  d->nav.compass_noise *= k, d->nav.gps_noise *= k, d->nav.gps_dir_noise *= k;
+  d->nav.beacon_noise *= k, d->nav.motor_noise *= k;
+}
 
 std::string dir_of(const std::string& path) {
   size_t slash = path.rfind('/');
@@ -214,8 +228,12 @@ iws_status parse(const XmlDoc& doc, iws_scenario* sc, iws_error* err) {
   double seed = 1;
   if (!doc.number(root, "Seed", false, &seed, err) ||
       !doc.number(root, "TimeLimit", false, &sc->time_limit, err) ||
-      !doc.number(root, "CycleTime", false, &sc->dt, err) || !on_off(doc, root, "Noise", &sc->noise, err))
+      !doc.number(root, "CycleTime", false, &sc->dt, err) || !on_off(doc, root, "Noise", &sc->noise, err) ||
+      !doc.number(root, "NoiseScale", false, &sc->noise_scale, err))
     return IWS_ERR_VALUE;
+  if (!(sc->noise_scale >= 0 && sc->noise_scale <= 1000))
+    return doc.fail_at(err, IWS_ERR_VALUE, root, "NoiseScale", "NoiseScale=%g is outside [0, 1000]",
+                       sc->noise_scale);
   if (!(seed >= 0 && seed <= 9007199254740992.0) || seed != std::floor(seed))
     return doc.fail_at(err, IWS_ERR_VALUE, root, "Seed", "Seed must be a whole number >= 0");
   sc->seed = (uint64_t)seed;
@@ -269,6 +287,7 @@ iws_status parse(const XmlDoc& doc, iws_scenario* sc, iws_error* err) {
       if (!has_pose)
         return doc.fail_at(err, IWS_ERR_VALUE, n, nullptr, "<Robot> needs a start pose (X, Y)");
       if (r.def.id == 0) r.def.id = (int)sc->robots.size() + 1;
+      scale_noise(&r.def, sc->noise_scale);
       for (const Robot& o : sc->robots)
         if (o.def.id == r.def.id)
           return doc.fail_at(err, IWS_ERR_VALUE, n, "Id", "<Robot> Id=%d is used twice", r.def.id);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "clearance.hpp"
 #include "commands.hpp"
 #include "iwhal/scenario.h"
 #include "json.hpp"
@@ -183,6 +184,25 @@ int cmd_run(int argc, char** argv) {
     log_header(log, world, ids.data(), n);
     log_rows(log, world, ids.data(), n, 0.0);
   }
+  // Each robot's nearest approach to a wall, obstacle or lab limit over the run (m, at most 5).
+  const Clearance clearance(iws_scenario_map(sc), 5.0);
+  std::vector<double> min_clear((size_t)n, 5.0);
+  auto measure = [&] {
+    for (int i = 0; i < n; ++i) {
+      const iws_robot_def* d = iws_world_robot_def(world, ids[(size_t)i]);
+      double c;
+      if (d->shape == IWS_BODY_DISC) {
+        const iws_robot_state* st = iws_world_robot_state(world, ids[(size_t)i]);
+        c = clearance.disc({st->x, st->y}, 0.5 * d->width);
+      } else {
+        iws_vec2 corners[4];
+        iws_world_robot_corners(world, ids[(size_t)i], corners);
+        c = clearance.rectangle(corners);
+      }
+      min_clear[(size_t)i] = std::fmin(min_clear[(size_t)i], c);
+    }
+  };
+  measure();
   if (annex && n > 0) {
     std::fprintf(annex, "V=[\n");
     annex_c_row(annex, world, ids[0], 0.0);
@@ -190,6 +210,7 @@ int cmd_run(int argc, char** argv) {
   while (exact_cycles >= 0 ? iwh_run_cycles(run) < exact_cycles : !iwh_run_finished(run)) {
     if (!iwh_run_cycle(run)) break;
     const double t = (double)iwh_run_cycles(run) * dt;
+    measure();
     if (log) log_rows(log, world, ids.data(), n, t);
     if (annex && n > 0) annex_c_row(annex, world, ids[0], t);
   }
@@ -232,6 +253,7 @@ int cmd_run(int argc, char** argv) {
     if (r.is_door) j.null();  // doors have no route
     else j.boolean(ncp > 0 && r.checkpoints == ncp);
     j.key("collisions").integer(r.collisions).key("path_length").num(r.path_length);
+    j.key("min_clearance").num(min_clear[(size_t)i]);
     j.key("final").begin_object().key("x").num(r.x).key("y").num(r.y);
     j.key("dir").num(r.dir * kDeg).end_object();
     j.key("passed").boolean(r.passed).key("reason").str(r.reason).end_object();
@@ -241,8 +263,8 @@ int cmd_run(int argc, char** argv) {
       for (int k = 0; k < r.checkpoints; ++k)
         std::printf(" %d@%.1fs", k + 1, iwh_run_checkpoint_time(run, i, k));
       if (!r.is_door && r.checkpoints < ncp) std::printf(" (%d of %d)", r.checkpoints, ncp);
-      std::printf("  collisions %u  path %.2f m  final (%.2f, %.2f, %.1f deg)  %s%s%s\n",
-                  r.collisions, r.path_length, r.x, r.y, r.dir * kDeg, r.passed ? "PASS" : "FAIL",
+      std::printf("  collisions %u  clearance %.2f m  path %.2f m  final (%.2f, %.2f, %.1f deg)  %s%s%s\n",
+                  r.collisions, min_clear[(size_t)i], r.path_length, r.x, r.y, r.dir * kDeg, r.passed ? "PASS" : "FAIL",
                   r.passed ? "" : ": ", r.reason);
     }
   }
