@@ -59,4 +59,4 @@ def test_noise_scale_zero_is_the_noise_free_run_and_one_is_the_default(iwsim, ro
     assert run_hash(iwsim, scaled(0)) != default
     assert run_hash(iwsim, scaled(3)) not in (default, run_hash(iwsim, scaled(0)))
     bad = iwsim("run", scaled(-1), "--json", check=2)
-    assert "scale_-1.xml:1:" in bad.stderr and "NoiseScale" in bad.stderr
+    assert "scale_-1.xml:4:" in bad.stderr and "NoiseScale" in bad.stderr
