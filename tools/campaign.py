@@ -23,7 +23,7 @@ import sys
 import time
 
 import iwversion
-from campaign_lib import report, runner, scenarios, spec as specmod, variants
+from campaign_lib import report, runner, scenarios, spec as specmod, trajectories, variants
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -101,13 +101,18 @@ def main(argv):
         v = variants.run(spec, i)
         path = out / "scenarios" / f"run_{i:06d}.xml"
         try:
-            text = scenarios.build(spec["base"], spec["robot"], v["seed"], v["values"])
+            text, boxes = scenarios.build(spec["base"], spec["robot"], v["seed"], v["values"],
+                                          spec["boxes"], variants.box_stream(spec, i))
         except scenarios.VariantError as e:
             sys.stderr.write(f"campaign: run {i}: {e}\n")
             return 2
         if not path.exists() or path.read_bytes() != text:
             path.write_bytes(text)
-        todo.append((i, str(path), {"seed": v["seed"], "values": v["values"], "robot": spec["robot"]}))
+        meta = {"seed": v["seed"], "values": v["values"], "robot": spec["robot"]}
+        if spec["boxes"]:
+            meta["values"] = {**v["values"], "boxes.count": len(boxes)}
+            meta["boxes"] = boxes
+        todo.append((i, str(path), meta))
     if todo:
         import ray
         t_ray = time.monotonic()
@@ -120,7 +125,8 @@ def main(argv):
         workers = int(ray.cluster_resources().get("CPU", 1))
         batch = a.batch or max(1, min(200, len(todo) // (8 * workers) or 1))
         task = ray.remote(runner.run_batch)
-        pending = [task.remote(a.iwsim, todo[k:k + batch]) for k in range(0, len(todo), batch)]
+        out_abs = str(out.resolve())
+        pending = [task.remote(a.iwsim, todo[k:k + batch], out_abs) for k in range(0, len(todo), batch)]
         sys.stderr.write(f"campaign: {len(todo)} runs ({len(done)} done before) on {workers} Ray CPUs, "
                          f"{batch} a task; Ray started in {startup:.1f} s\n")
         t0, started = time.monotonic(), len(done)
@@ -143,7 +149,8 @@ def main(argv):
     rows = [done[i] for i in sorted(done) if i < total]
     report.write_tables(str(out), rows)
     k, n, lo, hi = report.summary(spec, rows, str(out))
-    report.plots(rows, str(out))
+    walls = trajectories.map_walls(a.iwsim, scenarios.map_path(spec["base"]))
+    report.plots(rows, str(out), walls)
     print(f"campaign: {k} of {n} passed ({100 * k / max(n, 1):.1f}%, 95% Wilson {100 * lo:.1f}-{100 * hi:.1f}%); "
           f"{out / 'results.csv'}, {out / 'results.parquet'}, {out / 'summary.md'}")
     return 0 if all(r["exit"] in (0, 1) for r in rows) else 2

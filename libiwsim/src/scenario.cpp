@@ -368,21 +368,31 @@ std::string check_fault_target(const iws_scenario* sc, const iws_fault& f) {
   return "the scenario has no robot " + std::to_string(f.robot);
 }
 
-// The configuration a chair's firmware would be built with: its start pose and odometry
-// geometry, so firmware needs no ground truth.
+// The configuration a chair's firmware would be built with: its start pose, odometry geometry,
+// body and proximity sensor layout, so firmware needs no ground truth (then the run's time
+// limit, which a mission planner would give it).
 void add_body_params(const iws_robot_def& d, std::string* out) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "x0=%.17g,y0=%.17g,dir0=%.17g,wheel_radius=%.17g,ticks_per_rev=%d,track=%.17g,"
-                "max_speed=%.17g",
+                "max_speed=%.17g,length=%.17g,com=%.17g,sensors=%d",
                 d.x, d.y, d.dir, d.encoder.wheel_radius, d.encoder.ticks_per_rev, d.height,
-                d.max_speed);
+                d.max_speed, d.width, d.com, d.sensor_count);
   *out = buf;
+  for (int i = 0; i < d.sensor_count; ++i) {
+    const iws_proximity_def& p = d.sensors[i];
+    std::snprintf(buf, sizeof buf, ",s%d_x=%.17g,s%d_y=%.17g,s%d_dir=%.17g,s%d_cone=%.17g", i, p.x,
+                  i, p.y, i, p.angle, i, p.cone);
+    *out += buf;
+  }
 }
 
-std::string firmware_params(const Robot& r) {
+std::string firmware_params(const Robot& r, double time_limit) {
   std::string params;
   add_body_params(r.def, &params);
+  char limit[64];
+  std::snprintf(limit, sizeof limit, ",time_limit=%.17g", time_limit);
+  params += limit;
   for (const auto& p : r.params) {
     char buf[128];
     std::snprintf(buf, sizeof buf, ",%s=%.17g", p.first.c_str(), p.second);
@@ -406,7 +416,7 @@ int iws_scenario_firmware_params(const iws_scenario* sc, int robot_id, char* out
   if (!sc) return -1;
   for (const Robot& r : sc->robots)
     if (r.def.id == robot_id) {
-      const std::string p = firmware_params(r);
+      const std::string p = firmware_params(r, sc->time_limit);
       if (p.size() + 1 > cap) return -1;
       std::memcpy(out, p.c_str(), p.size() + 1);
       return (int)p.size();

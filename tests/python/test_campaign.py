@@ -6,6 +6,8 @@ import csv
 import json
 import math
 import os
+import pathlib
+import xml.etree.ElementTree as ET
 import subprocess
 
 SPEC = "maps/campaigns/slalom_small.toml"
@@ -47,7 +49,8 @@ def test_a_campaign_is_its_runs_one_by_one_with_any_number_of_workers(root, tmp_
     assert 0 < passed < 24
     # One worker: the same table but for the wall times.
     campaign(root, root / SPEC, "--out", one, "--workers", 1)
-    strip = lambda rs: [{k: v for k, v in r.items() if k not in ("wall_time", "command")} for r in rs]
+    where = ("wall_time", "check_time", "command", "scenario", "witness", "trace")  # paths and clocks
+    strip = lambda rs: [{k: v for k, v in r.items() if k not in where} for r in rs]
     assert strip(table(one)) == strip(rows)
     # The summary's interval is Wilson's.
     lo, hi = wilson(passed, 24)
@@ -81,9 +84,94 @@ def test_bad_specs_are_refused_naming_what_is_wrong(root, tmp_path):
               % (root / "maps/scenarios/liacc_slalom.xml"), "not a key this tool varies"),
              ("[campaign]\nbase = '%s'\nruns = 3\n[vary]\n'start.dx' = {min = 0, max = nan}\n"
               % (root / "maps/scenarios/liacc_slalom.xml"), "not a finite number"),
+             ("[campaign]\nbase = '%s'\nruns = 3\n[boxes]\ncount = [0]\n"
+              % (root / "maps/scenarios/liacc_slalom.xml"), "count: a list of box counts"),
+             ("[campaign]\nbase = '%s'\nruns = 3\n[boxes]\ncount = [2]\nsize = {min = 0.3, max = 0.8}\n"
+              "band = {min = 5, max = 7}\nmin_gap = 1\ngap_over_chair = 0.2\n"
+              % (root / "maps/scenarios/liacc_slalom.xml"), "one of them"),
+             ("[campaign]\nbase = '%s'\nruns = 3\n[vary]\n'course.reverse' = {values = [2]}\n"
+              % (root / "maps/scenarios/liacc_slalom.xml"), "0 (as given) or 1"),
              ("[campaign\n", "Expected"))
     for text, says in cases:
         spec = tmp_path / "s.toml"
         spec.write_text(text)
         p = campaign(root, spec, "--out", tmp_path / "o", check=2)
         assert str(spec) in p.stderr and says in p.stderr, (text, p.stderr)
+
+
+def spec_file(tmp_path, root, body, name="s.toml"):
+    p = tmp_path / name
+    p.write_text(f"[campaign]\nbase = '{root / 'maps/scenarios/liacc_slalom.xml'}'\n" + body)
+    return p
+
+
+def test_random_boxes_reversed_courses_and_noise_scales_are_what_the_spec_says(root, tmp_path):
+    spec = spec_file(tmp_path, root, """seed = 3
+runs = 12
+[vary]
+"course.shift" = {min = 0, max = 11.5}
+"course.reverse" = {values = [0, 1]}
+"noise.scale" = {values = [0.5, 2]}
+[boxes]
+count = [2, 3]
+size = {min = 0.3, max = 0.8}
+band = {min = 5.1304, max = 6.91}
+clear_start = 1.2
+clear_end = 0.6
+gap_over_chair = 0.2
+replace_obstacles = true
+""")
+    out = tmp_path / "c"
+    campaign(root, spec, "--out", out, "--workers", 2)
+    rows = table(out)
+    assert {float(r["v.course.reverse"]) for r in rows} == {0.0, 1.0}
+    for r in rows:
+        sc = ET.parse(r["scenario"]).getroot()
+        chair = sc.find("Robot")
+        cps = [(float(c.get("X")), float(c.get("Y"))) for c in sc.findall("Checkpoint")]
+        shift, reverse = float(r["v.course.shift"]), float(r["v.course.reverse"]) == 1
+        first, last = (20 + shift, 10 + shift) if reverse else (10 + shift, 20 + shift)
+        assert cps == [(first, 6.1), (last, 6.1)]
+        assert (float(chair.get("X")), float(chair.get("DIR"))) == (first, 180.0 if reverse else 0.0)
+        assert float(chair.find("Waypoint").get("X")) == last
+        assert float(sc.get("NoiseScale")) == float(r["v.noise.scale"])
+        # The thesis's boxes are gone; the drawn ones are in the band, between the checkpoints with
+        # the clearances asked, apart, and leave a gap of the chair's width + 0.2 m at every x.
+        boxes = [tuple(float(o.get(k)) for k in ("X0", "Y0", "X1", "Y1")) for o in sc.findall("Obstacle")]
+        assert json.loads(r["boxes"]) == [list(b) for b in boxes]
+        assert len(boxes) in (2, 3) and int(r["v.boxes.count"]) == len(boxes)
+        lo, hi = (last + 0.6, first - 1.2) if reverse else (first + 1.2, last - 0.6)
+        for x0, y0, x1, y1 in boxes:
+            assert 0.3 <= x1 - x0 <= 0.8 and 0.3 <= y1 - y0 <= 0.8
+            assert lo <= x0 and x1 <= hi and 5.1304 <= y0 and y1 <= 6.91
+        for x in [b[0] + (b[2] - b[0]) * k / 20 for b in boxes for k in range(21)]:
+            spans = sorted((b[1], b[3]) for b in boxes if b[0] <= x <= b[2])
+            edges = [5.1304] + [v for s in spans for v in s] + [6.91]
+            assert max(edges[i + 1] - edges[i] for i in range(0, len(edges), 2)) >= 0.66 + 0.2 - 1e-9
+
+
+def test_infeasible_courses_are_counted_apart_and_failures_get_a_witness_and_a_trace(root, tmp_path):
+    # Box 1 grown eightfold about its centre (17.3, 6.25): y 5.05-7.45, across the whole corridor.
+    spec = spec_file(tmp_path, root, """runs = 3
+[vary]
+"obstacle.1.scale" = {values = [8]}
+""", "blocked.toml")
+    out = tmp_path / "blocked"
+    campaign(root, spec, "--out", out, "--workers", 1)
+    rows = table(out)
+    assert all(r["feasible"] == "False" and r["passed"] == "False" for r in rows)
+    text = (out / "summary.md").read_text()
+    assert "over the feasible courses: 0 of 0" in text and "left out: 3" in text
+    # The slalom with box 2 moved: avoid fails some; each failure has a way through found for it.
+    out2 = tmp_path / "open"
+    campaign(root, root / SPEC, "--out", out2, "--workers", 2, "--limit", 12)
+    failed = [r for r in table(out2) if r["passed"] == "False"]
+    assert failed, "the old avoid fails some of these"
+    for r in failed:
+        if r["feasible"] == "True":
+            witness = (out2 / "witness" / f"run_{int(r['run']):06d}.csv").read_text().splitlines()
+            assert witness[0] == "x,y,dir" and len(witness) > 50 and r["witness"]
+        assert pathlib.Path(r["trace"]).read_text().startswith("t,robot,x,y")
+    assert (out2 / "plots/failing_runs.png").stat().st_size > 10000
+    for r in table(out2):
+        assert 0 <= float(r["min_clearance"]) <= 5

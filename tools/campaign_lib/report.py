@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 """A campaign's outputs: results.csv and results.parquet (one row per run, in run order), and
-summary.md: the pass rate with a 95% Wilson interval overall and per varied value, and the worst
-runs with the commands that make them again; plots of the pass rate against each varied value."""
+summary.md: the pass rate over the feasible courses with a 95% Wilson interval, overall and per
+varied value, the infeasible courses apart, and the worst runs with the commands that make them
+again; plots of the pass rate against each varied value and of the failing runs' trajectories."""
 import csv
 import json
 import math
@@ -21,9 +22,10 @@ def wilson(k, n):
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-COLUMNS_FIRST = ["run", "seed", "reached", "passed", "collisions", "checkpoint_times", "path_length",
-                 "final_x", "final_y", "final_dir", "sim_time", "hash", "exit", "error", "reason",
-                 "wall_time", "command"]
+COLUMNS_FIRST = ["run", "seed", "reached", "passed", "collisions", "checkpoint_times", "min_clearance",
+                 "path_length", "final_x", "final_y", "final_dir", "sim_time", "hash", "exit", "error",
+                 "reason", "feasible", "feasibility", "witness", "trace", "boxes", "robot", "wall_time",
+                 "check_time", "scenario", "command"]
 
 
 def columns(rows):
@@ -58,17 +60,33 @@ def _bins(rows, key):
     return groups
 
 
+def counted(rows):
+    """The runs that count against the firmware: all but the courses shown to have no way through
+    (an undecided search counts against it)."""
+    return [r for r in rows if r.get("feasible") is not False or r["passed"]]
+
+
 def summary(spec, rows, out_dir):
+    everything = rows
+    infeasible = [r for r in rows if r.get("feasible") is False and not r["passed"]]
+    undecided = [r for r in rows if not r["passed"] and r.get("feasible") is None and r["exit"] in (0, 1)]
+    rows = counted(rows)
     n = len(rows)
     k = sum(1 for r in rows if r["passed"])
     lo, hi = wilson(k, n)
+    clear = [r["min_clearance"] for r in rows if r.get("min_clearance") is not None]
     lines = [f"# Campaign {os.path.basename(spec['path'])}", "",
-             f"Base scenario `{spec['base']}`, campaign seed {spec['seed']}, {spec['mode']}, {n} runs.", "",
-             f"**Pass rate: {k} of {n} = {100 * k / max(n, 1):.1f}% (95% Wilson interval "
-             f"{100 * lo:.1f}-{100 * hi:.1f}%).**", "",
+             f"Base scenario `{spec['base']}`, campaign seed {spec['seed']}, {spec['mode']}, "
+             f"{len(everything)} runs.", "",
+             f"**Pass rate over the feasible courses: {k} of {n} = {100 * k / max(n, 1):.1f}% (95% Wilson "
+             f"interval {100 * lo:.1f}-{100 * hi:.1f}%).**", "",
+             f"Infeasible courses (no way through for the chair's footprint, `iwsim feasible`), left out: "
+             f"{len(infeasible)}; failures whose search was undecided, counted as failures: {len(undecided)}.", "",
              f"Reached every checkpoint: {sum(1 for r in rows if r['reached'])}; runs with a collision: "
              f"{sum(1 for r in rows if (r.get('collisions') or 0) > 0)}; errors (bad input): "
-             f"{sum(1 for r in rows if r['exit'] not in (0, 1))}.", ""]
+             f"{sum(1 for r in rows if r['exit'] not in (0, 1))}"
+             + (f"; minimum clearance: lowest {min(clear):.3f} m, median {sorted(clear)[len(clear) // 2]:.3f} m"
+                if clear else "") + ".", ""]
     for key in sorted({c for r in rows for c in r if c.startswith("v.")}):
         lines += [f"## By `{key[2:]}`", "", "| value | runs | passed | rate | 95% interval |",
                   "| --- | --- | --- | --- | --- |"]
@@ -81,22 +99,31 @@ def summary(spec, rows, out_dir):
     worst = sorted((r for r in rows if not r["passed"]),
                    key=lambda r: (-(r.get("collisions") or 0), len(json.loads(r.get("checkpoint_times") or "[]")),
                                   r["run"]))[:10]
-    lines += ["## The worst runs", "", "| run | collisions | reason | command |", "| --- | --- | --- | --- |"]
+    lines += ["## The worst runs", "", "| run | collisions | reason | witness | command |",
+              "| --- | --- | --- | --- | --- |"]
     for r in worst:
         why = (r.get("reason") or r.get("error") or "").replace("|", "/")
-        lines.append(f"| {r['run']} | {r.get('collisions')} | {why} | `{r['command']}` |")
+        lines.append(f"| {r['run']} | {r.get('collisions')} | {why} | {r.get('witness') or r.get('feasibility') or ''} "
+                     f"| `{r['command']}` |")
     if not worst:
-        lines.append("| (none failed) | | | |")
+        lines.append("| (none failed) | | | | |")
+    lines += ["", "## Infeasible courses", "", "| run | search | command |", "| --- | --- | --- |"]
+    for r in infeasible[:50]:
+        lines.append(f"| {r['run']} | {r.get('feasibility')} | `{r['command']}` |")
+    if not infeasible:
+        lines.append("| (none) | | |")
     with open(os.path.join(out_dir, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     return k, n, lo, hi
 
 
-def plots(rows, out_dir):
+def plots(rows, out_dir, walls=None):
+    """walls: [[(x, y), ...]] of the map, for the failing runs' trajectories (none: not drawn)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     os.makedirs(os.path.join(out_dir, "plots"), exist_ok=True)
+    rows = counted(rows)
     written = []
     for key in sorted({c for r in rows for c in r if c.startswith("v.")}):
         groups = _bins(rows, key)
@@ -105,7 +132,8 @@ def plots(rows, out_dir):
         fig, ax = plt.subplots(figsize=(7, 4))
         x = range(len(groups))
         ax.bar(x, rates, color="tab:blue")
-        ax.errorbar(x, rates, yerr=[[r - e[0] for r, e in zip(rates, errs)], [e[1] - r for r, e in zip(rates, errs)]],
+        ax.errorbar(x, rates, yerr=[[max(0.0, r - e[0]) for r, e in zip(rates, errs)],
+                                    [max(0.0, e[1] - r) for r, e in zip(rates, errs)]],
                     fmt="none", ecolor="black", capsize=3)
         ax.set_xticks(list(x), [label for label, _ in groups], rotation=20, fontsize=8)
         ax.set_ylim(0, 1.05)
@@ -116,4 +144,8 @@ def plots(rows, out_dir):
         fig.savefig(name, dpi=80)
         plt.close(fig)
         written.append(name)
+    failing = [r for r in rows if not r["passed"] and r.get("trace")][:12]
+    if failing and walls is not None:
+        from . import trajectories
+        written.append(trajectories.plot(plt, failing, walls, os.path.join(out_dir, "plots", "failing_runs.png")))
     return written

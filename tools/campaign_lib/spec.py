@@ -15,9 +15,13 @@ checked here; a bad SPEC is refused with what is wrong and where.
     "obstacle.2.scale" = {min = 0.8, max = 1.2} # resized about its centre
     "start.dir_deg" = {min = -15, max = 15}     # the start heading turned
     "course.shift" = {min = -3, max = 8}        # m: obstacles, checkpoints, start, waypoints along x
+    "course.reverse" = {values = [0, 1]}        # 1: driven the other way (checkpoints, route, start)
+    "noise.scale" = {min = 0.5, max = 2}        # the scenario's NoiseScale (every noise deviation)
     "chair.MaxSpeed" = {values = [0.4, 0.5]}    # any numeric <Robot> attribute
     "param.speed" = {min = 0.4, max = 0.7}      # a firmware <Param>
     "fault" = {values = ["", "kind=dropout,robot=1,channel=0,from=20,to=30"]}   # a <Fault>, or none
+
+    [boxes]                                  # optional: boxes added at random (campaign_lib/boxes.py)
 """
 import math
 import pathlib
@@ -27,7 +31,7 @@ import tomllib
 MAX_RUNS = 10_000_000
 MAX_KEYS = 64
 MAX_VALUES = 10_000
-KEY = re.compile(r"^(obstacle\.[1-9][0-9]{0,3}\.(dx|dy|scale)|start\.(dx|dy|dir_deg)|course\.shift|"
+KEY = re.compile(r"^(obstacle\.[1-9][0-9]{0,3}\.(dx|dy|scale)|start\.(dx|dy|dir_deg)|course\.(shift|reverse)|noise\.scale|"
                  r"chair\.[A-Za-z]{1,40}|param\.[A-Za-z_][A-Za-z0-9_]{0,63}|fault)$")
 
 
@@ -57,7 +61,7 @@ def load(path):
     c = doc.get("campaign")
     if not isinstance(c, dict):
         raise SpecError(f"{path}: no [campaign] table")
-    unknown = set(doc) - {"campaign", "vary"}
+    unknown = set(doc) - {"campaign", "vary", "boxes"}
     if unknown:
         raise SpecError(f"{path}: unknown table(s) {sorted(unknown)}")
     if not isinstance(c.get("base"), str):
@@ -82,7 +86,7 @@ def load(path):
         where = f"{path}: [vary] {key}"
         if not KEY.match(key):
             raise SpecError(f"{where}: not a key this tool varies (obstacle.N.dx|dy|scale, start.dx|dy|dir_deg, "
-                            "course.shift, chair.ATTRIBUTE, param.NAME, fault)")
+                            "course.shift|reverse, noise.scale, chair.ATTRIBUTE, param.NAME, fault)")
         if not isinstance(v, dict) or not (set(v) <= {"min", "max", "values"}) or \
                 (("values" in v) == ("min" in v or "max" in v)):
             raise SpecError(f"{where}: give either min and max, or values")
@@ -113,5 +117,48 @@ def load(path):
     if isinstance(runs, bool) or not isinstance(runs, int) or not 1 <= runs <= MAX_RUNS:
         raise SpecError(f"{path}: [campaign] runs must be a whole number in [1, {MAX_RUNS}]"
                         + (" (the grid's combinations)" if mode == "grid" else ""))
+    if "course.reverse" in out and not set(out["course.reverse"].get("values", [2])) <= {0, 1}:
+        raise SpecError(f"{path}: [vary] course.reverse: values must be 0 (as given) or 1 (reversed)")
+    boxes = _boxes(path, doc["boxes"]) if "boxes" in doc else None
     return {"path": str(path.resolve()), "base": str(base), "seed": seed, "runs": runs, "mode": mode,
-            "robot": robot, "vary": out}
+            "robot": robot, "vary": out, "boxes": boxes}
+
+
+def _range(where, v, lo, hi):
+    if not isinstance(v, dict) or set(v) != {"min", "max"}:
+        raise SpecError(f"{where}: must be {{min = .., max = ..}}")
+    a, b = _number(where, v["min"]), _number(where, v["max"])
+    if not lo <= a <= b <= hi:
+        raise SpecError(f"{where}: needs {lo} <= min <= max <= {hi}")
+    return {"min": a, "max": b}
+
+
+def _boxes(path, b):
+    where = f"{path}: [boxes]"
+    if not isinstance(b, dict):
+        raise SpecError(f"{where} must be a table")
+    known = {"count", "size", "band", "clear_start", "clear_end", "min_gap", "gap_over_chair",
+             "replace_obstacles", "height"}
+    if set(b) - known:
+        raise SpecError(f"{where}: unknown key(s) {sorted(set(b) - known)}")
+    count = b.get("count")
+    if not isinstance(count, list) or not 1 <= len(count) <= 64 or \
+            not all(isinstance(c, int) and not isinstance(c, bool) and 1 <= c <= 64 for c in count):
+        raise SpecError(f"{where} count: a list of box counts, each 1 to 64")
+    if ("min_gap" in b) == ("gap_over_chair" in b):
+        raise SpecError(f"{where}: give min_gap (m) or gap_over_chair (m over the chair's width), one of them")
+    out = {"count": count, "size": _range(f"{where} size", b.get("size"), 0.01, 100),
+           "band": _range(f"{where} band", b.get("band"), -1e6, 1e6),
+           "replace_obstacles": bool(b.get("replace_obstacles", False))}
+    for key, default in (("clear_start", 1.0), ("clear_end", 1.0), ("height", 1.0)):
+        out[key] = _number(f"{where} {key}", b.get(key, default))
+        if not 0 <= out[key] <= 1000:
+            raise SpecError(f"{where} {key}: must be in [0, 1000] m")
+    for key in ("min_gap", "gap_over_chair"):
+        if key in b:
+            out[key] = _number(f"{where} {key}", b[key])
+            if not -100 <= out[key] <= 100:
+                raise SpecError(f"{where} {key}: must be within 100 m")
+    if not isinstance(b.get("replace_obstacles", False), bool):
+        raise SpecError(f"{where} replace_obstacles: true or false")
+    return out

@@ -48,3 +48,9 @@ def run(spec, i):
             else:
                 values[key] = v["min"] + (v["max"] - v["min"]) * s.uniform()
     return {"seed": seed, "values": {k: values[k] for k in keys}}
+
+
+def box_stream(spec, i):
+    """Run i's stream for its random boxes: apart from its varied values' stream, so adding
+    [boxes] to a SPEC does not change the other draws."""
+    return Stream(spec["seed"] ^ 0xB0C5B0C5B0C5B0C5, i)
