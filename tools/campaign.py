@@ -5,7 +5,7 @@ along the corridor, chair parameters, firmware parameters, faults), run with `iw
 table with pass rates and 95% Wilson intervals.
 
     tools/campaign SPEC --out DIR [--limit N] [--address ADDR] [--workers N] [--resume]
-                   [--batch N] [--iwsim PATH]
+                   [--batch N] [--feasibility failed|none] [--iwsim PATH]
 
 SPEC is TOML (tools/campaign_lib/spec.py, maps/campaigns/). Every run is reproducible on its own:
 its scenario file is written to DIR/scenarios/, its seed comes from the campaign seed and its
@@ -73,6 +73,8 @@ def main(argv):
     ap.add_argument("--workers", type=positive, help="CPUs of the local Ray (default: all)")
     ap.add_argument("--resume", action="store_true", help="run only the runs not yet in DIR")
     ap.add_argument("--batch", type=positive, help="runs per Ray task (default: about 8 tasks a worker)")
+    ap.add_argument("--feasibility", choices=("failed", "none"), default="failed",
+                    help="search each failed run's course for a way through (default), or not")
     ap.add_argument("--iwsim", default=str(ROOT / "build/bin/iwsim"))
     iwversion.add_version(ap, "campaign")
     a = ap.parse_args(argv[1:])
@@ -125,7 +127,7 @@ def main(argv):
         workers = int(ray.cluster_resources().get("CPU", 1))
         batch = a.batch or max(1, min(200, len(todo) // (8 * workers) or 1))
         task = ray.remote(runner.run_batch)
-        out_abs = str(out.resolve())
+        out_abs = str(out.resolve()) if a.feasibility == "failed" else None
         pending = [task.remote(a.iwsim, todo[k:k + batch], out_abs) for k in range(0, len(todo), batch)]
         sys.stderr.write(f"campaign: {len(todo)} runs ({len(done)} done before) on {workers} Ray CPUs, "
                          f"{batch} a task; Ray started in {startup:.1f} s\n")

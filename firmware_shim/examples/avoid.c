@@ -1,31 +1,60 @@
 /* SPDX-License-Identifier: MIT */
-/* Waypoint following with reactive obstacle avoidance, from what a real chair has: wheel encoder
- * odometry and its proximity sensors (no GPS, no map). Behaviours in the spirit of the seed's
- * subsumption controller, each overriding the one below it:
- *   1. goal seeking: steer towards the current waypoint (odometry pose);
- *   2. side keeping: steer away from a near side; between two near sides, keep to the middle;
- *   3. avoidance: something ahead slows the chair and turns it towards the freer side;
- *   4. stop: something very close ahead: turn in place towards the freer side.
- * Sensor layout: the seed's prototype (Fig 5.12): channels 0/1 ahead (left/right), 2/4 left,
- * 3/5 right, 6/7 behind. Sonars in mm (no echo reads as far).
+/* Waypoint following around obstacles, from what a real chair has: wheel encoder odometry and its
+ * sonars (no GPS, no map given). Each cycle it
+ *   1. integrates odometry (midpoint heading);
+ *   2. adds every sonar reading to a small local map (avoid_map.h: the sector nearer than the echo
+ *      is cleared, the arc at the echo marked; echoes the side walls explain, avoid_walls.h, mark
+ *      nothing);
+ *   3. keeps a way to the waypoint over the map (avoid_nav.h) and a manoeuvre along it, a few
+ *      metres of short arcs forwards and backwards found by a search with the chair's true
+ *      rectangle (avoid_search.h), which it drives step by step and plans again when it ends, is
+ *      blocked by what the sonars show, or strays;
+ *   4. when no manoeuvre is found, backs off along the backward arc that leaves the best way on,
+ *      then plans again;
+ *   5. when it has come no nearer the waypoint for `give_up` s, or the run's time is nearly out,
+ *      stops, says so in its log and holds still (it never drives into what it has seen).
  *
- * Parameters: x0 y0 dir0 (start pose, m and rad), wheel_radius, ticks_per_rev, track (m): the
- * chair's configuration; waypoints, wpK_x, wpK_y (m); speed (fraction of full power, default
- * 0.6); reach (m, default 0.4: a waypoint counts as reached within it). */
+ * Parameters (the scenario gives the chair's configuration, see maps/scenarios/README.md): x0 y0
+ * dir0 (start pose), wheel_radius, ticks_per_rev, track, length, com, sensors and sK_x sK_y sK_dir
+ * sK_cone (the sonar layout; without them the seed's prototype of Fig 5.12); waypoints, wpK_x,
+ * wpK_y; time_limit (s); speed (fraction of full power, default 0.6); reach (m, default 0.4: a
+ * waypoint counts as reached within it); margin (m, default 0.04: the least room it keeps);
+ * give_up (s, default 30); debug (1: every cycle's state in the log).
+ *
+ * Memory, all static: the map (100 KB), the field (400 KB), the planner (350 KB), the cycle's
+ * obstacle points (30 KB). CPU: see firmware_shim/README.md. */
 #include <math.h>
+#include <stdio.h>
 
+#include "avoid_map.h"
+#include "avoid_nav.h"
+#include "avoid_plan.h"
+#include "avoid_search.h"
+#include "avoid_walls.h"
 #include "examples.h"
 #include "iwhal/hal.h"
 
 #define MAX_WAYPOINTS 32
-#define FAR_M 9.0
+#define MAX_SONARS 16
+#define LOOK_TURN 0.3 /* rad: a look's turn in place */
+#define SONAR_FAR 2.0 /* m: a reading beyond this (or none) clears this far and marks nothing */
 
-static double sonar_m(int ch) {
-  if (ch >= iwh_proximity_channels()) return FAR_M;
-  iwh_proximity p = iwh_proximity_read(ch);
-  if (p.status != IWH_PROX_OK || iwh_proximity_kind(ch) != IWH_PROX_SONAR_MM) return FAR_M;
-  return p.value * 0.001;
-}
+typedef struct sonar {
+  double x, y, dir, cone; /* robot frame: m, m, rad, rad */
+} sonar;
+
+/* The prototype chair's layout (Fig 5.12): 0/1 ahead, 2/4 left, 3/5 right, 6/7 behind. */
+static const sonar kPrototype[8] = {
+    {0.72, 0.24, 0, 1.0471975511965976},     {0.72, -0.24, 0, 1.0471975511965976},
+    {0.54, 0.24, IWFW_PI / 2, 1.0471975511965976}, {0.54, -0.24, -IWFW_PI / 2, 1.0471975511965976},
+    {0.05, 0.28, IWFW_PI / 2, 1.0471975511965976}, {0.05, -0.28, -IWFW_PI / 2, 1.0471975511965976},
+    {-0.03, 0.28, IWFW_PI, 1.0471975511965976},    {-0.03, -0.28, IWFW_PI, 1.0471975511965976}};
+
+static avm_map g_map;
+static avw_walls g_walls;
+static avn_field g_nav;
+static avs_plan g_plan;
+static avp_points g_points;
 
 static double wrap(double a) {
   while (a > IWFW_PI) a -= 2 * IWFW_PI;
@@ -34,88 +63,282 @@ static double wrap(double a) {
 }
 
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
-static double min2(double a, double b) { return a < b ? a : b; }
+
+static float param_k(const char* fmt, int k, float fallback) {
+  char name[32];
+  snprintf(name, sizeof name, fmt, k);
+  return iwh_param(name, fallback);
+}
+
+/* The sonar layout from the parameters, else the prototype's. Returns how many. */
+static int read_layout(sonar* out) {
+  int n = (int)iwh_param("sensors", 0);
+  if (n <= 0) {
+    for (int k = 0; k < 8; ++k) out[k] = kPrototype[k];
+    return 8;
+  }
+  if (n > MAX_SONARS) n = MAX_SONARS;
+  for (int k = 0; k < n; ++k) {
+    out[k].x = param_k("s%d_x", k, 0), out[k].y = param_k("s%d_y", k, 0);
+    out[k].dir = param_k("s%d_dir", k, 0), out[k].cone = param_k("s%d_cone", k, 1.0f);
+  }
+  return n;
+}
+
+/* Whether world point (x, y) is inside sonar `so`'s cone (the chair at p). */
+static int in_cone(const sonar* so, avp_pose p, double x, double y) {
+  const double c = cos(p.dir), s = sin(p.dir);
+  const double sx = p.x + c * so->x - s * so->y, sy = p.y + s * so->x + c * so->y;
+  const double off = wrap(atan2(y - sy, x - sx) - (p.dir + so->dir));
+  return fabs(off) <= 0.5 * so->cone;
+}
+
+/* The points at range ra from sonar a and rb from sonar b that both cones hold: 0, 1 or 2. */
+static int crossing(const sonar* a, double ra, const sonar* b, double rb, avp_pose p, double* px,
+                    double* py) {
+  const double c = cos(p.dir), s = sin(p.dir);
+  const double ax = p.x + c * a->x - s * a->y, ay = p.y + s * a->x + c * a->y;
+  const double bx = p.x + c * b->x - s * b->y, by = p.y + s * b->x + c * b->y;
+  const double dx = bx - ax, dy = by - ay, d = hypot(dx, dy);
+  if (d < 1e-6 || d > ra + rb || d < fabs(ra - rb)) return 0;
+  const double along = (ra * ra - rb * rb + d * d) / (2 * d);
+  const double h = sqrt(fmax(0.0, ra * ra - along * along));
+  const double mx = ax + along * dx / d, my = ay + along * dy / d;
+  int n = 0;
+  for (int k = -1; k <= 1; k += 2) {
+    const double x = mx + k * h * -dy / d, y = my + k * h * dx / d;
+    if (in_cone(a, p, x, y) && in_cone(b, p, x, y)) px[n] = x, py[n] = y, ++n;
+  }
+  return n;
+}
+
+/* Wheel powers for travelling at fraction v of full power on an arc of curvature k (1/m). */
+static void drive_arc(double v, double k, double track) {
+  double l = v * (1 - k * track / 2), r = v * (1 + k * track / 2);
+  const double big = fmax(fabs(l), fabs(r));
+  if (big > 1) l /= big, r /= big;
+  iwh_motors((float)l, (float)r);
+}
 
 void iwfw_avoid_main(void) {
-  double x = iwh_param("x0", 0), y = iwh_param("y0", 0), th = iwh_param("dir0", 0);
+  avp_pose pose = {iwh_param("x0", 0), iwh_param("y0", 0), iwh_param("dir0", 0)};
   const double per_tick =
       2 * IWFW_PI * iwh_param("wheel_radius", 0.17f) / iwh_param("ticks_per_rev", 1024);
   const double track = iwh_param("track", 0.66f);
+  const double length = iwh_param("length", 1.04f), com = iwh_param("com", 0.81f);
+  const avp_body body = {com * length, (1 - com) * length, track / 2};
   const double speed = iwh_param("speed", 0.6f);
   const double reach = iwh_param("reach", 0.4f);
+  const double give_up = iwh_param("give_up", 30.0f);
+  const double time_limit = iwh_param("time_limit", 1e9f);
+  const double margin = iwh_param("margin", 0.04f);
+  const int debug = iwh_param("debug", 0) != 0;
+  const double dt = iwh_cycle_us() * 1e-6;
+  const avs_settings plan_set = {margin, fmax(0.0, body.front - body.half), 2.5, reach, 6000};
+  sonar sonars[MAX_SONARS];
+  const int ns = read_layout(sonars);
   int n = (int)iwh_param("waypoints", 0);
-  double wx[MAX_WAYPOINTS], wy[MAX_WAYPOINTS];
   if (n > MAX_WAYPOINTS) n = MAX_WAYPOINTS;
-  for (int k = 0; k < n; ++k) {
-    char nx[16] = "wp", ny[16] = "wp";
-    int len = 2, v = k;
-    char digits[8];
-    int nd = 0;
-    do {
-      digits[nd++] = (char)('0' + v % 10);
-      v /= 10;
-    } while (v);
-    while (nd) nx[len] = ny[len] = digits[--nd], ++len;
-    nx[len] = ny[len] = '_';
-    nx[len + 1] = 'x', ny[len + 1] = 'y';
-    nx[len + 2] = ny[len + 2] = '\0';
-    wx[k] = iwh_param(nx, (float)x);
-    wy[k] = iwh_param(ny, (float)y);
-  }
+  if (n < 0) n = 0;
+  avp_goal wp[MAX_WAYPOINTS];
+  for (int k = 0; k < n; ++k)
+    wp[k].x = param_k("wp%d_x", k, (float)pose.x), wp[k].y = param_k("wp%d_y", k, (float)pose.y);
+
+  avm_reset(&g_map, pose.x, pose.y);
+  avw_reset(&g_walls);
   int32_t last_l = iwh_encoder(0), last_r = iwh_encoder(1);
-  int next = 0;
-  double freer = 0; /* the side judged freer: +1 left, -1 right */
-  iwh_log("avoid: %d waypoint(s)", n);
-  for (;;) {
-    /* Odometry from the encoders (midpoint heading). */
+  int next = 0, stopped = 0, recoveries = 0, nav_for = -1;
+  int step = 0, planned = 0, plan_age = 0; /* the plan being driven: its step, its age (cycles) */
+  int looks = 0, last_look = 0;            /* looks since the last plan; the side of the last */
+  double look_left = 0, look_from = 0;     /* a look's turn to make (rad) and where it began */
+  avp_pose step_from = pose;               /* where the current step began */
+  avp_pose cross_from = pose;              /* where crossings were last counted */
+  double step_done = 0, back_left = 0, best_dist = 1e9, since_best = 0, t = 0;
+  iwh_log("avoid: %d waypoint(s), %d sonar(s)", n, ns);
+  for (;; iwh_wait_cycle(), t += dt) {
+    /* 1. Odometry. */
     const int32_t el = iwh_encoder(0), er = iwh_encoder(1);
     const double dl = (el - last_l) * per_tick, dr = (er - last_r) * per_tick;
     last_l = el, last_r = er;
     const double ds = 0.5 * (dl + dr), dth = (dr - dl) / track;
-    x += ds * cos(th + 0.5 * dth);
-    y += ds * sin(th + 0.5 * dth);
-    th = wrap(th + dth);
+    pose.x += ds * cos(pose.dir + 0.5 * dth);
+    pose.y += ds * sin(pose.dir + 0.5 * dth);
+    pose.dir = wrap(pose.dir + dth);
 
-    if (next < n && hypot(wx[next] - x, wy[next] - y) < reach) {
-      iwh_log("avoid: waypoint %d reached at (%.2f, %.2f) by odometry", next, x, y);
-      ++next;
+    /* 2. The map. */
+    ++g_map.cycle;
+    avm_follow(&g_map, pose.x, pose.y);
+    const double c = cos(pose.dir), s = sin(pose.dir);
+    double range[MAX_SONARS];
+    int explained[MAX_SONARS] = {0};
+    for (int k = 0; k < ns; ++k) {
+      range[k] = -2; /* not a sonar, or no such channel */
+      if (k >= iwh_proximity_channels() || iwh_proximity_kind(k) != IWH_PROX_SONAR_MM) continue;
+      const iwh_proximity p = iwh_proximity_read(k);
+      if (p.status == IWH_PROX_FAULT) continue;
+      range[k] = p.status == IWH_PROX_OK ? p.value * 0.001 : -1;
+      if (range[k] > SONAR_FAR) range[k] = -1; /* too far to matter: clear up to SONAR_FAR only */
     }
-    if (next >= n) { /* done: hold still */
-      iwh_motors(0, 0);
-      iwh_wait_cycle();
-      continue;
-    }
-    /* 1. goal seeking */
-    const double err = wrap(atan2(wy[next] - y, wx[next] - x) - th);
-    double v = speed * clamp(1.0 - fabs(err) / 1.2, 0.15, 1.0);
-    double w = clamp(0.6 * err, -0.35, 0.35);
-
-    const double fl = sonar_m(0), fr = sonar_m(1), front = min2(fl, fr);
-    const double left = min2(sonar_m(2), sonar_m(4)), right = min2(sonar_m(3), sonar_m(5));
-    /* 2. side keeping */
-    const double side = 0.45;
-    if (left < side && right < side) w = clamp(1.5 * (left - right), -0.3, 0.3);
-    else if (left < side) w = min2(w, -0.8 * (side - left));
-    else if (right < side) w = -min2(-w, -0.8 * (side - right));
-    /* 3. avoidance and 4. stop */
-    const double slow = 1.4, stop = 0.35;
-    /* The freer side changes only when the other side is clearly freer: near an obstacle the two
-     * often score alike, and a choice that flips every cycle turns the chair back and forth in
-     * place (with noise-free sensors, forever). */
-    const double score = (left + fl) - (right + fr);
-    if (score > 0.1) freer = 1.0;
-    else if (score < -0.1) freer = -1.0;
-    else if (freer == 0) freer = score >= 0 ? 1.0 : -1.0;
-    if (front < slow) {
-      const double urgency = clamp((slow - front) / (slow - stop), 0.0, 1.0);
-      v *= 1.0 - 0.7 * urgency;
-      w = clamp(w + freer * 0.35 * urgency, -0.4, 0.4);
-      if (front < stop) {
-        v = 0;
-        w = freer * 0.3;
+    /* Sideways sonars first: they trace the walls that explain the others' far echoes. */
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) avw_fit(&g_walls, pose.x, pose.y, 2.0);
+      for (int k = 0; k < ns; ++k) {
+        const sonar* so = &sonars[k];
+        const int sideways = fabs(cos(so->dir)) < 0.5;
+        if (range[k] < -1.5 || sideways != (pass == 0)) continue;
+        const double sx = pose.x + c * so->x - s * so->y, sy = pose.y + s * so->x + c * so->y;
+        const double dir = pose.dir + so->dir;
+        /* A sideways sonar's arc is trusted only near (a wall or box side beside the chair); farther,
+         * as when the chair has turned towards something, it is as ambiguous as any. */
+        int how = sideways && range[k] >= 0 && range[k] <= 0.5 ? AVM_MARK_TRUSTED : AVM_MARK;
+        if (sideways && range[k] >= 0 && range[k] < 1.2) {
+          const int side = sin(so->dir) > 0 ? 0 : 1;
+          const double ax = sx + range[k] * cos(dir), ay = sy + range[k] * sin(dir);
+          avw_add(&g_walls, side, ax, ay);
+          /* On the side's wall line: the echo came from the wall straight across. */
+          const double off = avw_offset(&g_walls, side, ax, ay);
+          if (off >= 0 && off < 0.03) avm_mark(&g_map, ax, ay);
+        }
+        double wx, wy;
+        const int wall = !sideways && range[k] >= 0 &&
+                         avw_explains(&g_walls, sx, sy, dir, so->cone, range[k], 0.06, &wx, &wy);
+        avm_reading(&g_map, k, wall ? AVM_CLEAR_ONLY : how, sx, sy, dir, so->cone, range[k], SONAR_FAR);
+        /* The wall where the cone met it, ahead of the chair; only a long line's (a box's side,
+         * under a metre, must not be drawn on beyond the box). */
+        if (wall && avw_long(&g_walls, wx, wy)) avm_mark(&g_map, wx, wy);
+        explained[k] = wall;
       }
     }
-    iwh_motors((float)clamp(v - w, -1, 1), (float)clamp(v + w, -1, 1));
-    iwh_wait_cycle();
+    /* Where two echoes of this cycle can both have come from: their circles' crossing inside both
+     * cones (a box's corner, or its face between two sonars that both see it); counted only from
+     * places 3 cm or 3 degrees apart, so that a false crossing, which moves with the chair, is
+     * not counted again while the chair stands. */
+    const int moved = hypot(pose.x - cross_from.x, pose.y - cross_from.y) > 0.03 ||
+                      fabs(wrap(pose.dir - cross_from.dir)) > 0.05;
+    if (moved) cross_from = pose;
+    for (int a = 0; a < ns && moved; ++a)
+      for (int b = a + 1; b < ns; ++b) {
+        if (range[a] < 0 || range[b] < 0 || explained[a] || explained[b]) continue;
+        double px[2], py[2];
+        const int np = crossing(&sonars[a], range[a], &sonars[b], range[b], pose, px, py);
+        for (int i = 0; i < np; ++i) avm_crossing(&g_map, px[i], py[i], 3);
+      }
+
+    if (next < n && hypot(wp[next].x - pose.x, wp[next].y - pose.y) < reach) {
+      iwh_log("avoid: waypoint %d reached at (%.2f, %.2f) by odometry", next, pose.x, pose.y);
+      ++next;
+      best_dist = 1e9, since_best = 0, recoveries = 0, planned = 0;
+    }
+    if (next >= n || stopped) { /* done, or no way: hold still */
+      iwh_motors(0, 0);
+      continue;
+    }
+    /* 5. Giving up. */
+    const double dist = hypot(wp[next].x - pose.x, wp[next].y - pose.y);
+    if (dist < best_dist - 0.2) best_dist = dist, since_best = 0;
+    else since_best += dt;
+    if (since_best > give_up || t > time_limit - 2.0) {
+      iwh_log("avoid: %s to waypoint %d: stopped at (%.2f, %.2f) after %d back-off(s)",
+              since_best > give_up ? "no way through found" : "out of time", next, pose.x, pose.y,
+              recoveries);
+      stopped = 1;
+      iwh_motors(0, 0);
+      continue;
+    }
+
+    /* 3. The way on and the manoeuvre. */
+    if (g_map.cycle % 3 == 1 || nav_for != next) {
+      avn_compute(&g_nav, &g_map, wp[next].x, wp[next].y, body.half + margin, 0.2, 2.0, 300);
+      nav_for = next;
+    }
+    avp_gather(&g_map, &body, pose, 3.4, 0.3, 300, &g_points);
+    if (planned) {
+      ++plan_age;
+      const double now = avp_clearance(&body, &g_points, pose, margin);
+      const double keep = fmin(margin * 0.75, fmax(0.0, now - 0.01));
+      /* Every step left must stay free of what the sonars show now. */
+      for (int k = step; k < g_plan.n && planned; ++k)
+        if (!avp_free(&body, &g_points, g_plan.step[k].to, keep)) planned = 0;
+      if (plan_age > 40) planned = 0; /* plan again from where the chair really is */
+    }
+    if (!planned && back_left <= 0 && look_left == 0) {
+      if (avs_search(&body, &g_points, &g_nav, pose, wp[next], &plan_set, &g_plan) && g_plan.n > 0) {
+        planned = 1, step = 0, plan_age = 0, step_from = pose, step_done = 0, looks = 0;
+        if (debug) iwh_log("avoid: plan of %d steps (%d states)", g_plan.n, g_plan.expanded);
+      } else if (looks < 2) {
+        /* Look first: a turn in place sweeps the front cones over what they could not tell from
+         * here (a gap beside a box reads as the box from afar); the better-placed side first. */
+        const double keep = fmin(margin, fmax(0.0, avp_clearance(&body, &g_points, pose, margin) - 0.005));
+        double best = 1e9;
+        int side = 0;
+        for (int k = -1; k <= 1; k += 2) {
+          int ok = 1;
+          avp_pose q = pose;
+          for (int i = 1; i <= 3 && ok; ++i) {
+            q.dir = wrap(pose.dir + k * LOOK_TURN * i / 3);
+            ok = avp_free(&body, &g_points, q, keep);
+          }
+          const double cost = avp_to_go(&g_nav, plan_set.guide, wp[next], q);
+          if (ok && k != last_look && cost < best) best = cost, side = k;
+        }
+        ++looks;
+        if (side) {
+          look_left = side * LOOK_TURN, look_from = pose.dir, last_look = side;
+          iwh_log("avoid: no manoeuvre from (%.2f, %.2f): looking %s", pose.x, pose.y,
+                  side > 0 ? "left" : "right");
+        }
+      } else {
+        back_left = 0.3, ++recoveries, looks = 0, last_look = 0;
+        iwh_log("avoid: no manoeuvre from (%.2f, %.2f) (%d states): backing off", pose.x, pose.y,
+                g_plan.expanded);
+      }
+    }
+    if (look_left != 0) { /* turning in place to look */
+      if (fabs(wrap(pose.dir - look_from)) >= fabs(look_left) - 0.02) {
+        look_left = 0;
+        iwh_motors(0, 0);
+      } else {
+        const double w = look_left > 0 ? 0.25 : -0.25;
+        iwh_motors((float)-w, (float)w);
+      }
+      continue;
+    }
+    if (!planned) { /* 4. Backing off. */
+      const avp_backoff bk = avp_choose_backward(&body, &g_points, pose, wp[next], &g_nav,
+                                                 plan_set.guide, 0.3, margin);
+      if (!bk.valid || back_left <= 0) {
+        back_left = 0;
+        iwh_motors(0, 0);
+      } else {
+        drive_arc(-0.5 * speed, bk.curvature, track);
+        back_left -= fabs(ds);
+      }
+      continue;
+    }
+    /* Driving the plan's step; the next one when it is done. */
+    const avs_step* st = &g_plan.step[step];
+    step_done = st->direction ? hypot(pose.x - step_from.x, pose.y - step_from.y)
+                              : fabs(wrap(pose.dir - step_from.dir));
+    if (step_done >= (st->direction ? st->length : fabs(st->turn)) - 0.01) {
+      const double off = hypot(pose.x - st->to.x, pose.y - st->to.y);
+      if (++step >= g_plan.n || off > 0.1 || fabs(wrap(pose.dir - st->to.dir)) > 0.12) {
+        planned = 0; /* the next cycle plans again */
+        iwh_motors(0, 0);
+        continue;
+      }
+      st = &g_plan.step[step];
+      step_from = pose;
+    }
+    const double room = avp_clearance(&body, &g_points, pose, 0.3);
+    if (st->direction == 0) {
+      const double w = st->turn > 0 ? 0.25 : -0.25;
+      iwh_motors((float)-w, (float)w);
+    } else {
+      const double v = (st->direction > 0 ? speed : -0.5 * speed) * clamp(room / 0.25, 0.5, 1.0);
+      drive_arc(v, st->curvature, track);
+    }
+    if (debug)
+      iwh_log("avoid: (%.2f, %.2f, %.1f) step %d/%d dir %d k %.2f room %.2f", pose.x, pose.y,
+              pose.dir * 180 / IWFW_PI, step, g_plan.n, st->direction, st->curvature, room);
   }
 }

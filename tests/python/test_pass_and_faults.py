@@ -103,15 +103,16 @@ def test_each_hal_fault_changes_the_run_as_it_says(iwsim, root, tmp_path):
     assert blind["collisions"] > 0 and not blind["reached_all"] and blind["final"]["x"] < 17.1
     # The front-left sonar stuck at 0.2 m from 5 s on: it stops short, touching nothing.
     stuck = with_fault("kind=stuck,robot=1,channel=0,value=200,from=5", 1)["robots"][0]
-    assert stuck["collisions"] == 0 and not stuck["reached_all"] and stuck["final"]["x"] < 13
-    # ... only from 5 s to 8 s: it goes on afterwards and arrives later than without.
-    blip = with_fault("kind=stuck,robot=1,channel=0,value=200,from=5,to=8", 0)["robots"][0]
+    assert stuck["collisions"] == 0 and not stuck["reached_all"] and stuck["final"]["x"] < 17.0 - 0.84
+    # ... only from 5 s to 20 s (as it meets box A): it goes on afterwards and arrives later.
+    blip = with_fault("kind=stuck,robot=1,channel=0,value=200,from=5,to=20", 0)["robots"][0]
     assert blip["reached_all"] and blip["checkpoints"][1] > chair["checkpoints"][1]
     # 300 mm of noise on a front sonar: it misjudges the boxes and touches.
     noisy = with_fault("kind=noise,robot=1,channel=0,value=300", 1)
     assert noisy["hash"] != base["hash"] and noisy["robots"][0]["collisions"] > 0
-    # A slipping encoder under-reads the distance: the chair's odometry lags, its course differs.
-    slip = with_fault("kind=encoder-slip,robot=1,value=0.2", 0)["robots"][0]
+    # A slipping encoder under-reads the distance: the chair's odometry lags, its course differs
+    # (and its local map, drawn with that odometry, is wrong enough that it touches a box).
+    slip = with_fault("kind=encoder-slip,robot=1,value=0.2", 1)["robots"][0]
     assert slip["checkpoints"][1] != chair["checkpoints"][1] and slip["final"] != chair["final"]
     # A weak left motor pulls it left into box A's side of the corridor.
     weak = with_fault("kind=weak-motor,robot=1,wheel=left,value=0.7", 1)["robots"][0]
@@ -119,9 +120,9 @@ def test_each_hal_fault_changes_the_run_as_it_says(iwsim, root, tmp_path):
 
 
 def test_a_declared_fault_is_the_command_lines(iwsim, root, tmp_path):
-    declared = scenario_with(root, tmp_path, '<Fault Kind="stuck" Robot="1" Channel="0" Value="200" From="5" To="8"/>')
+    declared = scenario_with(root, tmp_path, '<Fault Kind="stuck" Robot="1" Channel="0" Value="200" From="5" To="20"/>')
     a = run_json(iwsim, declared)
-    b = run_json(iwsim, root / SLALOM, "--fault", "kind=stuck,robot=1,channel=0,value=200,from=5,to=8")
+    b = run_json(iwsim, root / SLALOM, "--fault", "kind=stuck,robot=1,channel=0,value=200,from=5,to=20")
     assert a["hash"] == b["hash"] and a["hash"] != run_json(iwsim, root / SLALOM)["hash"]
 
 

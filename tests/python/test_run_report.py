@@ -42,7 +42,7 @@ def test_minimum_clearance_is_the_distance_to_the_nearest_wall_obstacle_or_limit
 
 
 def run_hash(iwsim, path, *extra):
-    return json.loads(iwsim("run", path, "--json", "--quiet", *extra, check=0).stdout)["hash"]
+    return json.loads(iwsim("run", path, "--json", "--quiet", *extra).stdout)["hash"]
 
 
 def test_noise_scale_zero_is_the_noise_free_run_and_one_is_the_default(iwsim, root, tmp_path):

@@ -1,0 +1,124 @@
+/* SPDX-License-Identifier: MIT */
+#include "avoid_map.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define HALF (AVM_CELLS / 2)
+
+void avm_reset(avm_map* m, double x, double y) {
+  memset(m, 0, sizeof *m);
+  m->x0 = x - HALF * AVM_CELL;
+  m->y0 = y - HALF * AVM_CELL;
+}
+
+int avm_index(const avm_map* m, double x, double y, int* ix, int* iy) {
+  const double fx = floor((x - m->x0) / AVM_CELL), fy = floor((y - m->y0) / AVM_CELL);
+  if (!(fx >= 0 && fy >= 0 && fx < AVM_CELLS && fy < AVM_CELLS)) return 0;
+  *ix = (int)fx, *iy = (int)fy;
+  return 1;
+}
+
+void avm_follow(avm_map* m, double x, double y) {
+  const double cx = m->x0 + HALF * AVM_CELL, cy = m->y0 + HALF * AVM_CELL;
+  if (fabs(x - cx) < 2.0 && fabs(y - cy) < 2.0) return;
+  /* Cell (ix, iy) takes what was in (ix + sx, iy + sy); rows copied in the order that reads each
+   * before it is overwritten, what comes in from outside starts empty. */
+  const int sx = (int)floor((x - cx) / AVM_CELL + 0.5), sy = (int)floor((y - cy) / AVM_CELL + 0.5);
+  const size_t row = sizeof m->cell[0];
+  for (int k = 0; k < AVM_CELLS; ++k) {
+    const int iy = sy >= 0 ? k : AVM_CELLS - 1 - k, from = iy + sy;
+    avm_cell* dst = m->cell[iy];
+    if (from < 0 || from >= AVM_CELLS || abs(sx) >= AVM_CELLS) {
+      memset(dst, 0, row);
+      continue;
+    }
+    const avm_cell* src = m->cell[from];
+    const int n = AVM_CELLS - abs(sx);
+    if (sx >= 0) {
+      memmove(dst, src + sx, (size_t)n * sizeof *dst);
+      memset(dst + n, 0, (size_t)sx * sizeof *dst);
+    } else {
+      memmove(dst - sx, src, (size_t)n * sizeof *dst);
+      memset(dst, 0, (size_t)(-sx) * sizeof *dst);
+    }
+  }
+  m->x0 += sx * AVM_CELL;
+  m->y0 += sy * AVM_CELL;
+}
+
+#define CONFIRMED 0x80u /* in avm_cell.sonars */
+
+void avm_reading(avm_map* m, int id, int how, double sx, double sy, double dir, double cone,
+                 double range, double far) {
+  (void)id;
+  const int echo = range >= 0, mark = echo && how != AVM_CLEAR_ONLY;
+  const double reach = echo ? range : far;
+  const double ux = cos(dir), uy = sin(dir);
+  /* A cell is cleared when its centre is well inside the sector (a margin for the cell's size and
+   * the sonar's noise), marked when it is on the arc. */
+  const double clear_r = reach - (echo ? 0.06 : 0.0);
+  /* A trusted sonar's arc is marked only near its axis, where a wall or box side beside the chair
+   * is nearest. */
+  const double cos_clear = cos(0.5 * cone);
+  const double cos_arc = cos(how == AVM_MARK_TRUSTED ? fmin(0.5 * cone, 0.35) : 0.5 * cone);
+  const double band = 0.6 * AVM_CELL;
+  const double r = reach + AVM_CELL;
+  const int ix0 = (int)fmax(0, floor((sx - r - m->x0) / AVM_CELL));
+  const int iy0 = (int)fmax(0, floor((sy - r - m->y0) / AVM_CELL));
+  const int ix1 = (int)fmin(AVM_CELLS - 1, floor((sx + r - m->x0) / AVM_CELL));
+  const int iy1 = (int)fmin(AVM_CELLS - 1, floor((sy + r - m->y0) / AVM_CELL));
+  for (int iy = iy0; iy <= iy1; ++iy) {
+    const double dy = m->y0 + (iy + 0.5) * AVM_CELL - sy;
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const double dx = m->x0 + (ix + 0.5) * AVM_CELL - sx;
+      const double d = sqrt(dx * dx + dy * dy);
+      const double along = dx * ux + dy * uy; /* d * cos(angle off the axis) */
+      avm_cell* c = &m->cell[iy][ix];
+      if (d < clear_r && along >= d * cos_clear) {
+        c->hits = 0, c->sonars = 0;
+        /* Only an echo shows the floor empty for sure; no echo may be one lost. */
+        if (echo) c->cleared = m->cycle ? m->cycle : 1;
+      } else if (mark && fabs(d - range) <= band && along >= d * cos_arc &&
+                 (how == AVM_MARK_TRUSTED || !c->cleared ||
+                  (uint16_t)(m->cycle - c->cleared) > AVM_FRESH)) {
+        if (c->hits < 255) ++c->hits;
+        if (how == AVM_MARK_TRUSTED) c->sonars |= CONFIRMED;
+        c->last = m->cycle;
+      }
+    }
+  }
+}
+
+void avm_mark(avm_map* m, double x, double y) {
+  int ix, iy;
+  if (!avm_index(m, x, y, &ix, &iy)) return;
+  avm_cell* c = &m->cell[iy][ix];
+  if (c->hits < 255) ++c->hits;
+  c->sonars |= CONFIRMED;
+  c->last = m->cycle;
+}
+
+void avm_crossing(avm_map* m, double x, double y, int needed) {
+  int ix, iy;
+  if (!avm_index(m, x, y, &ix, &iy)) return;
+  avm_cell* c = &m->cell[iy][ix];
+  if (c->hits < 255) ++c->hits;
+  unsigned n = c->sonars & 0x7fu;
+  if (c->crossed == m->cycle && n) return; /* one a cycle */
+  c->crossed = m->cycle;
+  if (n < 0x7fu) ++n;
+  c->sonars = (uint8_t)((c->sonars & CONFIRMED) | n | (n >= (unsigned)needed ? CONFIRMED : 0u));
+  c->last = m->cycle;
+}
+
+int avm_state(const avm_map* m, int ix, int iy, int max_age) {
+  const avm_cell* c = &m->cell[iy][ix];
+  if (!c->hits) return AVM_FREE;
+  const uint16_t age = (uint16_t)(m->cycle - c->last);
+  if (c->sonars & CONFIRMED) return age <= (uint16_t)max_age ? AVM_CONFIRMED : AVM_FREE;
+  /* An unconfirmed mark lasts only while readings keep making it: a real thing in view is marked
+   * again every cycle, the wings of an old arc are not. */
+  return age <= AVM_UNCONFIRMED_AGE ? AVM_UNCONFIRMED : AVM_FREE;
+}

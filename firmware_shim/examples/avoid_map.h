@@ -1,0 +1,72 @@
+/* SPDX-License-Identifier: MIT */
+/* The avoid firmware's local map: what its sonars have shown, in a square of cells that scrolls
+ * with the chair (odometry frame, m). A sonar reads the nearest echo in its cone, so one reading
+ * says two things: the whole sector nearer than the echo is empty, and something lies somewhere
+ * on the arc at its range. Each reading clears the cells of its sector ("carving") and marks the
+ * cells of its arc; a cell marked and not cleared since is an obstacle candidate. An arc that
+ * only crossed open floor (a cone's edge reaching a side wall far ahead, the wings of an echo off
+ * a face) is cleared when a later reading sees past it, but from one place a wide cone cannot
+ * tell a narrow gap beside a box from the box: so a cell is *confirmed* only where two sonars'
+ * arcs of the same cycle cross (avm_mark: the echo's point, found by the firmware), where a cone
+ * met a known wall, or where a sideways sonar saw something near (trusted: its arc is narrow
+ * there). The planner keeps to
+ * confirmed cells from afar and treats the others as obstacles only near the chair, so it tries
+ * a gap it cannot yet see and learns on the way in (avoid_plan.h).
+ *
+ * An arc is not marked where a reading has shown the floor empty in the last AVM_FRESH cycles:
+ * the echo came from elsewhere on it (the nearest echo of a cone is somewhere on its arc, and
+ * that part is known empty). The cost: something that moves in where the floor was seen empty
+ * (a person, a door) is taken for an obstacle only once it is confirmed, or AVM_FRESH cycles on.
+ *
+ * Memory: AVM_CELLS^2 cells of 8 bytes (about 200 KB at 160 x 160), static; no allocation. */
+#ifndef IWFW_AVOID_MAP_H
+#define IWFW_AVOID_MAP_H
+#include <stdint.h>
+
+#define AVM_CELLS 160   /* cells a side */
+#define AVM_CELL 0.05   /* m a cell: the map covers 8 m x 8 m */
+#define AVM_FRESH 40    /* cycles an empty cell stays known empty to ambiguous arcs */
+#define AVM_UNCONFIRMED_AGE 12 /* cycles an unconfirmed mark lasts unless marked again */
+
+typedef struct avm_cell {
+  uint8_t hits;     /* arc marks since the cell was last cleared (saturating) */
+  uint8_t sonars;   /* bits 0-6: crossings of two arcs found here (saturating); bit 7: confirmed */
+  uint16_t last;    /* the cycle of the last mark, modulo 2^16 */
+  uint16_t cleared; /* the cycle it was last cleared, modulo 2^16 (0: never) */
+  uint16_t crossed; /* the cycle of the last crossing counted here */
+} avm_cell;
+
+enum { AVM_FREE = 0, AVM_UNCONFIRMED = 1, AVM_CONFIRMED = 2 };
+
+typedef struct avm_map {
+  double x0, y0;    /* m: the odometry-frame corner of cell (0, 0) */
+  uint16_t cycle;   /* the current cycle, modulo 2^16 */
+  avm_cell cell[AVM_CELLS][AVM_CELLS]; /* [iy][ix] */
+} avm_map;
+
+/* An empty map centred on (x, y). */
+void avm_reset(avm_map* m, double x, double y);
+/* Keeps (x, y) within 2 m of the centre, moving the contents by whole cells. */
+void avm_follow(avm_map* m, double x, double y);
+/* How a reading's arc is marked. */
+enum { AVM_CLEAR_ONLY = 0, AVM_MARK = 1, AVM_MARK_TRUSTED = 2 };
+/* One reading of sonar `id`: at (sx, sy) looking along `dir` with full aperture `cone` (rad) it read
+ * `range` m, or nothing within `far` m when range < 0. Clears the sector and, unless `how` is
+ * AVM_CLEAR_ONLY (an echo explained by what is already known), marks the arc; a trusted sonar's
+ * marks are confirmed at once. */
+void avm_reading(avm_map* m, int id, int how, double sx, double sy, double dir, double cone,
+                 double range, double far);
+/* Marks the cell holding (x, y) as a confirmed obstacle (where a cone met a known wall). */
+void avm_mark(avm_map* m, double x, double y);
+/* Two arcs of this cycle cross in the cell holding (x, y): the echoes may share that point, or
+ * come from two things (one each). A point found again in `needed` cycles (the firmware calls
+ * this only from places apart) is confirmed; a false one moves with the chair. */
+void avm_crossing(avm_map* m, double x, double y, int needed);
+/* AVM_FREE, AVM_UNCONFIRMED or AVM_CONFIRMED. Confirmed marks older than `max_age` cycles are
+ * forgotten (odometry drifts; a box out of view is remembered for a while), unconfirmed ones
+ * older than AVM_UNCONFIRMED_AGE. */
+int avm_state(const avm_map* m, int ix, int iy, int max_age);
+/* The cell holding (x, y), or 0 when it is outside the map. */
+int avm_index(const avm_map* m, double x, double y, int* ix, int* iy);
+
+#endif
