@@ -202,7 +202,7 @@ void iwfw_avoid_main(void) {
         double wx, wy;
         const int wall = !sideways && range[k] >= 0 &&
                          avw_explains(&g_walls, sx, sy, dir, so->cone, range[k], 0.06, &wx, &wy);
-        avm_reading(&g_map, k, wall ? AVM_CLEAR_ONLY : how, sx, sy, dir, so->cone, range[k], SONAR_FAR);
+        avm_reading(&g_map, wall ? AVM_CLEAR_ONLY : how, sx, sy, dir, so->cone, range[k], SONAR_FAR);
         /* The wall where the cone met it, ahead of the chair; only a long line's (a box's side,
          * under a metre, must not be drawn on beyond the box). */
         if (wall && avw_long(&g_walls, wx, wy)) avm_mark(&g_map, wx, wy);

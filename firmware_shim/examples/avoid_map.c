@@ -50,9 +50,8 @@ void avm_follow(avm_map* m, double x, double y) {
 
 #define CONFIRMED 0x80u /* in avm_cell.sonars */
 
-void avm_reading(avm_map* m, int id, int how, double sx, double sy, double dir, double cone,
-                 double range, double far) {
-  (void)id;
+void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double cone, double range,
+                 double far) {
   const int echo = range >= 0, mark = echo && how != AVM_CLEAR_ONLY;
   const double reach = echo ? range : far;
   const double ux = cos(dir), uy = sin(dir);

@@ -50,12 +50,12 @@ void avm_reset(avm_map* m, double x, double y);
 void avm_follow(avm_map* m, double x, double y);
 /* How a reading's arc is marked. */
 enum { AVM_CLEAR_ONLY = 0, AVM_MARK = 1, AVM_MARK_TRUSTED = 2 };
-/* One reading of sonar `id`: at (sx, sy) looking along `dir` with full aperture `cone` (rad) it read
+/* One reading: a sonar at (sx, sy) looking along `dir` with full aperture `cone` (rad) read
  * `range` m, or nothing within `far` m when range < 0. Clears the sector and, unless `how` is
  * AVM_CLEAR_ONLY (an echo explained by what is already known), marks the arc; a trusted sonar's
  * marks are confirmed at once. */
-void avm_reading(avm_map* m, int id, int how, double sx, double sy, double dir, double cone,
-                 double range, double far);
+void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double cone, double range,
+                 double far);
 /* Marks the cell holding (x, y) as a confirmed obstacle (where a cone met a known wall). */
 void avm_mark(avm_map* m, double x, double y);
 /* Two arcs of this cycle cross in the cell holding (x, y): the echoes may share that point, or

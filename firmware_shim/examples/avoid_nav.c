@@ -45,30 +45,53 @@ static void relax(float* c, int32_t cell, float v) {
   sift_up(c, g_slot[cell]);
 }
 
-static void grow_obstacles(const avm_map* m, double grow, double soft, double penalty, int max_age) {
-  for (int i = 0; i < N; ++i) g_pen[i] = 0;
-  const int reach = (int)ceil((grow + soft) / AVM_CELL);
+/* The stamp of one obstacle cell: the offsets within grow + soft and what each gets (-1 blocked,
+ * else the extra cost factor), made once for the settings in use. */
+#define MAX_STAMP 4096
+static struct {
+  int n, reach;
+  double grow, soft, penalty;
+  int8_t dx[MAX_STAMP], dy[MAX_STAMP];
+  float value[MAX_STAMP];
+} g_stamp;
+
+static void make_stamp(double grow, double soft, double penalty) {
+  if (g_stamp.n && g_stamp.grow == grow && g_stamp.soft == soft && g_stamp.penalty == penalty) return;
+  g_stamp.grow = grow, g_stamp.soft = soft, g_stamp.penalty = penalty, g_stamp.n = 0;
+  int reach = (int)ceil((grow + soft) / AVM_CELL);
+  if (reach > 31) reach = 31; /* 1.5 m: MAX_STAMP offsets */
+  g_stamp.reach = reach;
   const double g2 = (grow / AVM_CELL) * (grow / AVM_CELL);
   const double outer = (grow + soft) / AVM_CELL;
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const double d2 = (double)dx * dx + (double)dy * dy;
+      float v;
+      if (d2 <= g2) v = -1;
+      else if (d2 <= outer * outer) v = (float)(penalty * (1.0 - (sqrt(d2) * AVM_CELL - grow) / soft));
+      else continue;
+      if (g_stamp.n == MAX_STAMP) return;
+      g_stamp.dx[g_stamp.n] = (int8_t)dx, g_stamp.dy[g_stamp.n] = (int8_t)dy;
+      g_stamp.value[g_stamp.n] = v;
+      ++g_stamp.n;
+    }
+}
+
+static void grow_obstacles(const avm_map* m, double grow, double soft, double penalty, int max_age) {
+  for (int i = 0; i < N; ++i) g_pen[i] = 0;
+  make_stamp(grow, soft, penalty);
   for (int iy = 0; iy < AVM_CELLS; ++iy)
     for (int ix = 0; ix < AVM_CELLS; ++ix) {
       if (avm_state(m, ix, iy, max_age) != AVM_CONFIRMED) continue;
-      for (int dy = -reach; dy <= reach; ++dy) {
-        const int y = iy + dy;
-        if (y < 0 || y >= AVM_CELLS) continue;
-        for (int dx = -reach; dx <= reach; ++dx) {
-          const int x = ix + dx;
-          if (x < 0 || x >= AVM_CELLS) continue;
-          const double d2 = (double)dx * dx + (double)dy * dy;
-          float* p = &g_pen[y * AVM_CELLS + x];
-          if (d2 <= g2) {
-            *p = -1;
-          } else if (*p >= 0 && d2 <= outer * outer) {
-            const double d = sqrt(d2) * AVM_CELL - grow;
-            const float v = (float)(penalty * (1.0 - d / soft));
-            if (v > *p) *p = v;
-          }
-        }
+      const int inside = ix >= g_stamp.reach && iy >= g_stamp.reach &&
+                         ix < AVM_CELLS - g_stamp.reach && iy < AVM_CELLS - g_stamp.reach;
+      for (int k = 0; k < g_stamp.n; ++k) {
+        const int x = ix + g_stamp.dx[k], y = iy + g_stamp.dy[k];
+        if (!inside && (x < 0 || y < 0 || x >= AVM_CELLS || y >= AVM_CELLS)) continue;
+        float* p = &g_pen[y * AVM_CELLS + x];
+        const float v = g_stamp.value[k];
+        if (v < 0) *p = -1;
+        else if (*p >= 0 && v > *p) *p = v;
       }
     }
 }
