@@ -7,7 +7,7 @@ table with pass rates and 95% Wilson intervals.
     tools/campaign SPEC --out DIR [--limit N] [--address ADDR] [--workers N] [--resume]
                    [--batch N] [--feasibility failed|none] [--iwsim PATH]
 
-SPEC is TOML (tools/campaign_lib/spec.py, maps/campaigns/). Every run is reproducible on its own:
+SPEC is TOML or YAML (tools/campaign_lib/spec.py, maps/campaigns/). Every run is reproducible on its own:
 its scenario file is written to DIR/scenarios/, its seed comes from the campaign seed and its
 index, and its row carries the command that runs it again. The same SPEC gives the same table,
 hashes included, with any number of workers. Results are appended to DIR/rows.jsonl as batches

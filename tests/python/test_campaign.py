@@ -175,3 +175,32 @@ def test_infeasible_courses_are_counted_apart_and_failures_get_a_witness_and_a_t
     assert (out2 / "plots/failing_runs.png").stat().st_size > 10000
     for r in table(out2):
         assert 0 <= float(r["min_clearance"]) <= 5
+
+
+def test_a_yaml_spec_is_the_toml_one_and_anchors_are_refused(root, tmp_path):
+    base = root / "maps/scenarios/liacc_slalom.xml"
+    yaml_spec = tmp_path / "s.yaml"
+    yaml_spec.write_text(f"""campaign:
+  base: {base}
+  seed: 7
+  runs: 6
+vary:
+  obstacle.1.dx: {{min: -0.15, max: 0.15}}
+  start.dir_deg: {{min: -8, max: 8}}
+""")
+    toml_spec = tmp_path / "s.toml"
+    toml_spec.write_text(f"""[campaign]
+base = "{base}"
+seed = 7
+runs = 6
+[vary]
+"obstacle.1.dx" = {{min = -0.15, max = 0.15}}
+"start.dir_deg" = {{min = -8, max = 8}}
+""")
+    campaign(root, yaml_spec, "--out", tmp_path / "y", "--workers", 1, "--feasibility", "none")
+    campaign(root, toml_spec, "--out", tmp_path / "t", "--workers", 1, "--feasibility", "none")
+    assert [r["hash"] for r in table(tmp_path / "y")] == [r["hash"] for r in table(tmp_path / "t")]
+    bomb = tmp_path / "bomb.yaml"
+    bomb.write_text("a: &x [1, 2]\nb: [*x, *x]\n")
+    p = campaign(root, bomb, "--out", tmp_path / "b", check=2)
+    assert f"{bomb}:1:4: anchors and aliases are not accepted" in p.stderr

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-"""A campaign SPEC (TOML): a base scenario and what varies. Every size and number is bounded and
+"""A campaign SPEC (TOML, or YAML with the same tables as mappings): a base scenario and what
+varies. Every size and number is bounded and
 checked here; a bad SPEC is refused with what is wrong and where.
 
     [campaign]
@@ -39,6 +40,34 @@ class SpecError(ValueError):
     pass
 
 
+def _parse(path, raw):
+    """The document as a dict: TOML, or YAML for a .yaml/.yml file (no anchors or aliases, which
+    could make a small file expand without bound)."""
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SpecError(f"{path}: {e}") from None
+    if path.suffix.lower() not in (".yaml", ".yml"):
+        try:
+            return tomllib.loads(text)
+        except tomllib.TOMLDecodeError as e:
+            raise SpecError(f"{path}: {e}") from None
+    import yaml
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
+                m = event.start_mark
+                raise SpecError(f"{path}:{m.line + 1}:{m.column + 1}: anchors and aliases are not accepted")
+        doc = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        m = getattr(e, "problem_mark", None)
+        where = f"{path}:{m.line + 1}:{m.column + 1}" if m else str(path)
+        raise SpecError(f"{where}: {getattr(e, 'problem', None) or e}") from None
+    if not isinstance(doc, dict):
+        raise SpecError(f"{path}: the document must be a mapping of tables")
+    return doc
+
+
 def _number(where, v):
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or abs(v) > 1e6:
         raise SpecError(f"{where}: {v!r} is not a finite number within 1e6")
@@ -54,10 +83,7 @@ def load(path):
         raise SpecError(f"{path}: cannot read: {e.strerror}") from None
     if len(raw) > 1 << 20:
         raise SpecError(f"{path}: {len(raw)} bytes, over 1 MiB")
-    try:
-        doc = tomllib.loads(raw.decode("utf-8"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
-        raise SpecError(f"{path}: {e}") from None
+    doc = _parse(path, raw)
     c = doc.get("campaign")
     if not isinstance(c, dict):
         raise SpecError(f"{path}: no [campaign] table")
