@@ -70,17 +70,36 @@ static float param_k(const char* fmt, int k, float fallback) {
   return iwh_param(name, fallback);
 }
 
-/* The sonar layout from the parameters, else the prototype's. Returns how many. */
+/* A count parameter, bounded before it becomes an int (a float of 1e30 or NaN must not). */
+static int param_count(const char* name, int max) {
+  const float v = iwh_param(name, 0);
+  return v >= 1 ? (v < (float)max ? (int)v : max) : 0;
+}
+
+/* A length parameter in [lo, hi], else the fallback. */
+static double param_in(const char* name, double fallback, double lo, double hi) {
+  const double v = iwh_param(name, (float)fallback);
+  if (v >= lo && v <= hi) return v;
+  iwh_log("avoid: parameter %s out of [%g, %g]: %g used", name, lo, hi, fallback);
+  return fallback;
+}
+
+/* The sonar layout from the parameters, else the prototype's. Returns how many; a sonar whose
+ * place or cone makes no sense (beyond 5 m, a cone outside ]0, pi[) gets cone 0 and is not read. */
 static int read_layout(sonar* out) {
-  int n = (int)iwh_param("sensors", 0);
-  if (n <= 0) {
+  const int n = param_count("sensors", MAX_SONARS);
+  if (n == 0) {
     for (int k = 0; k < 8; ++k) out[k] = kPrototype[k];
     return 8;
   }
-  if (n > MAX_SONARS) n = MAX_SONARS;
   for (int k = 0; k < n; ++k) {
     out[k].x = param_k("s%d_x", k, 0), out[k].y = param_k("s%d_y", k, 0);
     out[k].dir = param_k("s%d_dir", k, 0), out[k].cone = param_k("s%d_cone", k, 1.0f);
+    if (!(fabs(out[k].x) <= 5 && fabs(out[k].y) <= 5 && fabs(out[k].dir) <= 8 &&
+          out[k].cone > 0 && out[k].cone < IWFW_PI)) {
+      iwh_log("avoid: sonar %d's layout makes no sense: not used", k);
+      out[k].cone = 0;
+    }
   }
   return n;
 }
@@ -124,22 +143,20 @@ void iwfw_avoid_main(void) {
   avp_pose pose = {iwh_param("x0", 0), iwh_param("y0", 0), iwh_param("dir0", 0)};
   const double per_tick =
       2 * IWFW_PI * iwh_param("wheel_radius", 0.17f) / iwh_param("ticks_per_rev", 1024);
-  const double track = iwh_param("track", 0.66f);
-  const double length = iwh_param("length", 1.04f), com = iwh_param("com", 0.81f);
+  const double track = param_in("track", 0.66, 0.05, 10);
+  const double length = param_in("length", 1.04, 0.05, 10), com = param_in("com", 0.81, 0.01, 0.99);
   const avp_body body = {com * length, (1 - com) * length, track / 2};
   const double speed = iwh_param("speed", 0.6f);
   const double reach = iwh_param("reach", 0.4f);
   const double give_up = iwh_param("give_up", 30.0f);
   const double time_limit = iwh_param("time_limit", 1e9f);
-  const double margin = iwh_param("margin", 0.04f);
+  const double margin = param_in("margin", 0.04, 0, 0.5);
   const int debug = iwh_param("debug", 0) != 0;
   const double dt = iwh_cycle_us() * 1e-6;
   const avs_settings plan_set = {margin, fmax(0.0, body.front - body.half), 2.5, reach, 6000};
   sonar sonars[MAX_SONARS];
   const int ns = read_layout(sonars);
-  int n = (int)iwh_param("waypoints", 0);
-  if (n > MAX_WAYPOINTS) n = MAX_WAYPOINTS;
-  if (n < 0) n = 0;
+  const int n = param_count("waypoints", MAX_WAYPOINTS);
   avp_goal wp[MAX_WAYPOINTS];
   for (int k = 0; k < n; ++k)
     wp[k].x = param_k("wp%d_x", k, (float)pose.x), wp[k].y = param_k("wp%d_y", k, (float)pose.y);
@@ -147,7 +164,7 @@ void iwfw_avoid_main(void) {
   avm_reset(&g_map, pose.x, pose.y);
   avw_reset(&g_walls);
   int32_t last_l = iwh_encoder(0), last_r = iwh_encoder(1);
-  int next = 0, stopped = 0, recoveries = 0, nav_for = -1;
+  int next = 0, stopped = 0, lost = 0, recoveries = 0, nav_for = -1;
   int step = 0, planned = 0, plan_age = 0; /* the plan being driven: its step, its age (cycles) */
   int looks = 0, last_look = 0;            /* looks since the last plan; the side of the last */
   double look_left = 0, look_from = 0;     /* a look's turn to make (rad) and where it began */
@@ -164,6 +181,15 @@ void iwfw_avoid_main(void) {
     pose.x += ds * cos(pose.dir + 0.5 * dth);
     pose.y += ds * sin(pose.dir + 0.5 * dth);
     pose.dir = wrap(pose.dir + dth);
+    if (!(fabs(pose.x) < 1e6 && fabs(pose.y) < 1e6 && fabs(pose.dir) < 4)) {
+      /* Encoders or parameters that make no sense: hold still, touch nothing. */
+      if (!lost) iwh_log("avoid: odometry out of range (%g, %g): stopped", pose.x, pose.y);
+      lost = 1;
+    }
+    if (lost) {
+      iwh_motors(0, 0);
+      continue;
+    }
 
     /* 2. The map. */
     ++g_map.cycle;
@@ -173,7 +199,9 @@ void iwfw_avoid_main(void) {
     int explained[MAX_SONARS] = {0};
     for (int k = 0; k < ns; ++k) {
       range[k] = -2; /* not a sonar, or no such channel */
-      if (k >= iwh_proximity_channels() || iwh_proximity_kind(k) != IWH_PROX_SONAR_MM) continue;
+      if (k >= iwh_proximity_channels() || iwh_proximity_kind(k) != IWH_PROX_SONAR_MM ||
+          sonars[k].cone <= 0)
+        continue;
       const iwh_proximity p = iwh_proximity_read(k);
       if (p.status == IWH_PROX_FAULT) continue;
       range[k] = p.status == IWH_PROX_OK ? p.value * 0.001 : -1;

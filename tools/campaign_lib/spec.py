@@ -52,6 +52,8 @@ def _parse(path, raw):
             return tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
             raise SpecError(f"{path}: {e}") from None
+        except RecursionError:
+            raise SpecError(f"{path}: nested too deeply") from None
     import yaml
     try:
         for event in yaml.parse(text, Loader=yaml.SafeLoader):
@@ -59,6 +61,8 @@ def _parse(path, raw):
                 m = event.start_mark
                 raise SpecError(f"{path}:{m.line + 1}:{m.column + 1}: anchors and aliases are not accepted")
         doc = yaml.safe_load(text)
+    except RecursionError:
+        raise SpecError(f"{path}: nested too deeply") from None
     except yaml.YAMLError as e:
         m = getattr(e, "problem_mark", None)
         where = f"{path}:{m.line + 1}:{m.column + 1}" if m else str(path)

@@ -23,7 +23,8 @@ const char kUsage[] =
     "  searches (x, y, heading) for a collision-free way of the robot's true footprint from its\n"
     "  start through every checkpoint in order, with the library's collision test. The centre\n"
     "  stays within --margin m (default 2) of the box around the start and the checkpoints.\n"
-    "  Defaults: the first robot, 0.05 m cells, 64 headings, 4000000 expansions.\n"
+    "  Defaults: the first robot, 0.05 m cells, 64 headings, 1000000 expansions; at most\n"
+    "  4000000 states are kept (about 500 MB), past which the answer is undecided.\n"
     "  exit 0 a path exists (the witness), 1 none on this lattice, 2 bad input, 3 undecided\n"
     "  (the expansion limit was reached)\n";
 
@@ -62,7 +63,7 @@ int cmd_feasible(int argc, char** argv) {
   if (!args.integer("robot", 1, 2147483647LL, &robot) ||
       !args.real("resolution", 0.005, 1.0, &o.resolution) ||
       !args.integer("headings", 8, 360, &headings) || !args.real("margin", 0.0, 100.0, &margin) ||
-      !args.integer("max-expansions", 1, 1000000000LL, &max_exp))
+      !args.integer("max-expansions", 1, 100000000LL, &max_exp))
     return 2;
   o.headings = (int)headings;
   o.max_expansions = (uint64_t)max_exp;

@@ -147,6 +147,10 @@ SearchOutcome search_course(const std::function<bool(const SearchPose&)>& free, 
       const uint64_t k = key(q, leg);
       auto it = best.find(k);
       if (it != best.end() && it->second <= g) continue;
+      if (nodes.size() >= o.max_states) {  // memory bounded, whatever the region
+        out.result = SearchResult::kUndecided;
+        return out;
+      }
       best[k] = g;
       nodes.push_back({q, leg, g, top.node});
       open.push({g + heuristic(q, leg), g, (int64_t)nodes.size() - 1});

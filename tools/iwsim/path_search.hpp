@@ -28,7 +28,8 @@ struct SearchOptions {
   double reverse_cost = 2.0;          // cost of a metre backwards, in metres forwards
   double turn_cost = 0.3;             // cost of a radian turned in place, in metres
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the region the centre stays in (m)
-  uint64_t max_expansions = 4000000;  // beyond this the answer is "undecided"
+  uint64_t max_expansions = 1000000;  // beyond this the answer is "undecided"
+  uint64_t max_states = 4000000;      // states kept (about 130 bytes each): beyond, "undecided"
 };
 
 enum class SearchResult { kFound, kNoPath, kUndecided, kStartBlocked };
