@@ -56,12 +56,6 @@ static avn_field g_nav;
 static avs_plan g_plan;
 static avp_points g_points;
 
-static double wrap(double a) {
-  while (a > IWFW_PI) a -= 2 * IWFW_PI;
-  while (a <= -IWFW_PI) a += 2 * IWFW_PI;
-  return a;
-}
-
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 static float param_k(const char* fmt, int k, float fallback) {
@@ -108,7 +102,7 @@ static int read_layout(sonar* out) {
 static int in_cone(const sonar* so, avp_pose p, double x, double y) {
   const double c = cos(p.dir), s = sin(p.dir);
   const double sx = p.x + c * so->x - s * so->y, sy = p.y + s * so->x + c * so->y;
-  const double off = wrap(atan2(y - sy, x - sx) - (p.dir + so->dir));
+  const double off = iwfw_wrap(atan2(y - sy, x - sx) - (p.dir + so->dir));
   return fabs(off) <= 0.5 * so->cone;
 }
 
@@ -180,7 +174,7 @@ void iwfw_avoid_main(void) {
     const double ds = 0.5 * (dl + dr), dth = (dr - dl) / track;
     pose.x += ds * cos(pose.dir + 0.5 * dth);
     pose.y += ds * sin(pose.dir + 0.5 * dth);
-    pose.dir = wrap(pose.dir + dth);
+    pose.dir = iwfw_wrap(pose.dir + dth);
     if (!(fabs(pose.x) < 1e6 && fabs(pose.y) < 1e6 && fabs(pose.dir) < 4)) {
       /* Encoders or parameters that make no sense: hold still, touch nothing. */
       if (!lost) iwh_log("avoid: odometry out of range (%g, %g): stopped", pose.x, pose.y);
@@ -242,7 +236,7 @@ void iwfw_avoid_main(void) {
      * places 3 cm or 3 degrees apart, so that a false crossing, which moves with the chair, is
      * not counted again while the chair stands. */
     const int moved = hypot(pose.x - cross_from.x, pose.y - cross_from.y) > 0.03 ||
-                      fabs(wrap(pose.dir - cross_from.dir)) > 0.05;
+                      fabs(iwfw_wrap(pose.dir - cross_from.dir)) > 0.05;
     if (moved) cross_from = pose;
     for (int a = 0; a < ns && moved; ++a)
       for (int b = a + 1; b < ns; ++b) {
@@ -303,7 +297,7 @@ void iwfw_avoid_main(void) {
           int ok = 1;
           avp_pose q = pose;
           for (int i = 1; i <= 3 && ok; ++i) {
-            q.dir = wrap(pose.dir + k * LOOK_TURN * i / 3);
+            q.dir = iwfw_wrap(pose.dir + k * LOOK_TURN * i / 3);
             ok = avp_free(&body, &g_points, q, keep);
           }
           const double cost = avp_to_go(&g_nav, plan_set.guide, wp[next], q);
@@ -322,7 +316,7 @@ void iwfw_avoid_main(void) {
       }
     }
     if (look_left != 0) { /* turning in place to look */
-      if (fabs(wrap(pose.dir - look_from)) >= fabs(look_left) - 0.02) {
+      if (fabs(iwfw_wrap(pose.dir - look_from)) >= fabs(look_left) - 0.02) {
         look_left = 0;
         iwh_motors(0, 0);
       } else {
@@ -346,10 +340,10 @@ void iwfw_avoid_main(void) {
     /* Driving the plan's step; the next one when it is done. */
     const avs_step* st = &g_plan.step[step];
     step_done = st->direction ? hypot(pose.x - step_from.x, pose.y - step_from.y)
-                              : fabs(wrap(pose.dir - step_from.dir));
+                              : fabs(iwfw_wrap(pose.dir - step_from.dir));
     if (step_done >= (st->direction ? st->length : fabs(st->turn)) - 0.01) {
       const double off = hypot(pose.x - st->to.x, pose.y - st->to.y);
-      if (++step >= g_plan.n || off > 0.1 || fabs(wrap(pose.dir - st->to.dir)) > 0.12) {
+      if (++step >= g_plan.n || off > 0.1 || fabs(iwfw_wrap(pose.dir - st->to.dir)) > 0.12) {
         planned = 0; /* the next cycle plans again */
         iwh_motors(0, 0);
         continue;

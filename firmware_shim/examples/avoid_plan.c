@@ -5,12 +5,6 @@
 
 #include "examples.h"
 
-static double wrap(double a) {
-  while (a > IWFW_PI) a -= 2 * IWFW_PI;
-  while (a <= -IWFW_PI) a += 2 * IWFW_PI;
-  return a;
-}
-
 static int bucket_of(const avp_points* pts, double x, double y) {
   const int bx = (int)floor((x - pts->bx0) / AVP_BUCKET), by = (int)floor((y - pts->by0) / AVP_BUCKET);
   if (bx < 0 || by < 0 || bx >= AVP_BUCKETS || by >= AVP_BUCKETS) return -1;
@@ -116,7 +110,7 @@ avp_pose avp_along(avp_pose p, double k, double s) {
     const double dth = k * s;
     q.x = p.x + (sin(p.dir + dth) - sin(p.dir)) / k;
     q.y = p.y - (cos(p.dir + dth) - cos(p.dir)) / k;
-    q.dir = wrap(p.dir + dth);
+    q.dir = iwfw_wrap(p.dir + dth);
   }
   return q;
 }

@@ -41,12 +41,6 @@ static struct {
 } g_heap[AVS_MAX_NODES];
 static int g_heap_n;
 
-static double wrap(double a) {
-  while (a > IWFW_PI) a -= 2 * IWFW_PI;
-  while (a <= -IWFW_PI) a += 2 * IWFW_PI;
-  return a;
-}
-
 static void heap_push(float f, int32_t n) {
   int i = g_heap_n++;
   while (i > 0 && g_heap[(i - 1) / 2].f > f) g_heap[i] = g_heap[(i - 1) / 2], i = (i - 1) / 2;
@@ -90,7 +84,7 @@ static int32_t key_of(avp_pose o, double x, double y, double dir) {
 static avp_pose end_of(avp_pose p, const move* m, double t) {
   if (m->direction == 0) {
     avp_pose q = p;
-    q.dir = wrap(p.dir + m->amount * t);
+    q.dir = iwfw_wrap(p.dir + m->amount * t);
     return q;
   }
   return avp_along(p, m->curvature, m->direction * m->amount * t);

@@ -5,6 +5,13 @@
 /* pi as glibc's M_PI spells it (M_PI itself is not ISO C). */
 #define IWFW_PI 3.14159265358979323846
 
+/* An angle (rad) into ]-pi, pi]. */
+static inline double iwfw_wrap(double a) {
+  while (a > IWFW_PI) a -= 2 * IWFW_PI;
+  while (a <= -IWFW_PI) a += 2 * IWFW_PI;
+  return a;
+}
+
 #ifdef __cplusplus
 extern "C" {
 #endif
