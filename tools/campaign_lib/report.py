@@ -69,7 +69,9 @@ def counted(rows):
 def summary(spec, rows, out_dir):
     everything = rows
     infeasible = [r for r in rows if r.get("feasible") is False and not r["passed"]]
-    undecided = [r for r in rows if not r["passed"] and r.get("feasible") is None and r["exit"] in (0, 1)]
+    failed = [r for r in rows if not r["passed"] and r.get("feasible") is None and r["exit"] in (0, 1)]
+    undecided = [r for r in failed if r.get("feasibility")]      # searched, no answer
+    unsearched = [r for r in failed if not r.get("feasibility")]  # --feasibility none
     rows = counted(rows)
     n = len(rows)
     k = sum(1 for r in rows if r["passed"])
@@ -81,7 +83,9 @@ def summary(spec, rows, out_dir):
              f"**Pass rate over the feasible courses: {k} of {n} = {100 * k / max(n, 1):.1f}% (95% Wilson "
              f"interval {100 * lo:.1f}-{100 * hi:.1f}%).**", "",
              f"Infeasible courses (no way through for the chair's footprint, `iwsim feasible`), left out: "
-             f"{len(infeasible)}; failures whose search was undecided, counted as failures: {len(undecided)}.", "",
+             f"{len(infeasible)}; failures whose search was undecided, counted as failures: {len(undecided)}"
+             + (f"; failures not searched (--feasibility none), counted as failures: {len(unsearched)}"
+                if unsearched else "") + ".", "",
              f"Reached every checkpoint: {sum(1 for r in rows if r['reached'])}; runs with a collision: "
              f"{sum(1 for r in rows if (r.get('collisions') or 0) > 0)}; errors (bad input): "
              f"{sum(1 for r in rows if r['exit'] not in (0, 1))}"
