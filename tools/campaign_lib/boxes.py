@@ -15,7 +15,7 @@ the run's own stream, so a run's boxes depend on the campaign seed and its index
     gap_over_chair = 0.2
     replace_obstacles = true     # the base scenario's own obstacles are taken out
 """
-MAX_TRIES = 10_000
+MAX_TRIES = 2_000  # with at most 16 boxes: a run's draw is bounded work, whatever the SPEC
 
 
 class BoxError(ValueError):

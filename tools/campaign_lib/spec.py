@@ -173,8 +173,8 @@ def _boxes(path, b):
         raise SpecError(f"{where}: unknown key(s) {sorted(set(b) - known)}")
     count = b.get("count")
     if not isinstance(count, list) or not 1 <= len(count) <= 64 or \
-            not all(isinstance(c, int) and not isinstance(c, bool) and 1 <= c <= 64 for c in count):
-        raise SpecError(f"{where} count: a list of box counts, each 1 to 64")
+            not all(isinstance(c, int) and not isinstance(c, bool) and 1 <= c <= 16 for c in count):
+        raise SpecError(f"{where} count: a list of box counts, each 1 to 16")
     if ("min_gap" in b) == ("gap_over_chair" in b):
         raise SpecError(f"{where}: give min_gap (m) or gap_over_chair (m over the chair's width), one of them")
     out = {"count": count, "size": _range(f"{where} size", b.get("size"), 0.01, 100),
