@@ -181,6 +181,13 @@ bool parse_add_body(const char* data, size_t n, std::string* robot_xml) {
   return true;
 }
 
+bool parse_view_detail(const char* data, size_t n) {
+  iws::XmlDoc doc;
+  if (!load(&doc, data, n)) return false;
+  pugi::xml_node r = doc.root();
+  return std::strcmp(r.name(), "View") == 0 && std::strcmp(r.attribute("Detail").value(), "Sensors") == 0;
+}
+
 int parse_removal(const char* data, size_t n) {
   iws::XmlDoc doc;
   if (!load(&doc, data, n)) return 0;
@@ -379,7 +386,7 @@ std::string measures(const MeasureInput& m) {
 }
 
 void robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, const Standing& st,
-                  TextOut* out) {
+                  TextOut* out, bool detail) {
   TextOut& o = *out;
   const char* type = d.type == IWS_ROBOT_REAL ? "Real" : (d.type == IWS_ROBOT_DOOR ? "Door" : "Simulated");
   o.put("<Robot Name=\"");
@@ -392,7 +399,24 @@ void robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, co
   o.put("\" VisitedMask=\"").put(st.visited).put("\" Collisions=\"").put_int(st.collisions);
   o.put("\" Collision=\"").put(s.collision ? "True" : "False").put("\" State=\"").put(phase_name(st.phase));
   o.put("\">\n\t<Position X=\"").put_g(s.x).put("\" Y=\"").put_g(s.y).put("\" Dir=\"").put_g(s.dir * kDeg);
-  o.put("\"/>\n</Robot>\n");
+  o.put("\"/>\n");
+  if (detail) {
+    // iwsim's detailed status (a viewer registered with Detail="Sensors"): speed, motors, the
+    // shape and every proximity sensor's mounting and reading.
+    o.put("\t<Motion V=\"").put_g(s.v).put("\" Omega=\"").put_g(s.omega).put("\" Path=\"").put_g(s.path_length);
+    o.put("\" Shape=\"").put(d.shape == IWS_BODY_DISC ? "Disc" : "Rectangle").put("\"/>\n");
+    o.put("\t<Motors InLeft=\"").put_g(s.motor_in[0]).put("\" InRight=\"").put_g(s.motor_in[1]);
+    o.put("\" Left=\"").put_g(s.motor_out[0]).put("\" Right=\"").put_g(s.motor_out[1]).put("\"/>\n");
+    for (int k = 0; k < s.proximity_count && k < d.sensor_count; ++k) {
+      const iws_proximity_def& p = d.sensors[k];
+      const iws_proximity_reading& r = s.proximity[k];
+      o.put("\t<IRSensor Id=\"").put_int(p.id).put("\" X=\"").put_g(p.x).put("\" Y=\"").put_g(p.y);
+      o.put("\" Angle=\"").put_g(p.angle * kDeg).put("\" Cone=\"").put_g(p.cone * kDeg);
+      o.put("\" MaxRange=\"").put_g(p.model.max_range).put("\" Value=\"").put_g(r.value);
+      o.put("\" Distance=\"").put_g(r.distance).put("\" Status=\"").put_int((int)r.status).put("\"/>\n");
+    }
+  }
+  o.put("</Robot>\n");
 }
 
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,

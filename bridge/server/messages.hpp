@@ -43,6 +43,8 @@ bool parse_actions_document(const char* data, size_t n, Actions* out);
 bool parse_add_body(const char* data, size_t n, std::string* robot_xml);
 // A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
 int parse_removal(const char* data, size_t n);
+// A <View Detail="Sensors"/> registration: the viewer wants the detailed status.
+bool parse_view_detail(const char* data, size_t n);
 
 // beacons: the lab's (NBeacons: libRobSock sizes its beacon arrays from it). robot: the Id the
 // registration got (an attribute of <Reply>: Ciber-Rato clients ignore it), 0 for a viewer.
@@ -79,8 +81,12 @@ std::string measures(const MeasureInput& m);
 // (For a Ciber-Rato robot, pass ciber_view's state: its Collision as Ciber-Rato flags it.)
 std::string robot_status(const iws_robot_state& s, const iws_robot_def& d, int time,
                          const Standing& standing);
+// `detail`: iwsim's additions for a viewer that registered with <View Detail="Sensors"/>: after
+// the Position, <Motion V Omega Path Shape/>, <Motors InLeft InRight Left Right/> (powers) and an
+// <IRSensor Id X Y Angle Cone MaxRange Value Distance Status/> per proximity sensor (robot frame,
+// m and degrees; Distance -1: nothing in range). Viewers that do not know them skip them.
 void robot_status(const iws_robot_state& s, const iws_robot_def& d, int time, const Standing& standing,
-                  TextOut* out);  // appended
+                  TextOut* out, bool detail = false);  // appended
 // The lab for a viewer's LabReq; compact: without indentation and line breaks (for a lab whose
 // indented form does not fit in one datagram).
 std::string lab_xml(const iws_map* map, bool compact = false);

@@ -40,6 +40,7 @@ struct Agent {
   sockaddr_in addr{};   // the only source that may drive it
   int robot = 0;        // 0: a viewer
   bool ciber = false;   // registered the Ciber-Rato way: Measures without the Intellwheels fields
+  bool detail = false;  // a viewer of <View Detail="Sensors"/>: statuses with motors and sensors
   bool panel = false;   // a <Panel/>: accepted, its commands ignored, sent nothing (as Ciber-Rato)
   bool legacy = false;  // Ciber-Rato's binary MicroRato robot (server_legacy.cpp)
   bool answered = false;
@@ -93,12 +94,16 @@ struct Server {
   std::vector<int64_t> period_error_us;
   std::vector<pollfd> pollfds;
   iwsd::TextOut measures_text;  // each agent's Measures in turn, its buffer kept
-  // Every robot's status, made once a cycle at the first viewer: the texts one after another,
-  // each with its NUL, and where each ends.
-  iwsd::TextOut statuses;
-  std::vector<size_t> status_ends;
+  // Every robot's status, made once a cycle at the first viewer that wants it: the texts one
+  // after another, each with its NUL, and where each ends. [0] plain, [1] detailed (the viewers
+  // of <View Detail="Sensors"/>).
+  struct Statuses {
+    iwsd::TextOut text;
+    std::vector<size_t> ends;
+    bool made = false;
+  };
+  Statuses statuses[2];
   std::vector<int> status_scratch_ids;
-  bool statuses_made = false;
   // recvmmsg's buffers, set up once.
   struct Batch {
     static constexpr int kSize = 16;
@@ -123,8 +128,8 @@ struct Server {
   // False when the datagram was not sent; errno says why (ECONNREFUSED on an agent's connected
   // socket: the agent's port is closed, it is gone).
   bool send_to(int fd, const sockaddr_in& to, const std::string& xml);
-  void make_statuses();
-  // This cycle's statuses to a viewer; false when its port is closed (it left).
+  void make_statuses(bool detail);
+  // This cycle's statuses to a viewer (made on first need); false when its port is closed.
   bool send_statuses(const Agent& viewer);
   // On an agent's own socket, connected to it (no address to look up a route for).
   bool send_connected(int fd, TextOut& xml);
@@ -134,7 +139,8 @@ struct Server {
   int new_agent_socket(const sockaddr_in& agent);
   void refuse(const sockaddr_in& from, const std::string& why);
   // robot 0: a viewer, or with `panel` a panel.
-  void accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel = false);
+  void accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel = false,
+                    bool detail = false);
   // A <Robot> registration (the seed's body and sensors, or Ciber-Rato's name, id and IR angles)
   // put into the world: its id, or 0 with *why. forced_id (LCM agents) overrides the XML's Id.
   int add_robot(const char* data, size_t n, int forced_id, bool* ciber_form, std::string* why,

@@ -88,15 +88,17 @@ bool Server::all_answered() const {
   return any;
 }
 
-void Server::make_statuses() {
+void Server::make_statuses(bool detail) {
   // The Ciber-Rato robots' collisions as Ciber-Rato flags them (ciber_view).
   std::vector<int>& ciber_ids = status_scratch_ids;
   ciber_ids.clear();
   for (const Agent& b : agents)
     if (b.robot && b.ciber) ciber_ids.push_back(b.robot);
   std::sort(ciber_ids.begin(), ciber_ids.end());
-  statuses.clear();
-  status_ends.clear();
+  Statuses& out = statuses[detail];
+  out.text.clear();
+  out.ends.clear();
+  out.made = true;
   int ids[IWS_MAX_GRID_POSITIONS];
   const int k = iws_world_robot_ids(world, ids, IWS_MAX_GRID_POSITIONS);
   for (int i = 0; i < k; ++i)
@@ -105,9 +107,9 @@ void Server::make_statuses() {
       const iws_robot_state* s = std::binary_search(ciber_ids.begin(), ciber_ids.end(), ids[i])
                                      ? referee->ciber_view(world, ids[i], &scratch)
                                      : iws_world_robot_state(world, ids[i]);
-      iwsd::robot_status(*s, *iws_world_robot_def(world, ids[i]), time, *st, &statuses);
-      statuses.put("", 1);  // each datagram's NUL
-      status_ends.push_back(statuses.size());
+      iwsd::robot_status(*s, *iws_world_robot_def(world, ids[i]), time, *st, &out.text, detail);
+      out.text.put("", 1);  // each datagram's NUL
+      out.ends.push_back(out.text.size());
     }
 }
 
@@ -116,7 +118,9 @@ bool Server::send_statuses(const Agent& viewer) {
   constexpr size_t kBatch = 64;
   mmsghdr msgs[kBatch];
   iovec iov[kBatch];
-  const char* text = statuses.c_str();
+  if (!statuses[viewer.detail].made) make_statuses(viewer.detail);  // once a cycle, for every viewer
+  const std::vector<size_t>& status_ends = statuses[viewer.detail].ends;
+  const char* text = statuses[viewer.detail].text.c_str();
   for (size_t done = 0; done < status_ends.size();) {
     const size_t n = std::min(kBatch, status_ends.size() - done);
     for (size_t k = 0; k < n; ++k) {
@@ -161,7 +165,7 @@ void Server::cycle(bool step) {
     const int64_t utime = std::llround(iws_world_time(world) * 1e6);
     for (int i = 0; i < k; ++i) out.pose(utime, *iws_world_robot_state(world, ids[i]));
   }
-  statuses_made = false;
+  statuses[0].made = statuses[1].made = false;
   for (Agent& a : agents) {
     if (a.unbound || a.gone) continue;  // forgotten at the next reading
     if (a.answered) a.asked_us = now_us();  // the first Measures it has not answered yet
@@ -192,7 +196,6 @@ void Server::cycle(bool step) {
       send_connected(a.fd, measures_text);
       a.requests.clear();  // requests last one cycle
     } else if (!a.panel) {
-      if (!statuses_made) make_statuses(), statuses_made = true;  // once a cycle, for every viewer
       if (!send_statuses(a)) {
         // The viewer's port is closed (its socket is connected to it, so the kernel says so):
         // it left without a word. Forgotten once what it sent is read (its last removal of a

@@ -83,9 +83,10 @@ void Server::refuse(const sockaddr_in& from, const std::string& why) {
   close(fd);
 }
 
-void Server::accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel) {
+void Server::accept_agent(const sockaddr_in& from, int robot, bool ciber, bool panel, bool detail) {
   Agent a;
   a.panel = panel;
+  a.detail = detail;
   a.fd = new_agent_socket(from);
   if (a.fd < 0) {
     if (robot) iws_world_remove_robot(world, robot);
@@ -230,7 +231,7 @@ void Server::on_reception(const char* data, size_t n, const sockaddr_in& from) {
     return refuse(from, "too many agents (" + std::to_string(max_agents) + ")");
   if (root == "Robot") register_robot(data, iwsd::datagram_length(data, n), from);
   else if (root == "RobotBeacon") register_robot_beacon(data, n, from);
-  else if (root == "View") accept_agent(from, 0, false);
+  else if (root == "View") accept_agent(from, 0, false, false, iwsd::parse_view_detail(data, n));
   else if (root == "Panel") accept_agent(from, 0, false, true);
   else ++c.unknown_root;  // Ciber-Rato drops these without a reply
 }

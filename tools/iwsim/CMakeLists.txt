@@ -5,7 +5,7 @@ target_include_directories(iwsim_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(iwsim_cases PRIVATE ${IWSIM_FP_FLAGS})
 target_link_libraries(iwsim_cases PUBLIC iwsim_static)
 
-add_executable(iwsim_cli main.cpp cmd_map.cpp cmd_trace.cpp cmd_bench.cpp cmd_run.cpp
+add_executable(iwsim_cli main.cpp cmd_map.cpp cmd_scenario.cpp cmd_trace.cpp cmd_bench.cpp cmd_run.cpp
   cmd_feasible.cpp path_search.cpp clearance.cpp junit.cpp)
 set_target_properties(iwsim_cli PROPERTIES OUTPUT_NAME iwsim)
 target_compile_options(iwsim_cli PRIVATE ${IWSIM_FP_FLAGS})

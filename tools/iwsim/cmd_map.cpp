@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "iwsim/iwsim.h"
 #include "json.hpp"
+#include "map_json.hpp"
 #include "options.hpp"
 
 namespace iwcli {
@@ -32,6 +33,8 @@ bool load_any(const char* path, Loaded* out, iws_error* err) {
     default: return false;
   }
 }
+
+}  // namespace
 
 void lab_json(Json& j, const iws_map* m) {
   j.key("name").str(iws_map_name(m));
@@ -61,6 +64,8 @@ void lab_json(Json& j, const iws_map* m) {
   }
   j.end_array();
 }
+
+namespace {
 
 void params_json(Json& j, const iws_params& p) {
   j.key("sim_time").integer(p.sim_time).key("cycle_time_ms").integer(p.cycle_time_ms);

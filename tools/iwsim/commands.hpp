@@ -13,6 +13,7 @@ int cmd_bench(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_params(int argc, char** argv);
 int cmd_feasible(int argc, char** argv);
+int cmd_scenario_info(int argc, char** argv);
 
 // Where the project's maps are: $IWSIM_MAPS, else the source tree's maps/ folder.
 std::string maps_dir();

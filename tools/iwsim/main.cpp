@@ -22,6 +22,7 @@ static void usage(std::FILE* f) {
                "  map check FILE...            load each file as what it is (lab, grid,\n"
                "                               parameters); exit 1 on any error\n"
                "  map info FILE [--json]       what a file holds\n"
+               "  scenario info SCENARIO [--json]   its map, checkpoints and robots\n"
                "  trace --map MAP --robot ROBOT.xml [--pose X,Y,DIR] [--seed N] [--no-noise]\n"
                "        [--dt S] --actions FILE|-   one JSON object per step\n"
                "  bench [--json] [--case NAME] [--steps N]   speed of named cases\n"
@@ -48,6 +49,12 @@ static int dispatch(int argc, char** argv) {
     if (argc >= 3 && !std::strcmp(argv[2], "info")) return iwcli::cmd_map_info(argc - 3, argv + 3);
     const bool help = argc >= 3 && !std::strcmp(argv[2], "--help");
     std::fprintf(help ? stdout : stderr, "usage: iwsim map check FILE... | iwsim map info FILE [--json]\n");
+    return help ? 0 : 2;
+  }
+  if (!std::strcmp(cmd, "scenario")) {
+    if (argc >= 3 && !std::strcmp(argv[2], "info")) return iwcli::cmd_scenario_info(argc - 3, argv + 3);
+    const bool help = argc >= 3 && !std::strcmp(argv[2], "--help");
+    std::fprintf(help ? stdout : stderr, "usage: iwsim scenario info SCENARIO [--json]\n");
     return help ? 0 : 2;
   }
   if (!std::strcmp(cmd, "trace")) return iwcli::cmd_trace(argc - 2, argv + 2);
