@@ -173,6 +173,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // The Reply tells agents the cycle the world really steps (a scenario's dt, or --cycle-ms).
+  sv.params.cycle_time_ms = cycle_ms;
   sv.sim_time = (int)(sim_time >= 0 ? sim_time : (sv.sc ? 0 : sv.params.sim_time));
   sv.referee = std::make_unique<iwsd::Referee>(sv.map, sv.params);
   std::string lerr;

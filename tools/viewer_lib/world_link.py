@@ -1,0 +1,135 @@
+# SPDX-License-Identifier: MIT
+"""The viewer's link to iwsimd: registers as a viewer (<View Detail="Sensors"/>), asks for the lab
+and the grid, reads every robot's status, and sends the page's commands (Start, Stop, removal,
+AddBody). Runs in the asyncio loop; never waits for the server: UDP out, datagrams in as they come.
+
+Everything the server sends is checked (status.py); a refused or broken datagram is counted and
+reported through `on_event`, never fatal."""
+import asyncio
+import time
+from xml.sax.saxutils import quoteattr
+
+from . import status
+
+# A robot is gone when the server has sent statuses of others for this long without it (the
+# protocol has no "removed" message to viewers: a robot simply stops appearing).
+GONE_AFTER_S = 1.5
+MAX_ROBOTS = 100000
+
+
+class WorldLink(asyncio.DatagramProtocol):
+    def __init__(self, server, on_event, detail=True):
+        """server: (host, port); on_event(kind, payload) with kind "lab", "grid", "frame_dirty",
+        "connected", "error", "body_added", "body_refused"."""
+        self.server = server
+        self.on_event = on_event
+        self.detail = detail
+        self.transport = None
+        self.peer = None            # the server's socket for this viewer, after the Reply
+        self.connected = False
+        self.parameters = {}
+        self.lab = None
+        self.grid = []
+        self.robots = {}            # id -> status dict
+        self.heard = {}             # id -> monotonic time of its last status
+        self.time = 0               # the newest status's Time (cycles)
+        self.last_datagram = 0.0
+        self.statuses = 0
+        self.errors = {}            # message kind -> count
+        self.last_errors = []       # the newest messages, for /status and the page
+        self.pending_bodies = []    # AddBody requests waiting for their answer, oldest first
+
+    # asyncio.DatagramProtocol
+    def connection_made(self, transport):
+        self.transport = transport
+        self.transport.sendto(b'<View Detail="Sensors"/>' if self.detail else b"<View/>", self.server)
+
+    def datagram_received(self, data, addr):
+        self.last_datagram = time.monotonic()
+        if self.peer is not None and addr != self.peer:
+            return self.error("stray", "a datagram from %s:%d, not the server" % addr)
+        try:
+            root = status.parse_xml(data, "server datagram")
+            self.dispatch(root, addr)
+        except status.BadMessage as e:
+            self.error("malformed", str(e))
+
+    def error_received(self, exc):
+        self.error("socket", "the server's port: %s" % exc)
+
+    # what came in
+    def dispatch(self, root, addr):
+        tag = root.tag
+        if tag == "Reply":
+            if root.get("Status") != "Ok":
+                return self.error("refused", "the server refused the viewer: %s" % root.get("Reason", "no reason"))
+            self.peer = addr
+            self.connected = True
+            p = root.find("Parameters")
+            self.parameters = dict(p.attrib) if p is not None else {}
+            self.on_event("connected", None)
+            self.send("<LabReq/>")
+            self.send("<GridReq/>")
+        elif tag == "Lab":
+            self.lab = status.lab(root)
+            self.on_event("lab", self.lab)
+        elif tag == "LabRefused":
+            self.error("refused", "the server cannot send its lab: %s" % root.get("Reason", ""))
+        elif tag == "Grid":
+            self.grid = status.grid(root)
+            self.on_event("grid", self.grid)
+        elif tag == "Robot":
+            r = status.robot(root)
+            if r["id"] not in self.robots and len(self.robots) >= MAX_ROBOTS:
+                return self.error("too_many", "more than %d robots: %d not shown" % (MAX_ROBOTS, r["id"]))
+            self.robots[r["id"]] = r
+            self.heard[r["id"]] = time.monotonic()
+            self.time = max(self.time, r["time"])
+            self.statuses += 1
+            self.on_event("frame_dirty", None)
+        elif tag == "BodyAdded":
+            req = self.pending_bodies.pop(0) if self.pending_bodies else None
+            self.on_event("body_added", {"id": status.integer(root, "Id", 1, 2**31 - 1), "request": req})
+        elif tag == "BodyRefused":
+            req = self.pending_bodies.pop(0) if self.pending_bodies else None
+            self.on_event("body_refused", {"reason": root.get("Reason", "")[:400], "request": req})
+        else:
+            self.error("unknown", "the server sent <%s>, which a viewer does not expect" % tag[:40])
+
+    def error(self, kind, message):
+        self.errors[kind] = self.errors.get(kind, 0) + 1
+        self.last_errors = (self.last_errors + [message])[-20:]
+        self.on_event("error", {"kind": kind, "message": message})
+
+    def prune(self):
+        """Forgets robots the server has stopped reporting while it reports others."""
+        now = time.monotonic()
+        if now - self.last_datagram > GONE_AFTER_S:
+            return  # the server is silent (stopped, or gone): keep what was last seen
+        for rid in [i for i, t in self.heard.items() if now - t > GONE_AFTER_S]:
+            del self.heard[rid]
+            del self.robots[rid]
+
+    # what goes out
+    def send(self, text):
+        if self.transport is not None and self.peer is not None:
+            self.transport.sendto(text.encode(), self.peer)
+
+    def start(self):
+        self.send("<Start/>")
+
+    def stop(self):
+        self.send("<Stop/>")
+
+    def remove(self, robot_id):
+        self.send('<Robot Id="%d" Removed="Yes"/>' % robot_id)
+
+    def add_body(self, name, width, height, x, y, dir_deg, kind):
+        """A body no agent drives (a box, a table, a door leaf), answered by BodyAdded or
+        BodyRefused (matched in order: the server answers them in the order it reads them)."""
+        self.pending_bodies = (self.pending_bodies + [{"name": name, "kind": kind}])[-256:]
+        self.send("<AddBody><Robot Name=%s Width=\"%r\" Height=\"%r\" X=\"%r\" Y=\"%r\" DIR=\"%r\"/></AddBody>"
+                  % (quoteattr(name), width, height, x, y, dir_deg))
+
+    def snapshot(self):
+        return sorted(self.robots.values(), key=lambda r: r["id"])

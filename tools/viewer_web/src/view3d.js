@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: MIT
+// The 3D view (thesis 6.4), three.js with z up: floor and 1 m grid, walls extruded to their
+// Height, robots drawn from STL models scaled to their Width and Height with the centre of
+// movement at their pose (tools/viewer_lib/models.py: the model frame), labels; cameras free
+// (orbit, pan, zoom; fly with I J K L U O), first person (a seated eye on the selected chair,
+// along its heading) and third person (behind and above it).
+import * as THREE from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { STLLoader } from "three/addons/loaders/STLLoader.js";
+import { CSS2DRenderer, CSS2DObject } from "three/addons/renderers/CSS2DRenderer.js";
+import { world } from "./world.js";
+import { say } from "./messages.js";
+
+export const EYE_HEIGHT = 1.2;      // m: a seated person's eyes
+export const EYE_FORWARD = 0.25;    // m ahead of the centre of movement
+const THIRD_BACK = 3.0, THIRD_UP = 2.0;
+const BODY_COLORS = { Simulated: 0x2f7de1, Real: 0x1e9e5a, Door: 0xa0522d, Unknown: 0x8c8c8c, placed: 0xc08a20 };
+
+export class View3D {
+  constructor(el, modelUrls, lod) {
+    this.el = el;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    el.appendChild(this.renderer.domElement);
+    this.labels = new CSS2DRenderer();
+    this.labels.domElement.style.position = "absolute"; this.labels.domElement.style.top = "0";
+    this.labels.domElement.style.pointerEvents = "none";
+    el.appendChild(this.labels.domElement);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xbfd4e6);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x606060, 2.2));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.4); sun.position.set(10, -20, 30); this.scene.add(sun);
+    this.camera = new THREE.PerspectiveCamera(60, 1, 0.05, 2000);
+    this.camera.up.set(0, 0, 1);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.mode = "free";
+    this.target = null;         // the robot id the first and third person cameras follow
+    this.placed = new Set();
+    this.bodies = new Map();    // id -> {group, mesh, key}
+    this.geoms = new Map();     // model url -> BufferGeometry (or null while loading / failed)
+    this.modelUrls = modelUrls;
+    this.lod = lod;
+    this.staticVersion = null;
+    this.keys = new Set();
+    window.addEventListener("keydown", (e) => { if (this.mode === "free" && "ijkluo".includes(e.key)) this.keys.add(e.key); });
+    window.addEventListener("keyup", (e) => this.keys.delete(e.key));
+  }
+
+  buildStatic() {
+    if (this.static) this.scene.remove(this.static);
+    const g = this.static = new THREE.Group();
+    const lab = world.lab;
+    if (!lab) return;
+    const floor = new THREE.Mesh(new THREE.PlaneGeometry(lab.width, lab.height),
+                                 new THREE.MeshLambertMaterial({ color: 0xf4f1ea }));
+    floor.position.set(lab.width / 2, lab.height / 2, 0);
+    g.add(floor);
+    const grid = new THREE.GridHelper(Math.ceil(Math.max(lab.width, lab.height)), Math.ceil(Math.max(lab.width, lab.height)), 0xb0a890, 0xd8d0bc);
+    grid.rotation.x = Math.PI / 2;
+    const n = Math.ceil(Math.max(lab.width, lab.height));
+    grid.position.set(n / 2, n / 2, 0.002);
+    g.add(grid);
+    const wallMat = new THREE.MeshLambertMaterial({ color: 0x70707e });
+    for (const w of lab.walls) {
+      const shape = new THREE.Shape(w.corners.map(([x, y]) => new THREE.Vector2(x, y)));
+      const geo = new THREE.ExtrudeGeometry(shape, { depth: w.height, bevelEnabled: false });
+      g.add(new THREE.Mesh(geo, wallMat));
+    }
+    world.checkpoints.forEach((c, i) => {
+      const ring = new THREE.Mesh(new THREE.RingGeometry(c.radius * 0.9, c.radius, 48),
+                                  new THREE.MeshBasicMaterial({ color: 0x18a058, side: THREE.DoubleSide }));
+      ring.position.set(c.x, c.y, 0.01); g.add(ring);
+      const div = document.createElement("div"); div.className = "label"; div.textContent = "checkpoint " + (i + 1);
+      const l = new CSS2DObject(div); l.position.set(c.x, c.y, 0.3); g.add(l);
+    });
+    for (const b of lab.beacons) {
+      const m = new THREE.Mesh(new THREE.CylinderGeometry(0.1, 0.1, b.height || 1, 16), new THREE.MeshLambertMaterial({ color: 0xffd400 }));
+      m.rotation.x = Math.PI / 2; m.position.set(b.x, b.y, (b.height || 1) / 2); g.add(m);
+    }
+    this.scene.add(g);
+    if (this.mode === "free" && !this.freeSet) this.resetFree();
+  }
+
+  resetFree() {
+    const lab = world.lab || { width: 10, height: 10 };
+    this.controls.target.set(lab.width / 2, lab.height / 2, 0);
+    this.camera.position.set(lab.width / 2, -lab.height * 0.4, Math.max(lab.width, lab.height) * 0.6);
+    this.controls.update();
+    this.freeSet = true;
+  }
+
+  modelFor(r) {
+    const user = this.modelUrls["user:" + r.name] || this.modelUrls["user:id:" + r.id];
+    if (user) return user;
+    const base = r.type === "Door" ? "door" : "chair";
+    return this.modelUrls[base + "_" + this.lod];
+  }
+
+  geometry(url) {
+    if (this.geoms.has(url)) return this.geoms.get(url);
+    this.geoms.set(url, null);
+    new STLLoader().load(url, (geo) => {
+      geo.computeBoundingBox();
+      const b = geo.boundingBox;
+      if (!isFinite(b.min.x) || b.max.x - b.min.x <= 0 || b.max.y - b.min.y <= 0) {
+        say("model " + url + ": empty or flat, drawn as a box", true);
+        return;
+      }
+      // Fit into the model frame: x in [0, 1], y in [-0.5, 0.5], z from 0 (the shipped models
+      // already are; a user's is fitted, its z scaled as its x and y on average).
+      const sx = 1 / (b.max.x - b.min.x), sy = 1 / (b.max.y - b.min.y);
+      geo.translate(-b.min.x, -(b.min.y + b.max.y) / 2, -b.min.z);
+      geo.scale(sx, sy, url.includes("/user/") ? (sx + sy) / 2 : 1);
+      geo.computeVertexNormals();
+      this.geoms.set(url, geo);
+      for (const b of this.bodies.values()) b.key = null;  // rebuild the meshes that waited
+    }, undefined, (err) => say("model " + url + " does not load (" + (err && err.message || err) + "): drawn as a box", true));
+    return null;
+  }
+
+  bodyMesh(r) {
+    const color = this.placed.has(r.id) ? BODY_COLORS.placed : (BODY_COLORS[r.type] || BODY_COLORS.Unknown);
+    const mat = new THREE.MeshLambertMaterial({ color });
+    if (r.shape === "Disc") {
+      const m = new THREE.Mesh(new THREE.CylinderGeometry(r.width / 2, r.width / 2, 0.4, 32), mat);
+      m.rotation.x = Math.PI / 2; m.position.z = 0.2;
+      return m;
+    }
+    const url = this.placed.has(r.id) ? null : this.modelFor(r);
+    const geo = url ? this.geometry(url) : null;
+    if (geo) {
+      const m = new THREE.Mesh(geo, mat);
+      m.scale.set(r.width, r.height, r.type === "Door" || url.includes("/user/") ? 1 : 1);
+      if (url.includes("/user/")) m.scale.z = (r.width + r.height) / 2;
+      m.position.x = -(1 - r.com) * r.width;
+      return m;
+    }
+    const h = r.type === "Door" ? 2.0 : (this.placed.has(r.id) ? 0.75 : 1.0);
+    const m = new THREE.Mesh(new THREE.BoxGeometry(r.width, r.height, h), mat);
+    m.position.set((r.com - 0.5) * r.width, 0, h / 2);
+    return m;
+  }
+
+  syncBodies() {
+    for (const [id, b] of this.bodies) if (!world.robots.has(id)) { this.scene.remove(b.group); this.bodies.delete(id); }
+    for (const r of world.robots.values()) {
+      const key = [r.width, r.height, r.com, r.shape, r.type, this.placed.has(r.id)].join();
+      let b = this.bodies.get(r.id);
+      if (!b) {
+        const group = new THREE.Group();
+        const div = document.createElement("div"); div.className = "label"; div.textContent = r.name || "#" + r.id;
+        const label = new CSS2DObject(div); label.position.set(0, 0, 1.5); group.add(label);
+        this.scene.add(group);
+        this.bodies.set(r.id, b = { group, mesh: null, key: null, label });
+      }
+      if (b.key !== key) {
+        if (b.mesh) b.group.remove(b.mesh);
+        b.mesh = this.bodyMesh(r); b.group.add(b.mesh);
+        if (this.geoms.get(this.modelFor(r)) !== null || r.shape === "Disc" || this.placed.has(r.id)) b.key = key;
+      }
+      b.group.position.set(r.x, r.y, 0);
+      b.group.rotation.z = r.dir * Math.PI / 180;
+      b.mesh.material.emissive && b.mesh.material.emissive.setHex(r.collision ? 0x801010 : 0x000000);
+    }
+  }
+
+  placeCamera(dt) {
+    const r = this.target != null ? world.robots.get(this.target) : null;
+    if (this.mode !== "free" && r) {
+      const a = r.dir * Math.PI / 180, c = Math.cos(a), s = Math.sin(a);
+      this.controls.enabled = false;
+      if (this.mode === "first") {
+        this.camera.position.set(r.x + c * EYE_FORWARD, r.y + s * EYE_FORWARD, EYE_HEIGHT);
+        this.camera.lookAt(r.x + c * 10, r.y + s * 10, EYE_HEIGHT - 0.3);
+      } else {
+        this.camera.position.set(r.x - c * THIRD_BACK, r.y - s * THIRD_BACK, THIRD_UP);
+        this.camera.lookAt(r.x + c * 1.0, r.y + s * 1.0, 0.5);
+      }
+      if (this.target != null && this.bodies.get(this.target)) this.bodies.get(this.target).label.visible = this.mode !== "first";
+      return;
+    }
+    this.controls.enabled = true;
+    if (this.keys.size) {  // fly: move the camera and what it orbits together
+      const fwd = new THREE.Vector3(); this.camera.getWorldDirection(fwd); fwd.z = 0; fwd.normalize();
+      const right = new THREE.Vector3(fwd.y, -fwd.x, 0), step = new THREE.Vector3(), v = 5 * dt;
+      if (this.keys.has("i")) step.addScaledVector(fwd, v);
+      if (this.keys.has("k")) step.addScaledVector(fwd, -v);
+      if (this.keys.has("l")) step.addScaledVector(right, v);
+      if (this.keys.has("j")) step.addScaledVector(right, -v);
+      if (this.keys.has("o")) step.z += v;
+      if (this.keys.has("u")) step.z -= v;
+      this.camera.position.add(step); this.controls.target.add(step);
+    }
+    this.controls.update();
+  }
+
+  draw(dt) {
+    const w = this.el.clientWidth, h = this.el.clientHeight;
+    if (!w || !h) return;
+    const size = this.renderer.getSize(new THREE.Vector2());
+    if (size.x !== w || size.y !== h) {
+      this.renderer.setSize(w, h); this.labels.setSize(w, h);
+      this.camera.aspect = w / h; this.camera.updateProjectionMatrix();
+    }
+    if (this.staticVersion !== world.lab) { this.buildStatic(); this.staticVersion = world.lab; }
+    this.syncBodies();
+    this.placeCamera(dt);
+    this.renderer.render(this.scene, this.camera);
+    this.labels.render(this.scene, this.camera);
+  }
+
+  // For tests and the memo: where the camera is and where it looks.
+  cameraPose() {
+    const d = new THREE.Vector3(); this.camera.getWorldDirection(d);
+    const p = this.camera.position;
+    return { x: p.x, y: p.y, z: p.z, heading: Math.atan2(d.y, d.x) * 180 / Math.PI, mode: this.mode, target: this.target };
+  }
+}
