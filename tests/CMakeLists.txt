@@ -48,18 +48,26 @@ add_test(NAME cross_build_determinism
           ${CMAKE_CURRENT_BINARY_DIR}/cross_build $<TARGET_FILE:iwsim_cli>)
 set_tests_properties(cross_build_determinism PROPERTIES TIMEOUT 1500)
 
-# A Ciber-Rato agent that behaves as the stock C client library does (cli_pytest drives it).
+# A Ciber-Rato agent that behaves as the stock C client library does (the pytest.* tests drive it).
 add_executable(iwsim_ciber_agent ciber_agent.c)
 set_target_properties(iwsim_ciber_agent PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)
 target_compile_definitions(iwsim_ciber_agent PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(iwsim_ciber_agent PRIVATE -Wall -Wextra -pedantic -Werror)
 
-# The command line, through pytest in the project venv (tools/setup makes it).
+# The command line, servers, bridge, campaigns and viewer, through pytest in the project venv
+# (tools/setup makes it): one CTest test per file (pytest.<name>), so that ctest -j runs them side
+# by side and a slow file names itself. Every test picks free ports of its own.
 set(IWSIM_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "Python with pytest")
-add_test(NAME cli_pytest
-  COMMAND ${IWSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-set_tests_properties(cli_pytest PROPERTIES
-  ENVIRONMENT "IWSIM=$<TARGET_FILE:iwsim_cli>;IWBRIDGE=$<TARGET_FILE:iwbridge>;IWSIMD=$<TARGET_FILE:iwsimd>;IWFW_SERIAL=$<TARGET_FILE:iwfw_serial>;IWSIM_CIBER_AGENT=$<TARGET_FILE:iwsim_ciber_agent>;IWSIM_LCM_PYTHON=${IWSIM_LCM_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
+file(GLOB IWSIM_PYTEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(py ${IWSIM_PYTEST_FILES})
+  get_filename_component(name ${py} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${name})
+  add_test(NAME pytest.${name}
+    COMMAND ${IWSIM_PYTHON} -m pytest -q -p no:cacheprovider ${py}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(pytest.${name} PROPERTIES TIMEOUT 1800
+    ENVIRONMENT "IWSIM=$<TARGET_FILE:iwsim_cli>;IWBRIDGE=$<TARGET_FILE:iwbridge>;IWSIMD=$<TARGET_FILE:iwsimd>;IWFW_SERIAL=$<TARGET_FILE:iwfw_serial>;IWSIM_CIBER_AGENT=$<TARGET_FILE:iwsim_ciber_agent>;IWSIM_LCM_PYTHON=${IWSIM_LCM_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;IWSIM_TEST_ARTEFACTS=${CMAKE_CURRENT_BINARY_DIR}/artefacts")
+endforeach()
 
 # The XML parsers under libFuzzer with ASan and UBSan: a bounded smoke run (tests/fuzz/run_fuzz.sh
 # with a larger RUNS for a real campaign).

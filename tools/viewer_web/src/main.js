@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The viewer page: URL options (?view=2d|3d&camera=first|third|free&robot=ID&lod=hi|lo), the
+// The viewer page: URL options (?view=2d|3d&camera=first|third|free&robot=ID&lod=hi|lo&x=&y=&zoom=), the
 // WebSocket to tools/viewer, the views, the tools (place, move, delete, manual chair), the clock.
 // window.iwsimViewer exposes the state for tests and the console.
 import { world, setRobots } from "./world.js";
@@ -51,10 +51,10 @@ function onMessage(m) {
       world.parameters = m.parameters || {}; world.connected = !!m.connected;
       world.manual = m.manual; world.version++;
       view2d.fitted = false;
-      if (m.mode === "replay") loadReplay();
+      if (m.mode === "replay") loadReplay(); else zoomFromUrl();
       break;
     case "connected": world.connected = true; world.parameters = m.parameters || {}; break;
-    case "lab": world.lab = m.lab; view2d.fitted = false; world.version++; break;
+    case "lab": world.lab = m.lab; view2d.fitted = false; zoomFromUrl(); world.version++; break;
     case "grid": world.grid = m.grid; break;
     case "frame":
       world.time = m.time;
@@ -82,9 +82,15 @@ async function loadReplay() {
   world.lab = data.scenario.map; world.checkpoints = data.scenario.checkpoints || [];
   view2d.fitted = false;
   timeline = new Timeline(data);
+  zoomFromUrl();
   $("sim-controls").hidden = true; $("tools").hidden = true;
   if (panel.selected == null && world.robots.size) panel.select(wantRobot != null && world.robots.has(wantRobot) ? wantRobot : [...world.robots.keys()][0]);
   say(`replay of ${data.log}: ${data.frames.length} frames, ${timeline.start.toFixed(2)}-${timeline.end.toFixed(2)} s`);
+}
+
+// ?x=&y=&zoom= (m, m, px/m) centres the 2D view there.
+function zoomFromUrl() {
+  if (params.has("zoom")) view2d.zoomTo(Number(params.get("x") || 0), Number(params.get("y") || 0), Number(params.get("zoom")));
 }
 
 function connect() {
@@ -154,6 +160,7 @@ window.iwsimViewer = {
     const [a, b] = view2d.worldToScreen(x, y), dpr = window.devicePixelRatio || 1;
     return Array.from(view2d.ctx.getImageData(Math.round(a * dpr), Math.round(b * dpr), 1, 1).data);
   },
+  zoomTo: (x, y, scale) => view2d.zoomTo(x, y, scale),
   camera3d: () => (view3d ? view3d.cameraPose() : null),
   seek: (t) => timeline && timeline.seek(t),
   get timeline() { return timeline; },

@@ -43,6 +43,15 @@ export class View2D {
     this.drawn = -1;
   }
 
+  // Centres the view on (cx, cy) m at `scale` px/m.
+  zoomTo(cx, cy, scale) {
+    this.scale = Math.max(0.5, Math.min(2000, scale));
+    this.ox = this.canvas.clientWidth / 2 - this.scale * cx;
+    this.oy = this.canvas.clientHeight / 2 + this.scale * cy;
+    this.fitted = true;
+    this.drawn = -1;
+  }
+
   resize() {
     const dpr = window.devicePixelRatio || 1;
     const w = this.canvas.clientWidth, h = this.canvas.clientHeight;
