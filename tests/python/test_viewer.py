@@ -350,3 +350,27 @@ def test_replay_of_a_bridge_capture(browser, root, tmp_path):
     assert (r["x"], r["y"]) == (p.x, p.y) and r["dir"] == pytest.approx(math.degrees(p.dir), abs=1e-9)
     assert page.js("iwsimViewer.timeline.frames.length") == len(poses)
     page.close()
+
+
+def test_the_demo_shows_the_slalom_live_and_ctrl_c_ends_everything(tmp_path):
+    import signal
+    import subprocess
+    build = os.path.dirname(os.path.dirname(os.environ["IWSIMD"]))
+    http = iwsimd_harness.free_port()
+    env = dict(os.environ, BUILD=build, VIEW_HTTP="127.0.0.1:%d" % http, IWSIMD_PORT=str(iwsimd_harness.free_port()))
+    p = subprocess.Popen(["bash", str(vh.ROOT / "tools" / "demo"), "--view"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, env=env, start_new_session=True)
+    try:
+        lines = [p.stdout.readline() for _ in range(2)]
+        assert "press Start on the page" in lines[0] and "http://127.0.0.1:%d/" % http in lines[1], lines
+        deadline = time.monotonic() + 10
+        while not get_json("http://127.0.0.1:%d/status" % http)["robots"]:
+            assert time.monotonic() < deadline
+            time.sleep(0.1)
+        s = get_json("http://127.0.0.1:%d/status" % http)
+        assert s["connected"] and s["robots"][0]["name"] == "WheelChair1"
+    finally:
+        os.killpg(p.pid, signal.SIGINT)
+        p.communicate(timeout=20)
+    with pytest.raises(urllib.error.URLError):
+        get_json("http://127.0.0.1:%d/status" % http)
