@@ -76,7 +76,7 @@ class Viewer:
             await asyncio.sleep(FRAME_PERIOD_S)
             if self.link is None:
                 continue
-            self.link.prune()
+            self.link.flush()
             if self.dirty:
                 self.dirty = False
                 self.hub.frame(json.dumps({"type": "frame", "time": self.link.time, "robots": self.link.snapshot()}))

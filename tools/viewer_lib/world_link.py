@@ -11,9 +11,11 @@ from xml.sax.saxutils import quoteattr
 
 from . import status
 
-# A robot is gone when the server has sent statuses of others for this long without it (the
-# protocol has no "removed" message to viewers: a robot simply stops appearing).
-GONE_AFTER_S = 1.5
+# The protocol has no "removed" message to viewers: a removed robot simply stops appearing in the
+# cycle's statuses. A robot missing from this many whole cycles in a row is gone (one lost
+# datagram does not make a robot flicker).
+GONE_AFTER_CYCLES = 3
+REGISTER_EVERY_S = 1.0      # until the server answers (a viewer started before its server)
 MAX_ROBOTS = 100000
 
 
@@ -30,8 +32,11 @@ class WorldLink(asyncio.DatagramProtocol):
         self.parameters = {}
         self.lab = None
         self.grid = []
-        self.robots = {}            # id -> status dict
-        self.heard = {}             # id -> monotonic time of its last status
+        self.robots = {}            # id -> status dict: the last whole cycle's, what frames show
+        self.cycle = {}             # id -> status dict: the cycle being received
+        self.missing = {}           # id -> whole cycles in a row it was not in
+        self.last_id = 0            # the last status's Id: the server sends a cycle in Id order
+        self.cycle_time = None      # the Time of the cycle being received
         self.time = 0               # the newest status's Time (cycles)
         self.last_datagram = 0.0
         self.statuses = 0
@@ -42,10 +47,18 @@ class WorldLink(asyncio.DatagramProtocol):
     # asyncio.DatagramProtocol
     def connection_made(self, transport):
         self.transport = transport
+        self.register()
+
+    def register(self):
+        if self.peer is not None or self.transport is None or self.transport.is_closing():
+            return
         self.transport.sendto(b'<View Detail="Sensors"/>' if self.detail else b"<View/>", self.server)
+        asyncio.get_running_loop().call_later(REGISTER_EVERY_S, self.register)
 
     def datagram_received(self, data, addr):
         self.last_datagram = time.monotonic()
+        if self.peer is None and addr[0] != self.server[0]:
+            return self.error("stray", "a datagram from %s:%d, not the server" % addr)
         if self.peer is not None and addr != self.peer:
             return self.error("stray", "a datagram from %s:%d, not the server" % addr)
         try:
@@ -61,6 +74,8 @@ class WorldLink(asyncio.DatagramProtocol):
     def dispatch(self, root, addr):
         tag = root.tag
         if tag == "Reply":
+            if self.peer is not None:
+                return  # the answer to a repeated registration: the first one counts
             if root.get("Status") != "Ok":
                 return self.error("refused", "the server refused the viewer: %s" % root.get("Reason", "no reason"))
             self.peer = addr
@@ -80,13 +95,13 @@ class WorldLink(asyncio.DatagramProtocol):
             self.on_event("grid", self.grid)
         elif tag == "Robot":
             r = status.robot(root)
-            if r["id"] not in self.robots and len(self.robots) >= MAX_ROBOTS:
+            if r["id"] <= self.last_id or r["time"] != self.cycle_time:
+                self.end_cycle()  # a new cycle began: the one before is whole
+            self.last_id, self.cycle_time = r["id"], r["time"]
+            if r["id"] not in self.cycle and len(self.cycle) >= MAX_ROBOTS:
                 return self.error("too_many", "more than %d robots: %d not shown" % (MAX_ROBOTS, r["id"]))
-            self.robots[r["id"]] = r
-            self.heard[r["id"]] = time.monotonic()
-            self.time = max(self.time, r["time"])
+            self.cycle[r["id"]] = r
             self.statuses += 1
-            self.on_event("frame_dirty", None)
         elif tag == "BodyAdded":
             req = self.pending_bodies.pop(0) if self.pending_bodies else None
             self.on_event("body_added", {"id": status.integer(root, "Id", 1, 2**31 - 1), "request": req})
@@ -101,14 +116,30 @@ class WorldLink(asyncio.DatagramProtocol):
         self.last_errors = (self.last_errors + [message])[-20:]
         self.on_event("error", {"kind": kind, "message": message})
 
-    def prune(self):
-        """Forgets robots the server has stopped reporting while it reports others."""
-        now = time.monotonic()
-        if now - self.last_datagram > GONE_AFTER_S:
-            return  # the server is silent (stopped, or gone): keep what was last seen
-        for rid in [i for i, t in self.heard.items() if now - t > GONE_AFTER_S]:
-            del self.heard[rid]
-            del self.robots[rid]
+    def end_cycle(self):
+        """The cycle received so far is whole: it becomes what frames show. A robot missing from
+        GONE_AFTER_CYCLES whole cycles in a row is gone."""
+        if not self.cycle:
+            return
+        for rid in list(self.robots):
+            if rid in self.cycle:
+                self.missing.pop(rid, None)
+            else:
+                self.missing[rid] = self.missing.get(rid, 0) + 1
+                if self.missing[rid] < GONE_AFTER_CYCLES:
+                    self.cycle[rid] = self.robots[rid]
+                else:
+                    del self.missing[rid]
+        self.robots, self.cycle = self.cycle, {}
+        self.time = max(self.time, self.cycle_time or 0)
+        self.on_event("frame_dirty", None)
+
+    def flush(self):
+        """A cycle that no later status has closed yet (the server's last, or a quiet moment)
+        counts as whole once nothing has come for a while."""
+        if self.cycle and time.monotonic() - self.last_datagram > 0.2:
+            self.end_cycle()
+            self.last_id = 0
 
     # what goes out
     def send(self, text):

@@ -33,7 +33,8 @@ function setView(v) {
   $("view-3d").classList.toggle("active", v === "3d");
   $("camera").disabled = v !== "3d";
   if (v === "3d" && !view3d) {
-    view3d = new View3D($("view3d"), models, params.get("lod") === "lo" ? "lo" : (params.get("lod") === "hi" ? "hi" : "auto"));
+    view3d = new View3D($("view3d"), models, params.get("lod") === "lo" ? "lo" : (params.get("lod") === "hi" ? "hi" : "auto"),
+                        { antialias: params.get("aa") === "1", labels: params.get("labels") !== "0" });
     view3d.mode = $("camera").value;
     view3d.target = panel.selected;
     view3d.placed = view2d.placed;
@@ -137,10 +138,7 @@ function frame(now) {
   const dt = Math.min(0.25, (now - last) / 1000); last = now;
   if (timeline) timeline.tick(dt);
   drive.tick(now, world.manual != null && world.mode === "live");
-  if (view === "2d") view2d.draw(); else {
-    if (view3d.lod === "auto") view3d.lod = world.robots.size > 20 ? "lo" : "hi";
-    view3d.draw(dt);
-  }
+  if (view === "2d") view2d.draw(); else view3d.draw(dt);
   panel.update();
   $("conn").textContent = world.mode === "replay" ? "replay" : (world.connected ? "live" : "not connected");
   $("sim-time").textContent = world.timeSeconds.toFixed(1);
@@ -162,6 +160,7 @@ window.iwsimViewer = {
   },
   zoomTo: (x, y, scale) => view2d.zoomTo(x, y, scale),
   camera3d: () => (view3d ? view3d.cameraPose() : null),
+  get view3d() { return view3d; },
   seek: (t) => timeline && timeline.seek(t),
   get timeline() { return timeline; },
   select: (id) => panel.select(id),

@@ -16,10 +16,24 @@ export const EYE_FORWARD = 0.25;    // m ahead of the centre of movement
 const THIRD_BACK = 3.0, THIRD_UP = 2.0;
 const BODY_COLORS = { Simulated: 0x2f7de1, Real: 0x1e9e5a, Door: 0xa0522d, Unknown: 0x8c8c8c, placed: 0xc08a20 };
 
+// Unit bodies in the model frame (x in [0, 1], y in [-0.5, 0.5], z in [0, 1]), made once.
+let boxGeo = null, discGeo = null;
+function unitBox() {
+  if (!boxGeo) boxGeo = new THREE.BoxGeometry(1, 1, 1).translate(0.5, 0, 0.5);
+  return boxGeo;
+}
+function unitDisc() {
+  if (!discGeo) discGeo = new THREE.CylinderGeometry(0.5, 0.5, 1, 32).rotateX(Math.PI / 2).translate(0, 0, 0.5);
+  return discGeo;
+}
+
 export class View3D {
-  constructor(el, modelUrls, lod) {
+  constructor(el, modelUrls, lod, options = {}) {
     this.el = el;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // Antialiasing multiplies the pixel work; with software WebGL (SwiftShader) it costs most of
+    // the frame rate, so it is off unless asked for (?aa=1).
+    this.renderer = new THREE.WebGLRenderer({ antialias: !!options.antialias, preserveDrawingBuffer: true });
+    this.showLabels = options.labels !== false;
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     el.appendChild(this.renderer.domElement);
     this.labels = new CSS2DRenderer();
@@ -36,10 +50,12 @@ export class View3D {
     this.mode = "free";
     this.target = null;         // the robot id the first and third person cameras follow
     this.placed = new Set();
-    this.bodies = new Map();    // id -> {group, mesh, key}
+    this.bodies = new Map();    // id -> {group, label}: what follows each robot
+    this.batches = new Map();   // body kind -> {mesh: InstancedMesh, capacity}
     this.geoms = new Map();     // model url -> BufferGeometry (or null while loading / failed)
     this.modelUrls = modelUrls;
-    this.lod = lod;
+    this.lodMode = lod;        // "hi", "lo" or "auto" (hi up to 20 robots)
+    this.lod = lod === "auto" ? "hi" : lod;
     this.staticVersion = null;
     this.keys = new Set();
     window.addEventListener("keydown", (e) => { if (this.mode === "free" && "ijkluo".includes(e.key)) this.keys.add(e.key); });
@@ -112,55 +128,74 @@ export class View3D {
       geo.translate(-b.min.x, -(b.min.y + b.max.y) / 2, -b.min.z);
       geo.scale(sx, sy, url.includes("/user/") ? (sx + sy) / 2 : 1);
       geo.computeVertexNormals();
-      this.geoms.set(url, geo);
-      for (const b of this.bodies.values()) b.key = null;  // rebuild the meshes that waited
+      this.geoms.set(url, geo);  // the robots that waited for it move to its batch next frame
     }, undefined, (err) => say("model " + url + " does not load (" + (err && err.message || err) + "): drawn as a box", true));
     return null;
   }
 
-  bodyMesh(r) {
-    const color = this.placed.has(r.id) ? BODY_COLORS.placed : (BODY_COLORS[r.type] || BODY_COLORS.Unknown);
-    const mat = new THREE.MeshLambertMaterial({ color });
-    if (r.shape === "Disc") {
-      const m = new THREE.Mesh(new THREE.CylinderGeometry(r.width / 2, r.width / 2, 0.4, 32), mat);
-      m.rotation.x = Math.PI / 2; m.position.z = 0.2;
-      return m;
-    }
-    const url = this.placed.has(r.id) ? null : this.modelFor(r);
+  // A robot's body as a unit geometry and the local transform that fits it to the robot (its
+  // Width, Height and centre of movement), so that robots alike share one instanced mesh.
+  bodyShape(r) {
+    const placed = this.placed.has(r.id);
+    if (r.shape === "Disc") return { key: "disc", geo: () => unitDisc(), local: new THREE.Matrix4().makeScale(r.width, r.width, 0.4) };
+    const url = placed ? null : this.modelFor(r);
     const geo = url ? this.geometry(url) : null;
+    const back = new THREE.Matrix4().makeTranslation(-(1 - r.com) * r.width, 0, 0);
     if (geo) {
-      const m = new THREE.Mesh(geo, mat);
-      m.scale.set(r.width, r.height, r.type === "Door" || url.includes("/user/") ? 1 : 1);
-      if (url.includes("/user/")) m.scale.z = (r.width + r.height) / 2;
-      m.position.x = -(1 - r.com) * r.width;
-      return m;
+      const zs = url.includes("/user/") ? (r.width + r.height) / 2 : 1;
+      return { key: url, geo: () => geo, local: back.multiply(new THREE.Matrix4().makeScale(r.width, r.height, zs)) };
     }
-    const h = r.type === "Door" ? 2.0 : (this.placed.has(r.id) ? 0.75 : 1.0);
-    const m = new THREE.Mesh(new THREE.BoxGeometry(r.width, r.height, h), mat);
-    m.position.set((r.com - 0.5) * r.width, 0, h / 2);
-    return m;
+    const h = r.type === "Door" ? 2.0 : (placed ? 0.75 : 1.0);
+    return { key: "box", geo: () => unitBox(), local: back.multiply(new THREE.Matrix4().makeScale(r.width, r.height, h)) };
   }
 
   syncBodies() {
+    if (this.lodMode === "auto") this.lod = world.robots.size > 20 ? "lo" : "hi";
+    // labels and the followed robot: a group per robot
     for (const [id, b] of this.bodies) if (!world.robots.has(id)) { this.scene.remove(b.group); this.bodies.delete(id); }
+    const groups = new Map();
     for (const r of world.robots.values()) {
-      const key = [r.width, r.height, r.com, r.shape, r.type, this.placed.has(r.id)].join();
       let b = this.bodies.get(r.id);
       if (!b) {
         const group = new THREE.Group();
         const div = document.createElement("div"); div.className = "label"; div.textContent = r.name || "#" + r.id;
         const label = new CSS2DObject(div); label.position.set(0, 0, 1.5); group.add(label);
         this.scene.add(group);
-        this.bodies.set(r.id, b = { group, mesh: null, key: null, label });
-      }
-      if (b.key !== key) {
-        if (b.mesh) b.group.remove(b.mesh);
-        b.mesh = this.bodyMesh(r); b.group.add(b.mesh);
-        if (this.geoms.get(this.modelFor(r)) !== null || r.shape === "Disc" || this.placed.has(r.id)) b.key = key;
+        this.bodies.set(r.id, b = { group, label });
       }
       b.group.position.set(r.x, r.y, 0);
       b.group.rotation.z = r.dir * Math.PI / 180;
-      b.mesh.material.emissive && b.mesh.material.emissive.setHex(r.collision ? 0x801010 : 0x000000);
+      b.label.visible = !(this.mode === "first" && this.target === r.id);
+      const shape = this.bodyShape(r);
+      const key = [shape.key, r.width, r.height, r.com, r.type, this.placed.has(r.id)].join("|");
+      let g = groups.get(key);
+      if (!g) groups.set(key, g = { shape, robots: [] });
+      g.robots.push(r);
+    }
+    // bodies: one instanced mesh per kind of body
+    for (const [key, batch] of this.batches) if (!groups.has(key)) { batch.mesh.count = 0; }
+    const m = new THREE.Matrix4(), q = new THREE.Quaternion(), z = new THREE.Vector3(0, 0, 1), one = new THREE.Vector3(1, 1, 1);
+    const c = new THREE.Color();
+    for (const [key, g] of groups) {
+      let batch = this.batches.get(key);
+      if (!batch || batch.capacity < g.robots.length) {
+        if (batch) this.scene.remove(batch.mesh);
+        const capacity = Math.max(16, 2 * g.robots.length);
+        const mesh = new THREE.InstancedMesh(g.shape.geo(), new THREE.MeshLambertMaterial({ color: 0xffffff }), capacity);
+        mesh.frustumCulled = false;
+        this.scene.add(mesh);
+        this.batches.set(key, batch = { mesh, capacity });
+      }
+      g.robots.forEach((r, i) => {
+        q.setFromAxisAngle(z, r.dir * Math.PI / 180);
+        m.compose(new THREE.Vector3(r.x, r.y, 0), q, one).multiply(g.shape.local);
+        batch.mesh.setMatrixAt(i, m);
+        const base = this.placed.has(r.id) ? BODY_COLORS.placed : (BODY_COLORS[r.type] || BODY_COLORS.Unknown);
+        batch.mesh.setColorAt(i, c.setHex(r.collision ? 0xe02020 : base));
+      });
+      batch.mesh.count = g.robots.length;
+      batch.mesh.instanceMatrix.needsUpdate = true;
+      if (batch.mesh.instanceColor) batch.mesh.instanceColor.needsUpdate = true;
     }
   }
 
@@ -176,7 +211,6 @@ export class View3D {
         this.camera.position.set(r.x - c * THIRD_BACK, r.y - s * THIRD_BACK, THIRD_UP);
         this.camera.lookAt(r.x + c * 1.0, r.y + s * 1.0, 0.5);
       }
-      if (this.target != null && this.bodies.get(this.target)) this.bodies.get(this.target).label.visible = this.mode !== "first";
       return;
     }
     this.controls.enabled = true;
@@ -206,7 +240,7 @@ export class View3D {
     this.syncBodies();
     this.placeCamera(dt);
     this.renderer.render(this.scene, this.camera);
-    this.labels.render(this.scene, this.camera);
+    if (this.showLabels) this.labels.render(this.scene, this.camera);
   }
 
   // For tests and the memo: where the camera is and where it looks.
