@@ -5,9 +5,9 @@ one page, and with 10 pages plus a stalled WebSocket client that never reads, in
 
     .venv/bin/python tools/viewer_bench.py [--chairs 100] [--seconds 8] [--pages 10]
 
-Prints, per phase: iwsimd's CPU per cycle and its cycle period error (p50/p99, how late each
-real-time cycle started), each page's frames per second (requestAnimationFrame) and the frames it
-received from the viewer server per second."""
+Prints, per phase: iwsimd's CPU per cycle and how late its real-time cycles started (its own
+p50/p99), the cycle period as a plain viewer process sees it, each page's frames per second
+(requestAnimationFrame) and the frames it received from the viewer server per second."""
 import argparse
 import json
 import os
@@ -24,6 +24,7 @@ import urllib.request
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BUILD = os.path.join(ROOT, "build", "bin")
+NICE = []  # e.g. ["nice", "-n", "-10"]: iwsimd ahead of the browsers for the CPU
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run"]
 
@@ -61,9 +62,8 @@ def world(dirname, chairs):
     return sc
 
 
-def iwsimd(scenario):
-    port = free_port()
-    p = subprocess.Popen([os.path.join(BUILD, "iwsimd"), "--scenario", scenario, "--port", str(port), "--realtime",
+def iwsimd(scenario, port):
+    p = subprocess.Popen(NICE + [os.path.join(BUILD, "iwsimd"), "--scenario", scenario, "--port", str(port), "--realtime",
                           "--autostart", "--json"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     time.sleep(0.3)
     return p, port
@@ -74,7 +74,8 @@ def summary(p):
     p.send_signal(signal.SIGTERM)
     out, _ = p.communicate(timeout=120)
     s = json.loads(out)
-    return {"cpu_ms_per_cycle": s["cpu_us"] / 1000 / max(1, s["cycles"]), "viewers_gone": s["viewers_gone"]}
+    return {"cpu_ms_per_cycle": s["cpu_us"] / 1000 / max(1, s["cycles"]), "viewers_gone": s["viewers_gone"],
+            "p50_ms": s["period_error_p50_us"] / 1000, "p99_ms": s["period_error_p99_us"] / 1000}
 
 
 class CycleWatch(threading.Thread):
@@ -132,18 +133,6 @@ def stalled_client(url):
     return s
 
 
-def open_pages(browser, url, pages, view):
-    ps = []
-    for k in range(pages):
-        pg = browser.new_page(viewport={"width": 1280, "height": 720})
-        pg.goto(url + "?view=%s&camera=free" % view)
-        ps.append(pg)
-    for pg in ps:
-        pg.wait_for_function("window.iwsimViewer && iwsimViewer.world.robots.size > 0", timeout=60000)
-    time.sleep(1.0)
-    return ps
-
-
 def sample_pages(ps, seconds):
     starts = [(pg.evaluate("iwsimViewer.world.version"), time.monotonic()) for pg in ps]
     time.sleep(seconds)
@@ -154,20 +143,31 @@ def sample_pages(ps, seconds):
     return out
 
 
-def phase(browser, sc, seconds, pages=0, view="2d", stalled=False):
-    p, port = iwsimd(sc)
-    watch = CycleWatch(port)
+def phase(browser, sc, seconds, pages=0, view="2d", stalled=False, control=False):
+    """The viewer and its pages come first (the viewer registers once the server is up), so that
+    the server's own figures cover the measurement, not the pages' loading."""
+    port = free_port()
     v = url = stall = None
     ps = []
     if pages:
         v, url = start_viewer(port)
         if stalled:
             stall = stalled_client(url)
-        ps = open_pages(browser, url, pages, view)
-    else:
-        time.sleep(1.0)
+        ps = [browser.new_page(viewport={"width": 1280, "height": 720}) for _ in range(pages)]
+        for pg in ps:
+            pg.goto(url + "?view=%s&camera=free" % view)
+            pg.wait_for_function("window.iwsimViewer !== undefined", timeout=60000)
+    p, _ = iwsimd(sc, port)
+    watch = CycleWatch(port)
+    for pg in ps:
+        pg.wait_for_function("iwsimViewer.world.robots.size > 0", timeout=60000)
+    # control: a second world with no viewer at all, at the same time (what the load alone does)
+    other = iwsimd(sc, free_port())[0] if control else None
+    time.sleep(1.0)
     sampled, cycle = watch.measure(seconds, (lambda: sample_pages(ps, seconds)) if ps else None)
     status = json.loads(urllib.request.urlopen(url + "status").read()) if url else None
+    server = summary(p)
+    alone = summary(other) if other else None
     for pg in ps:
         pg.close()
     if stall:
@@ -176,7 +176,7 @@ def phase(browser, sc, seconds, pages=0, view="2d", stalled=False):
         v.terminate()
         v.wait()
     watch.done = True
-    return {"server": summary(p), "cycle": cycle, "pages": sampled or [], "status": status}
+    return {"server": server, "cycle": cycle, "pages": sampled or [], "status": status, "control": alone}
 
 
 def main():
@@ -193,18 +193,25 @@ def main():
             "no viewer": phase(browser, sc, a.seconds),
             "1 page, 2d": phase(browser, sc, a.seconds, 1, "2d"),
             "1 page, 3d": phase(browser, sc, a.seconds, 1, "3d"),
-            "%d pages (2d) + a stalled client" % a.pages: phase(browser, sc, a.seconds, a.pages, "2d", stalled=True),
+            "%d pages (2d)" % a.pages: phase(browser, sc, a.seconds, a.pages, "2d", control=True),
+            "%d pages (2d) + a stalled client" % a.pages: phase(browser, sc, a.seconds, a.pages, "2d", stalled=True,
+                                                               control=True),
         }
         browser.close()
     print("viewer benchmark: %d chairs, 50 ms cycle, %.0f s measured per phase, headless Chromium (SwiftShader)"
           % (a.chairs, a.seconds))
-    print("| phase | iwsimd CPU ms/cycle | cycle period p50 / p99 / max ms | pages: fps (frames received/s) |")
-    print("| --- | --- | --- | --- |")
+    print("| phase | iwsimd CPU ms/cycle | iwsimd's lateness p50 / p99 ms | period seen by a viewer p50 / p99 / max ms | pages: fps (frames received/s) |")
+    print("| --- | --- | --- | --- | --- |")
     for name, r in results.items():
         pg = ", ".join("%g (%g)" % (x["fps"], x["frames_in_per_s"]) for x in r["pages"]) or "-"
         c = r["cycle"]
-        print("| %s | %.2f | %.1f / %.1f / %.1f | %s |" % (name, r["server"]["cpu_ms_per_cycle"], c["p50_ms"],
-                                                          c["p99_ms"], c["max_ms"], pg))
+        print("| %s | %.2f | %.2f / %.2f | %.1f / %.1f / %.1f | %s |" % (
+            name, r["server"]["cpu_ms_per_cycle"], r["server"]["p50_ms"], r["server"]["p99_ms"], c["p50_ms"],
+            c["p99_ms"], c["max_ms"], pg))
+    for name, r in results.items():
+        if r["control"]:
+            print("%s: a second world with no viewer, at the same time: lateness p50 / p99 %.2f / %.2f ms"
+                  % (name, r["control"]["p50_ms"], r["control"]["p99_ms"]))
     for name, r in results.items():
         if r["status"]:
             print("%s: the viewer server made %d frames; %d were replaced before a slow page took them"

@@ -374,3 +374,52 @@ def test_the_demo_shows_the_slalom_live_and_ctrl_c_ends_everything(tmp_path):
         p.communicate(timeout=20)
     with pytest.raises(urllib.error.URLError):
         get_json("http://127.0.0.1:%d/status" % http)
+
+
+def test_start_and_stop_from_the_page(browser, standing_slalom):
+    server, url = standing_slalom
+    page = Page(browser, url + "?view=2d")
+    page.wait("iwsimViewer.world.robots.size === 1")
+    time.sleep(0.5)
+    assert page.js("iwsimViewer.world.time") == 0 and page.page.inner_text("#cycle") == "0"
+    page.page.click("#start")
+    page.wait("iwsimViewer.world.time > 5")
+    page.page.click("#stop")
+    time.sleep(0.5)
+    t = page.js("iwsimViewer.world.time")
+    time.sleep(0.5)
+    assert page.js("iwsimViewer.world.time") == t and page.page.inner_text("#cycle") == str(t)
+    assert float(page.page.inner_text("#sim-time")) == pytest.approx(t * 0.1, abs=0.051)  # the scenario's dt
+    page.close()
+
+
+def test_a_door_opens_in_3d_drawn_with_the_door_model(browser, root):
+    _, server = vh.iwsimd("--scenario", root / "maps/scenarios/door.xml", "--realtime", "--autostart", "--speed", "4")
+    _, url = vh.viewer("--server", "%s:%d" % server)
+    page = Page(browser, url + "?view=3d&camera=free&robot=2")
+    page.wait("iwsimViewer.world.robots.size === 2")
+    page.wait("Math.abs(iwsimViewer.world.robots.get(1).dir) > 30", timeout=30000)  # swinging open
+    kinds = page.js("[...iwsimViewer.view3d.batches.entries()].filter(([k, b]) => b.mesh.count > 0).map(([k]) => k)")
+    assert any(k.startswith("/models/door_hi.stl|") for k in kinds) and any(k.startswith("/models/chair_hi.stl|") for k in kinds)
+    page.shot("3d_door.png")
+    page.close()
+
+
+def test_a_gamepad_drives_the_manual_chair(browser, root):
+    _, server = vh.iwsimd("--scenario", root / "maps/scenarios/manual_slalom.xml", "--realtime", "--autostart",
+                          "--no-noise")
+    _, url = vh.viewer("--server", "%s:%d" % server, "--drive", "10,6.1,0")
+    # No gamepad is plugged into this machine: the page is given one through the Gamepad API's
+    # getGamepads, its left stick pushed forward.
+    pad = """navigator.getGamepads = () => [window.__stick ?
+        {id: 'test pad', axes: window.__stick, buttons: []} : null];"""
+    page = Page(browser, url + "?view=3d&camera=first", init_script=pad)
+    page.wait("iwsimViewer.world.manual !== null && iwsimViewer.world.robots.size === 1")
+    x0 = page.js("iwsimViewer.world.robots.get(iwsimViewer.world.manual).x")
+    page.js("window.__stick = [0, -1]")  # up on a stick is -1
+    page.wait("iwsimViewer.world.robots.get(iwsimViewer.world.manual).x > %r" % (x0 + 0.5))
+    page.js("window.__stick = [0.05, 0.05]")  # inside the dead zone: at rest
+    r = page.js("iwsimViewer.world.robots.get(iwsimViewer.world.manual)")
+    assert abs(r["y"] - 6.1) < 0.05 and abs(r["dir"]) < 2
+    assert page.js("iwsimViewer.world.checkpoints.length") == 0  # no --scenario given to the viewer
+    page.close()

@@ -47,9 +47,11 @@ def viewer(*args):
 class Page:
     """A page with its console errors collected (anything not benign fails the test at close)."""
 
-    def __init__(self, browser, url, size=(1280, 720)):
+    def __init__(self, browser, url, size=(1280, 720), init_script=None):
         self.errors = []
         self.page = browser.new_page(viewport={"width": size[0], "height": size[1]})
+        if init_script:
+            self.page.add_init_script(init_script)
         self.page.on("console", lambda m: m.type == "error" and not BENIGN_CONSOLE.search(m.text)
                      and self.errors.append(m.text))
         self.page.on("pageerror", lambda e: self.errors.append("page error: %s" % e))
