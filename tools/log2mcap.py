@@ -9,6 +9,7 @@ import sys
 import warnings
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import project_env  # noqa: F401,E402  (first: the project's venv, whatever python3 started this)
 from iwversion import add_version  # noqa: E402
 from viewer_lib import replay  # noqa: E402
 

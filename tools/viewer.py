@@ -11,6 +11,7 @@ import signal
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import project_env  # noqa: F401,E402  (first: the project's venv, whatever python3 started this)
 from iwversion import version  # noqa: E402
 from viewer_lib import models, replay  # noqa: E402
 from viewer_lib.web import Viewer  # noqa: E402

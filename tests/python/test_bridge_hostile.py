@@ -97,8 +97,13 @@ def test_a_closed_tty_costs_no_cpu_and_a_new_controller_gets_fresh_sets(root, tm
     assert spent < 0.1, f"the bridge spent {spent:.2f} s of CPU in 2 s with no controller"
     c2 = Client(link)  # a new controller: its first set is about now, not the old one's backlog
     c2.send(iwproto.HELLO, major=1, minor=0, board=0)
-    msgs = c2.read_until_status()
-    assert msgs[0].type == iwproto.HELLO
+    # The HELLO's answer comes within the first sets: a set due while the HELLO was on its way
+    # may go out first (10 ms apart; on a loaded machine a few), but not the old one's backlog,
+    # which filled the pty with far more.
+    sets = []
+    while not any(m.type == iwproto.HELLO for m in sum(sets, [])):
+        sets.append(c2.read_until_status())
+        assert len(sets) <= 10, "no HELLO answer in the first 10 report sets: an old backlog?"
     c2.close()
     b.send_signal(signal.SIGTERM)
     out, err = b.communicate(timeout=10)
