@@ -54,7 +54,7 @@ function onMessage(m) {
       view2d.fitted = false;
       if (m.mode === "replay") loadReplay(); else zoomFromUrl();
       break;
-    case "connected": world.connected = true; world.parameters = m.parameters || {}; break;
+    case "connected": world.connected = true; world.parameters = m.parameters || {}; world.version++; break;
     case "lab": world.lab = m.lab; view2d.fitted = false; zoomFromUrl(); world.version++; break;
     case "grid": world.grid = m.grid; break;
     case "frame":
@@ -101,7 +101,7 @@ function connect() {
     try { m = JSON.parse(e.data); } catch (err) { say("the viewer server sent something that is not JSON", true); return; }
     onMessage(m);
   };
-  ws.onclose = () => { world.connected = false; say("the viewer server closed the connection; retrying", true); setTimeout(connect, 1000); };
+  ws.onclose = () => { world.connected = false; world.version++; say("the viewer server closed the connection; retrying", true); setTimeout(connect, 1000); };
 }
 
 // Tools: what a click in 2D does.
@@ -133,18 +133,23 @@ $("camera").value = ["first", "third", "free"].includes(params.get("camera")) ? 
 $("camera").onchange = () => { if (view3d) { view3d.mode = $("camera").value; if (view3d.mode === "free") view3d.resetFree(); } };
 if (wantRobot != null) panel.select(wantRobot);
 
-let last = performance.now();
+let last = performance.now(), shown = -1, shownSelected = null;
+function setText(id, text) { const el = $(id); if (el.textContent !== text) el.textContent = text; }
 function frame(now) {
   const dt = Math.min(0.25, (now - last) / 1000); last = now;
   if (timeline) timeline.tick(dt);
   drive.tick(now, world.manual != null && world.mode === "live");
   if (view === "2d") view2d.draw(); else view3d.draw(dt);
-  panel.update();
-  $("conn").textContent = world.mode === "replay" ? "replay" : (world.connected ? "live" : "not connected");
-  $("sim-time").textContent = world.timeSeconds.toFixed(1);
-  $("cycle").textContent = String(world.time);
+  // The DOM only when something changed: a write, even of the same text, costs a layout.
+  if (world.version !== shown || panel.selected !== shownSelected) {
+    shown = world.version; shownSelected = panel.selected;
+    panel.update();
+    setText("conn", world.mode === "replay" ? "replay" : (world.connected ? "live" : "not connected"));
+    setText("sim-time", world.timeSeconds.toFixed(1));
+    setText("cycle", String(world.time));
+  }
   frames++;
-  if (now - fpsSince >= 1000) { fps = frames * 1000 / (now - fpsSince); frames = 0; fpsSince = now; $("fps").textContent = fps.toFixed(0) + " fps"; }
+  if (now - fpsSince >= 1000) { fps = frames * 1000 / (now - fpsSince); frames = 0; fpsSince = now; setText("fps", fps.toFixed(0) + " fps"); }
   requestAnimationFrame(frame);
 }
 

@@ -68,7 +68,7 @@ export class View3D {
     const lab = world.lab;
     if (!lab) return;
     const floor = new THREE.Mesh(new THREE.PlaneGeometry(lab.width, lab.height),
-                                 new THREE.MeshLambertMaterial({ color: 0xf4f1ea }));
+                                 new THREE.MeshBasicMaterial({ color: 0xe8e4da }));  // unlit: the floor fills most of the screen
     floor.position.set(lab.width / 2, lab.height / 2, 0);
     g.add(floor);
     const grid = new THREE.GridHelper(Math.ceil(Math.max(lab.width, lab.height)), Math.ceil(Math.max(lab.width, lab.height)), 0xb0a890, 0xd8d0bc);
