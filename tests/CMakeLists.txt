@@ -76,6 +76,13 @@ add_test(NAME fuzz_parsers
           ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20000)
 set_tests_properties(fuzz_parsers PROPERTIES TIMEOUT 1500)
 
+# The viewer's Python decoders (server datagrams, page messages, STL, run logs) under atheris: a
+# bounded smoke run from the seeds (a scratch copy: the corpus grows).
+add_test(NAME fuzz_viewer
+  COMMAND bash -c "rm -rf fuzz_viewer && mkdir -p fuzz_viewer && cp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/viewer/* fuzz_viewer/ && ${IWSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_viewer.py -runs=20000 fuzz_viewer"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(fuzz_viewer PROPERTIES TIMEOUT 900)
+
 # A firmware project outside the tree against the installed kit: find_package, C-only,
 # pkg-config, --firmware-lib and JUnit, and the serial backend's main on iwbridge's pty.
 add_test(NAME firmware_consumer

@@ -45,6 +45,8 @@ def parse(text):
         if isinstance(e, Refused):
             raise
         raise Refused("not JSON: %s" % e) from None
+    except RecursionError:
+        raise Refused("not JSON this server takes: nested too deeply") from None
     if not isinstance(msg, dict):
         raise Refused("a message must be a JSON object")
     kind = msg.get("type")

@@ -63,6 +63,15 @@ def load_csv(path):
     [id, x, y, dir_deg, v, motor_left, motor_right, collision, collisions, values, distances]
     (values and distances: per sensor, None where the log has no reading)."""
     _check_size(path)
+    try:
+        return _load_csv(path)
+    except csv.Error as e:  # a NUL byte, a field beyond csv's limit, a broken quote
+        raise ReplayError("%s: not a CSV file (%s)" % (path, e)) from None
+    except UnicodeDecodeError:
+        raise ReplayError("%s: not text" % path) from None
+
+
+def _load_csv(path):
     frames, rows = [], 0
     with open(path, newline="", errors="replace") as f:
         reader = csv.reader(f)
