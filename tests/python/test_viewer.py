@@ -179,10 +179,16 @@ def test_the_detailed_viewer_status_carries_motors_and_sensors_and_the_plain_one
     assert float(sensors[0].get("Distance")) > 0 and d.find("Motion").get("Shape") == "Rectangle"
 
 
-def test_an_agents_chair_moves_on_screen_and_the_cameras_follow_it(browser, root):
+def corridor_with_agent(root, name):
+    """The LIACC lab at real time without noise, an agent's chair at (12, 6.1, 0) and a viewer."""
     _, server = vh.iwsimd("--lab", root / LIACC, "--realtime", "--autostart", "--no-noise")
-    agent = DrivingAgent(server, 12.0, 6.1, 0.0, name="mover")
+    agent = DrivingAgent(server, 12.0, 6.1, 0.0, name=name)
     _, url = vh.viewer("--server", "%s:%d" % server)
+    return agent, url
+
+
+def test_an_agents_chair_moves_on_screen_and_the_cameras_follow_it(browser, root):
+    agent, url = corridor_with_agent(root, "mover")
     page = Page(browser, url + "?view=3d&camera=first&robot=1")
     page.wait("iwsimViewer.world.robots.size === 1 && iwsimViewer.camera3d() !== null")
     page.wait("iwsimViewer.camera3d().target === 1")
@@ -231,9 +237,7 @@ def click_world(page, x, y):
 
 
 def test_a_body_placed_from_the_page_is_seen_by_a_sonar_moved_and_deleted(browser, root):
-    _, server = vh.iwsimd("--lab", root / LIACC, "--realtime", "--autostart", "--no-noise")
-    agent = DrivingAgent(server, 12.0, 6.1, 0.0, name="watcher")
-    _, url = vh.viewer("--server", "%s:%d" % server)
+    agent, url = corridor_with_agent(root, "watcher")
     page = Page(browser, url + "?view=2d")
     page.wait("iwsimViewer.world.robots.size === 1 && iwsimViewer.world.lab !== null")
     free = agent.next_values()[0]
