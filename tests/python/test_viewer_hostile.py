@@ -257,3 +257,27 @@ def test_the_shipped_models_are_what_the_generator_makes():
         assert models.check_stl(str(path)) > 10
     # two levels of detail: the high one has more triangles
     assert len(models.chair("hi")) > 3 * len(models.chair("lo")) and len(models.door("hi")) > len(models.door("lo"))
+
+
+def test_pages_beyond_the_limit_are_refused_and_a_closed_one_frees_its_place(live):
+    import aiohttp
+    from viewer_lib import web as viewer_web
+    url = live
+    host = url.split("//")[1].rstrip("/")
+
+    async def run():
+        async with aiohttp.ClientSession() as s:
+            socks = [await s.ws_connect(url.replace("http", "ws") + "ws", headers={"Origin": "http://" + host})
+                     for _ in range(viewer_web.MAX_PAGES)]
+            with pytest.raises(aiohttp.WSServerHandshakeError) as e:
+                await s.ws_connect(url.replace("http", "ws") + "ws", headers={"Origin": "http://" + host})
+            assert e.value.status == 503
+            await socks.pop().close()
+            await asyncio.sleep(0.3)
+            again = await s.ws_connect(url.replace("http", "ws") + "ws", headers={"Origin": "http://" + host})
+            assert json.loads((await again.receive(timeout=10)).data)["type"] == "hello"
+            for w in socks + [again]:
+                await w.close()
+    asyncio.run(run())
+    s = get_json(url + "status")
+    assert any("beyond the 64 open pages" in m for m in s["last_refusals"])

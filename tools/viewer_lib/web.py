@@ -9,16 +9,17 @@ served (its Origin is this server's own address)."""
 import asyncio
 import json
 import os
-import time
 
 from aiohttp import web, WSMsgType
 
 from . import commands, driver, models
+from .hub import Hub
 from .world_link import WorldLink
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 WEB = os.path.join(os.path.dirname(HERE), "viewer_web")
 FRAME_PERIOD_S = 1 / 30        # at most this often a frame goes to the pages (newest state)
+MAX_PAGES = 64                 # open WebSockets; more are refused (each holds a sender and a queue)
 
 
 class Viewer:
@@ -42,7 +43,6 @@ class Viewer:
         self.refused = 0
         self.last_refusals = []
         self.placed = {}           # body id -> what the page asked for (its kind and size)
-        self.started = time.monotonic()
         self.allowed_hosts = set()
         self.runner = None
 
@@ -152,6 +152,9 @@ class Viewer:
         if origin not in {"http://" + h for h in self.allowed_hosts}:
             self.refuse("a WebSocket from origin %r (not a page of this server)" % origin[:100])
             raise web.HTTPForbidden(text="iwsim viewer: origin not allowed\n")
+        if len(self.hub.pages) >= MAX_PAGES:
+            self.refuse("a WebSocket beyond the %d open pages" % MAX_PAGES)
+            raise web.HTTPServiceUnavailable(text="iwsim viewer: %d pages are open already\n" % MAX_PAGES)
         ws = web.WebSocketResponse(max_msg_size=commands.MAX_MESSAGE, heartbeat=None)
         await ws.prepare(request)
         page = self.hub.add(ws, request.remote)
@@ -222,7 +225,6 @@ class Viewer:
 
     # life
     async def start(self):
-        from .hub import Hub
         self.hub = Hub()
         loop = asyncio.get_running_loop()
         if self.server:

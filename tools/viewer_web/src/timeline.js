@@ -39,7 +39,7 @@ export class Timeline {
       const s = byId.get(sid);
       return s ? { ...s, value: values[k], distance: dists[k] == null ? -1 : dists[k] } : null;
     }).filter(Boolean);
-    return { id, name: d.name, type: d.type, declared_type: d.type, shape: d.shape, width: d.width, height: d.height,
+    return { id, name: d.name, type: d.type, declared_type: d.declared_type || d.type, shape: d.shape, width: d.width, height: d.height,
              com: d.com, x, y, dir, v, motors: { left: ml, right: mr, in_left: NaN, in_right: NaN },
              collision, collisions, sensors, state: "replay" };
   }
