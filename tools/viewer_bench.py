@@ -142,7 +142,9 @@ def sample_pages(ps, seconds):
     out = []
     for pg, (v0, t0) in zip(ps, starts):
         v1, t1 = pg.evaluate("iwsimViewer.world.version"), time.monotonic()
-        out.append({"fps": round(pg.evaluate("iwsimViewer.fps"), 1), "frames_in_per_s": round((v1 - v0) / (t1 - t0), 1)})
+        cam = pg.evaluate("iwsimViewer.camera3d()")
+        out.append({"fps": round(pg.evaluate("iwsimViewer.fps"), 1), "frames_in_per_s": round((v1 - v0) / (t1 - t0), 1),
+                    "pixel_ratio": round(cam["pixelRatio"], 2) if cam else None})
     return out
 
 
@@ -206,7 +208,8 @@ def main():
     print("| phase | iwsimd CPU ms/cycle | iwsimd's lateness p50 / p99 ms | period seen by a viewer p50 / p99 / max ms | pages: fps (frames received/s) |")
     print("| --- | --- | --- | --- | --- |")
     for name, r in results.items():
-        pg = ", ".join("%g (%g)" % (x["fps"], x["frames_in_per_s"]) for x in r["pages"]) or "-"
+        pg = ", ".join("%g (%g)%s" % (x["fps"], x["frames_in_per_s"], ", at %g resolution" % x["pixel_ratio"]
+                                      if x["pixel_ratio"] not in (None, 1) else "") for x in r["pages"]) or "-"
         c = r["cycle"]
         print("| %s | %.2f | %.2f / %.2f | %.1f / %.1f / %.1f | %s |" % (
             name, r["server"]["cpu_ms_per_cycle"], r["server"]["p50_ms"], r["server"]["p99_ms"], c["p50_ms"],

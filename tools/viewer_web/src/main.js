@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The viewer page: URL options (?view=2d|3d&camera=first|third|free&robot=ID&lod=hi|lo&x=&y=&zoom=), the
+// The viewer page: URL options (?view=2d|3d&camera=first|third|free&robot=ID&lod=hi|lo&aa=1&res=fixed
+// &labels=0&x=&y=&zoom=), the
 // WebSocket to tools/viewer, the views, the tools (place, move, delete, manual chair), the clock.
 // window.iwsimViewer exposes the state for tests and the console.
 import { world, setRobots } from "./world.js";
@@ -34,7 +35,8 @@ function setView(v) {
   $("camera").disabled = v !== "3d";
   if (v === "3d" && !view3d) {
     view3d = new View3D($("view3d"), models, params.get("lod") === "lo" ? "lo" : (params.get("lod") === "hi" ? "hi" : "auto"),
-                        { antialias: params.get("aa") === "1", labels: params.get("labels") !== "0" });
+                        { antialias: params.get("aa") === "1", labels: params.get("labels") !== "0",
+                          adaptive: params.get("res") !== "fixed" });
     view3d.mode = $("camera").value;
     view3d.target = panel.selected;
     view3d.placed = view2d.placed;

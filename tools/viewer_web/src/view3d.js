@@ -34,6 +34,13 @@ export class View3D {
     // the frame rate, so it is off unless asked for (?aa=1).
     this.renderer = new THREE.WebGLRenderer({ antialias: !!options.antialias, preserveDrawingBuffer: true });
     this.showLabels = options.labels !== false;
+    // Adaptive resolution: with software WebGL the frame time is the pixels', so below 32 frames/s
+    // the view renders fewer pixels (down to half the resolution each way) and takes them back
+    // above 50. ?res=fixed keeps the full resolution.
+    this.adaptive = options.adaptive !== false;
+    this.fullRatio = window.devicePixelRatio || 1;
+    this.ratio = this.fullRatio;
+    this.rateFrames = 0; this.rateSince = performance.now();
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     el.appendChild(this.renderer.domElement);
     this.labels = new CSS2DRenderer();
@@ -228,9 +235,22 @@ export class View3D {
     this.controls.update();
   }
 
+  adaptResolution() {
+    this.rateFrames++;
+    const now = performance.now();
+    if (!this.adaptive || now - this.rateSince < 1000) return;
+    const fps = this.rateFrames * 1000 / (now - this.rateSince);
+    this.rateFrames = 0; this.rateSince = now;
+    let r = this.ratio;
+    if (fps < 32) r = Math.max(0.5 * this.fullRatio, r * 0.85);
+    else if (fps > 50) r = Math.min(this.fullRatio, r / 0.9);
+    if (r !== this.ratio) { this.ratio = r; this.renderer.setPixelRatio(r); }
+  }
+
   draw(dt) {
     const w = this.el.clientWidth, h = this.el.clientHeight;
     if (!w || !h) return;
+    this.adaptResolution();
     const size = this.renderer.getSize(new THREE.Vector2());
     if (size.x !== w || size.y !== h) {
       this.renderer.setSize(w, h); this.labels.setSize(w, h);
@@ -247,6 +267,7 @@ export class View3D {
   cameraPose() {
     const d = new THREE.Vector3(); this.camera.getWorldDirection(d);
     const p = this.camera.position;
-    return { x: p.x, y: p.y, z: p.z, heading: Math.atan2(d.y, d.x) * 180 / Math.PI, mode: this.mode, target: this.target };
+    return { x: p.x, y: p.y, z: p.z, heading: Math.atan2(d.y, d.x) * 180 / Math.PI, mode: this.mode, target: this.target,
+             pixelRatio: this.ratio };
   }
 }
