@@ -25,6 +25,24 @@ sys.path.insert(0, str(vh.ROOT / "tools"))
 from viewer_lib import models  # noqa: E402
 
 
+def run_async(coro):
+    """asyncio.run in a thread of its own: Playwright's sync API keeps a loop running in this one
+    once a browser test of the module has started it."""
+    out = {}
+
+    def target():
+        try:
+            out["result"] = asyncio.run(coro)
+        except BaseException as e:  # handed back to the test
+            out["error"] = e
+    t = threading.Thread(target=target)
+    t.start()
+    t.join(60)
+    if "error" in out:
+        raise out["error"]
+    return out["result"]
+
+
 def http_status(url, headers):
     req = urllib.request.Request(url, headers=headers)
     try:
@@ -83,11 +101,11 @@ def test_other_sites_pages_and_hosts_are_refused(live):
     host = url.split("//")[1].rstrip("/")
     assert http_status(url + "status", {}) == 200
     assert http_status(url + "status", {"Host": "evil.example:80"}) == 403  # DNS rebinding
-    status, _ = asyncio.run(ws_session(url, "http://evil.example", []))
+    status, _ = run_async(ws_session(url, "http://evil.example", []))
     assert status == 403
-    status, _ = asyncio.run(ws_session(url, "null", []))
+    status, _ = run_async(ws_session(url, "null", []))
     assert status == 403
-    status, answers = asyncio.run(ws_session(url, "http://" + host, []))
+    status, answers = run_async(ws_session(url, "http://" + host, []))
     assert status == 101 and answers[-1] == {"type": "pong", "seq": 7}
     s = get_json(url + "status")
     assert s["refused_from_pages"] == 2 and "evil.example" in s["last_refusals"][0]
@@ -114,7 +132,7 @@ GARBAGE = [
 def test_garbage_over_the_websocket_is_refused_with_a_message_each_and_counted(live):
     url = live
     host = url.split("//")[1].rstrip("/")
-    status, answers = asyncio.run(ws_session(url, "http://" + host, GARBAGE))
+    status, answers = run_async(ws_session(url, "http://" + host, GARBAGE))
     assert status == 101
     refused = [a for a in answers if a["type"] == "refused"]
     assert len(refused) == len(GARBAGE), answers
@@ -125,7 +143,7 @@ def test_garbage_over_the_websocket_is_refused_with_a_message_each_and_counted(l
     assert "unexpected field file" in texts[9] and "must be a number" in texts[10]
     assert "no manual chair" in texts[11] and "not a body placed from a page" in texts[12] and "binary" in texts[13]
     # an oversized message closes that page's socket, not the server
-    status, answers = asyncio.run(ws_session(url, "http://" + host, ["x" * 100000]))
+    status, answers = run_async(ws_session(url, "http://" + host, ["x" * 100000]))
     assert answers and answers[-1][0] == "closed"
     s = get_json(url + "status")
     assert s["refused_from_pages"] >= len(GARBAGE) and s["connected"] is True and len(s["robots"]) == 1
@@ -278,6 +296,6 @@ def test_pages_beyond_the_limit_are_refused_and_a_closed_one_frees_its_place(liv
             assert json.loads((await again.receive(timeout=10)).data)["type"] == "hello"
             for w in socks + [again]:
                 await w.close()
-    asyncio.run(run())
+    run_async(run())
     s = get_json(url + "status")
     assert any("beyond the 64 open pages" in m for m in s["last_refusals"])
