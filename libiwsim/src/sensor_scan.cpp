@@ -58,28 +58,47 @@ void gather_near(const iws_world& w, ThreadScratch& ts, size_t i, const Vec& cen
   int ix0, iy0, ix1, iy1;
   w.bodies.shape().range(box, &ix0, &iy0, &ix1, &iy1);
   ts.robot_seen.next();
+  // The bodies whose entry passed go through a small queue: their views are fetched from memory
+  // while the entries after them are still being read (the views are read at random). Taken in
+  // the order they came, so the gathered set and its order are as without the queue.
+  constexpr int kQueue = 16;
+  int32_t queue[kQueue];
+  int queued = 0;
+  auto take = [&](int32_t r) {
+    const BodyView& body = w.views[(size_t)r];
+    if (!body.box.overlaps(box)) return;
+    if (body.radius > 0) {
+      ns.disc_c[nd] = body.centre;
+      ns.disc_r[nd] = body.radius;
+      ns.disc_box[nd] = body.box;
+      ++nd;
+      return;
+    }
+    for (int k = 0; k < 4; ++k) {
+      const Vec& a = body.ring[k];
+      const Vec& b = body.ring[(k + 1) & 3];
+      put(a, b, Aabb::of_segment(a, b));
+      ++n;
+    }
+  };
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
       const int c = iy * w.bodies.shape().nx + ix;
-      for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r) {
+      // An entry's box holds the body's (its step's union, or one of two), so one that misses
+      // the query box cannot have a body that meets it: skipped before anything else is read.
+      const Aabb* eb = w.bodies.boxes(c);
+      for (const int32_t* r = w.bodies.begin(c); r != w.bodies.end(c); ++r, ++eb) {
+        if (!eb->overlaps(box)) continue;
         if ((size_t)*r == i || !ts.robot_seen.first_visit(*r)) continue;
-        const BodyView& body = w.views[(size_t)*r];
-        if (!body.box.overlaps(box)) continue;
-        if (body.radius > 0) {
-          ns.disc_c[nd] = body.centre;
-          ns.disc_r[nd] = body.radius;
-          ns.disc_box[nd] = body.box;
-          ++nd;
-          continue;
+        __builtin_prefetch(&w.views[(size_t)*r]);
+        if (queued == kQueue) {
+          for (int q = 0; q < kQueue; ++q) take(queue[q]);
+          queued = 0;
         }
-        for (int k = 0; k < 4; ++k) {
-          const Vec& a = body.ring[k];
-          const Vec& b = body.ring[(k + 1) & 3];
-          put(a, b, Aabb::of_segment(a, b));
-          ++n;
-        }
+        queue[queued++] = *r;
       }
     }
+  for (int q = 0; q < queued; ++q) take(queue[q]);
   ns.count = n;
   ns.disc_count = nd;
 }

@@ -98,6 +98,7 @@ void DynamicIndex::commit_counts() {
   for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   // Capacity was reserved for the worst case when robots were added: resize never reallocates.
   items_.resize((size_t)start_.back());
+  boxes_.resize((size_t)start_.back());
 }
 
 void DynamicIndex::add(const Aabb& b, int32_t robot) {
@@ -106,7 +107,9 @@ void DynamicIndex::add(const Aabb& b, int32_t robot) {
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
       size_t c = (size_t)(iy * shape_.nx + ix);
-      items_[(size_t)start_[c] + (size_t)fill_[c]++] = robot;
+      const size_t at = (size_t)start_[c] + (size_t)fill_[c]++;
+      items_[at] = robot;
+      boxes_[at] = b;
     }
 }
 

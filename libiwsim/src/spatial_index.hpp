@@ -113,7 +113,10 @@ class SenseIndex {
 class DynamicIndex {
  public:
   void reset(const GridShape& shape);
-  void reserve_items(size_t n) { items_.reserve(n); }
+  void reserve_items(size_t n) {
+    items_.reserve(n);
+    boxes_.reserve(n);
+  }
   // Bodies: a count pass then a fill pass over the same boxes.
   void begin();
   void count(const Aabb& b);
@@ -122,11 +125,15 @@ class DynamicIndex {
   const int32_t* begin(int c) const { return items_.data() + start_[(size_t)c]; }
   // Valid once every counted box was added (then each cell is full up to the next's start).
   const int32_t* end(int c) const { return items_.data() + start_[(size_t)c + 1]; }
+  // The box each entry was added with, parallel to the items (begin(c)[k] has boxes(c)[k]): a
+  // query rejects the far entries reading these in a row, before it touches any robot's data.
+  const Aabb* boxes(int c) const { return boxes_.data() + start_[(size_t)c]; }
   const GridShape& shape() const { return shape_; }
 
  private:
   GridShape shape_;
   std::vector<int32_t> start_, fill_, items_;
+  std::vector<Aabb> boxes_;
 };
 
 // Dedupe stamps: one per item; a query bumps the epoch, so "seen" needs no clearing.

@@ -63,7 +63,9 @@ bool touches_bodies(const iws_world& w, ThreadScratch& ts, int i, const Obb& b) 
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) {
       const int c = iy * dyn.shape().nx + ix;
-      for (const int32_t* r = dyn.begin(c); r != dyn.end(c); ++r) {
+      const Aabb* eb = dyn.boxes(c);  // holds the entry's bodies: one that misses b's box misses b
+      for (const int32_t* r = dyn.begin(c); r != dyn.end(c); ++r, ++eb) {
+        if (!eb->overlaps(b.box)) continue;
         if (*r == i || !ts.robot_seen.first_visit(*r)) continue;
         const RobotScratch& o = w.scratch[(size_t)*r];
         if (obb_overlap(b, o.cur) || obb_overlap(b, o.next)) return true;
