@@ -19,6 +19,7 @@ from .world_link import WorldLink
 HERE = os.path.dirname(os.path.abspath(__file__))
 WEB = os.path.join(os.path.dirname(HERE), "viewer_web")
 FRAME_PERIOD_S = 1 / 30        # at most this often a frame goes to the pages (newest state)
+MAX_PLACED = 10000             # bodies placed from pages that the viewer remembers (for moves)
 MAX_PAGES = 64                 # open WebSockets; more are refused (each holds a sender and a queue)
 
 
@@ -61,6 +62,8 @@ class Viewer:
         elif kind == "body_added":
             req = payload.get("request") or {}
             self.placed[payload["id"]] = req
+            if len(self.placed) > MAX_PLACED:  # bodies removed by others are never said gone
+                self.placed.pop(next(iter(self.placed)))
             self.broadcast({"type": "body_added", "id": payload["id"], "kind": req.get("kind")})
         elif kind == "body_refused":
             self.broadcast({"type": "refused", "message": "the server refused the body: %s" % payload["reason"]})
