@@ -263,3 +263,27 @@ TEST_CASE("collision: results do not depend on the order robots were added", "[c
   CHECK(traces[0] == traces[1]);
   CHECK(traces[0] == traces[2]);
 }
+
+TEST_CASE("collision: pose_is_free_for does not count the robot's own body", "[collision]") {
+  MapPtr map = map_with_box(2.0, 2.0, 4.0, 4.0);
+  WorldPtr w = make_world(map.get());
+  const int a = add(w.get(), robot(8.0, 7.0, 0, 0.6, 0.6));
+  const int b = add(w.get(), robot(10.0, 7.0, 0, 0.6, 0.6));
+  // A small move of a overlaps where a stands: free for a, not for a copy of it.
+  CHECK(iws_world_pose_is_free(w.get(), iws_world_robot_def(w.get(), a), 8.2, 7.0, 0) == 0);
+  CHECK(iws_world_pose_is_free_for(w.get(), a, 8.2, 7.0, 0) == 1);
+  CHECK(iws_world_pose_is_free_for(w.get(), a, 8.2, 7.0, deg(45)) == 1);
+  // Other robots, walls and the limits still count.
+  CHECK(iws_world_pose_is_free_for(w.get(), a, 9.6, 7.0, 0) == 0);     // onto b
+  CHECK(iws_world_pose_is_free_for(w.get(), a, 3.0, 3.0, 0) == 0);     // into the box wall
+  CHECK(iws_world_pose_is_free_for(w.get(), a, 0.1, 7.0, 0) == 0);     // across the lab's limit
+  CHECK(iws_world_pose_is_free_for(w.get(), b, 10.0, 7.0, 0) == 1);    // where it stands
+  // Bad arguments.
+  CHECK(iws_world_pose_is_free_for(w.get(), 99, 8.0, 7.0, 0) == -1);
+  CHECK(iws_world_pose_is_free_for(w.get(), a, 1e9, 7.0, 0) == -1);
+  CHECK(iws_world_pose_is_free_for(w.get(), a, NAN, 7.0, 0) == -1);
+  CHECK(iws_world_pose_is_free_for(nullptr, a, 8.0, 7.0, 0) == -1);
+  // Moved there with iws_world_place, the world agrees.
+  REQUIRE(iws_world_place(w.get(), a, 8.2, 7.0, 0) == IWS_OK);
+  CHECK(iws_world_pose_is_free(w.get(), iws_world_robot_def(w.get(), b), 8.2, 7.0, 0) == 0);
+}

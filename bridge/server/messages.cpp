@@ -181,6 +181,20 @@ bool parse_add_body(const char* data, size_t n, std::string* robot_xml) {
   return true;
 }
 
+bool parse_move_body(const char* data, size_t n, BodyMove* out) {
+  iws::XmlDoc doc;
+  if (!load(&doc, data, n)) return false;
+  pugi::xml_node r = doc.root();
+  if (std::strcmp(r.name(), "MoveBody") != 0) return false;
+  double id = 0;
+  if (!number(doc, r, "Id", &id) || !number(doc, r, "X", &out->x) || !number(doc, r, "Y", &out->y) ||
+      !number(doc, r, "DIR", &out->dir))
+    return false;
+  if (!(id >= 1 && id <= 2147483647.0) || id != (double)(int)id) return false;
+  out->id = (int)id;
+  return true;
+}
+
 bool parse_view_detail(const char* data, size_t n) {
   iws::XmlDoc doc;
   if (!load(&doc, data, n)) return false;

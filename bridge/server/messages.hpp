@@ -43,6 +43,13 @@ bool parse_actions_document(const char* data, size_t n, Actions* out);
 bool parse_add_body(const char* data, size_t n, std::string* robot_xml);
 // A viewer's <Robot Id="n" Removed="Yes"/>: the id, or 0.
 int parse_removal(const char* data, size_t n);
+// A viewer's <MoveBody Id="N" X Y DIR/> (m, m, degrees): false unless every value is there and a
+// finite number and the Id is positive.
+struct BodyMove {
+  int id = 0;
+  double x = 0, y = 0, dir = 0;
+};
+bool parse_move_body(const char* data, size_t n, BodyMove* out);
 // A <View Detail="Sensors"/> registration: the viewer wants the detailed status.
 bool parse_view_detail(const char* data, size_t n);
 

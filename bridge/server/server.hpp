@@ -62,7 +62,7 @@ struct Agent {
 struct Counters {
   uint64_t registrations = 0, refused = 0, malformed = 0, unknown_root = 0, oversize = 0,
            spoofed = 0, flooded = 0, actions = 0, lockstep_timeouts = 0, vanished = 0,
-           bodies_added = 0, requests_refused = 0, unsendable = 0, viewers_gone = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
+           bodies_added = 0, bodies_moved = 0, requests_refused = 0, unsendable = 0, viewers_gone = 0, lcm_registrations = 0, lcm_drives = 0, lcm_resends = 0, stray_drives = 0;
 };
 
 struct Server {
@@ -162,6 +162,10 @@ struct Server {
   // where it says. It answers <BodyAdded Id="N"/> or <BodyRefused Reason="..."/>; the body goes as
   // any robot does (<Robot Id="N" Removed="Yes"/>).
   void add_body(const Agent& viewer, const char* data, size_t n);
+  // A viewer moves a body a viewer added (<MoveBody Id X Y DIR/>) to a free pose: it keeps its Id.
+  // Answered by <BodyMoved Id="N"/> or <BodyRefused Reason="..."/>.
+  void move_body(const Agent& viewer, const char* data, size_t n);
+  std::vector<int> viewer_bodies;  // the Ids of the bodies viewers added and nobody removed
   void on_viewer(Agent& a, const char* data, size_t n);
   // The lab for a LabReq: indented, compact when that does not fit one datagram, else refused
   // with the reason (<LabRefused Reason="..."/>), logged and counted (`unsendable`).

@@ -60,13 +60,13 @@ std::string Server::status_json() {
       "\"malformed\":%llu,\"unknown_root\":%llu,\"oversize\":%llu,\"spoofed\":%llu,"
       "\"flooded\":%llu,\"actions\":%llu,\"lockstep_timeouts\":%llu,\"vanished\":%llu,"
       "\"lcm_registrations\":%llu,\"lcm_drives\":%llu,\"lcm_resends\":%llu,"
-      "\"stray_drives\":%llu,\"lcm_malformed\":%llu,\"bodies_added\":%llu,\"requests_refused\":%llu,"
+      "\"stray_drives\":%llu,\"lcm_malformed\":%llu,\"bodies_added\":%llu,\"bodies_moved\":%llu,\"requests_refused\":%llu,"
       "\"unsendable\":%llu,\"viewers_gone\":%llu,\"cpu_us\":%lld,\"robot_cycles\":%llu,"
       "\"period_error_p50_us\":%lld,\"period_error_p99_us\":%lld,\"hash\":\"%016llx\"}",
       time, finished ? "true" : "false", iws_world_robot_count(world), agents.size(), u(c.registrations), u(c.refused),
       u(c.malformed), u(c.unknown_root), u(c.oversize), u(c.spoofed), u(c.flooded), u(c.actions),
       u(c.lockstep_timeouts), u(c.vanished), u(c.lcm_registrations), u(c.lcm_drives),
-      u(c.lcm_resends), u(c.stray_drives), u(host.bad_messages()), u(c.bodies_added),
+      u(c.lcm_resends), u(c.stray_drives), u(host.bad_messages()), u(c.bodies_added), u(c.bodies_moved),
       u(c.requests_refused), u(c.unsendable), u(c.viewers_gone), (long long)cpu_us, u(robot_cycles), p50, p99,
       u(iws_world_hash(world)));
   return buf;

@@ -57,7 +57,33 @@ void Server::add_body(const Agent& viewer, const char* data, size_t n) {
     return;
   }
   ++c.bodies_added;
+  viewer_bodies.push_back(id);
   send_to(viewer.fd, viewer.addr, "<BodyAdded Id=\"" + std::to_string(id) + "\"/>\n");
+}
+
+void Server::move_body(const Agent& viewer, const char* data, size_t n) {
+  iwsd::BodyMove m;
+  if (!iwsd::parse_move_body(data, n, &m)) {
+    ++c.malformed;
+    return;
+  }
+  std::string why;
+  const double dir = m.dir * (3.14159265358979323846 / 180.0);
+  if (std::find(viewer_bodies.begin(), viewer_bodies.end(), m.id) == viewer_bodies.end())
+    why = "robot " + std::to_string(m.id) + " is not a body a viewer added";
+  else if (const int verdict = iws_world_pose_is_free_for(world, m.id, m.x, m.y, dir); verdict < 0)
+    why = "a pose beyond 1e7 m";
+  else if (verdict == 0)
+    why = "body " + std::to_string(m.id) + " would touch a wall, the lab's limits or a robot there";
+  else if (iws_world_place(world, m.id, m.x, m.y, dir) != IWS_OK)
+    why = "body " + std::to_string(m.id) + " cannot be placed there";
+  if (!why.empty()) {
+    ++c.refused;
+    send_to(viewer.fd, viewer.addr, iwsd::body_refused(why));
+    return;
+  }
+  ++c.bodies_moved;
+  send_to(viewer.fd, viewer.addr, "<BodyMoved Id=\"" + std::to_string(m.id) + "\"/>\n");
 }
 
 void Server::send_lab(const Agent& viewer) {
@@ -87,6 +113,7 @@ void Server::on_viewer(Agent& a, const char* data, size_t n) {
   }
   else if (root == "Stop") running = start_pending = false;
   else if (root == "AddBody") add_body(a, data, n);
+  else if (root == "MoveBody") move_body(a, data, n);
   else if (const int id = iwsd::parse_removal(data, n)) remove_robot(id);
   else ++c.unknown_root;
 }
@@ -158,6 +185,7 @@ void Server::receive(int timeout_ms) {
 
 void Server::remove_robot(int id) {
   iws_world_remove_robot(world, id);
+  viewer_bodies.erase(std::remove(viewer_bodies.begin(), viewer_bodies.end(), id), viewer_bodies.end());
   for (Agent& a : agents)
     if (a.robot == id && !a.unbound) {
       a.unbound = true;

@@ -553,8 +553,10 @@ const iws_world_def* iws_world_get_def(const iws_world* w) { return w ? &w->def 
 
 }  // extern "C"
 
-extern "C" int iws_world_pose_is_free(const iws_world* w, const iws_robot_def* d, double x,
-                                      double y, double dir) {
+namespace {
+
+// iws_world_pose_is_free's test, the robot at index `skip` (if any) not counted.
+int pose_is_free(const iws_world* w, const iws_robot_def* d, double x, double y, double dir, int skip) {
   if (!w || !d || !pose_in_bounds(x, y, dir)) return -1;
   const iws::Obb b = iws::body_at(x, y, dir, d->width, d->height, d->com, d->shape);
   if (iws::touches_limits(w->width, w->height, b) ||
@@ -575,8 +577,22 @@ extern "C" int iws_world_pose_is_free(const iws_world* w, const iws_robot_def* d
       for (const iws_world::Placement::Entry& e : p.cells[(size_t)(iy * p.shape.nx + ix)]) {
         if (!e.box.overlaps(b.box)) continue;
         const int i = w->index_of(e.id);
-        if (i < 0 || !p.seen.first_visit(i)) continue;
+        if (i < 0 || i == skip || !p.seen.first_visit(i)) continue;
         if (iws::obb_overlap(b, standing_body(w, (size_t)i))) return 0;
       }
   return 1;
+}
+
+}  // namespace
+
+extern "C" int iws_world_pose_is_free(const iws_world* w, const iws_robot_def* d, double x,
+                                      double y, double dir) {
+  return pose_is_free(w, d, x, y, dir, -1);
+}
+
+extern "C" int iws_world_pose_is_free_for(const iws_world* w, int id, double x, double y, double dir) {
+  if (!w) return -1;
+  const int i = w->index_of(id);
+  if (i < 0) return -1;
+  return pose_is_free(w, &w->defs[(size_t)i], x, y, dir, i);
 }

@@ -128,6 +128,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   iwsd::parse_add_body(text, size, &body);
   iwsd::parse_removal(text, size);
   iwsd::parse_view_detail(text, size);
+  iwsd::BodyMove move;
+  iwsd::parse_move_body(text, size, &move);
   iwsd::datagram_length(text, size);
   // The server's %g on the bytes read as doubles: it must agree with printf on every one.
   for (size_t at = 0; at + sizeof(double) <= size && at < 256; at += sizeof(double)) {

@@ -263,6 +263,8 @@ def test_a_body_placed_from_the_page_is_seen_by_a_sonar_moved_and_deleted(browse
     page.page.mouse.up()
     page.wait("[...iwsimViewer.world.robots.values()].some(r => r.id !== 1 && Math.abs(r.x - 14) < 0.06)")
     assert abs(agent.next_values()[0] - 0.98) < 0.06
+    moved = page.js("[...iwsimViewer.world.robots.values()].find(r => r.id !== 1)")
+    assert moved["id"] == body["id"]  # moved, not removed and added again
     # delete it: the corridor is free again
     page.page.check("input[name=tool][value=delete]")
     click_world(page, 14.0, 6.1)
@@ -427,3 +429,53 @@ def test_a_gamepad_drives_the_manual_chair(browser, root):
     assert abs(r["y"] - 6.1) < 0.05 and abs(r["dir"]) < 2
     assert page.js("iwsimViewer.world.checkpoints.length") == 0  # no --scenario given to the viewer
     page.close()
+
+
+def test_iwsimd_moves_a_viewers_body_to_a_free_pose_only(root):
+    p, server = vh.iwsimd("--scenario", root / SLALOM, "--realtime", "--json")
+    v = iwclient.Agent(server, "<View/>")
+
+    def answer(timeout=5.0):
+        """The next datagram that is not a status (the statuses keep coming every cycle)."""
+        deadline = time.monotonic() + timeout
+        while True:
+            assert time.monotonic() < deadline, "no answer from the server"
+            r, _ = v.receive()
+            if r.tag != "Robot":
+                return r
+    v.send('<AddBody><Robot Name="box" Width="0.6" Height="0.6" X="13" Y="6.1" DIR="0"/></AddBody>')
+    a = answer()
+    assert a.tag == "BodyAdded"
+    body = int(a.get("Id"))
+    v.send('<MoveBody Id="%d" X="14.5" Y="6.2" DIR="30"/>' % body)
+    a = answer()
+    assert a.tag == "BodyMoved" and int(a.get("Id")) == body
+    deadline = time.monotonic() + 5
+    while True:
+        r = v.receive_root("Robot")
+        pos = r.find("Position")
+        if int(r.get("Id")) == body and float(pos.get("X")) == 14.5:
+            break
+        assert time.monotonic() < deadline
+    assert float(pos.get("Y")) == 6.2 and float(pos.get("Dir")) == pytest.approx(30)
+    for move, why in (('X="12" Y="5.06" DIR="0"', "would touch a wall"),  # across the corridor's wall
+                      ('X="10.2" Y="6.1" DIR="0"', "would touch"),  # onto the chair standing there
+                      ('X="1e9" Y="6.1" DIR="0"', "beyond 1e7 m")):  # no pose a robot may take
+        v.send('<MoveBody Id="%d" %s/>' % (body, move))
+        a = answer()
+        assert a.tag == "BodyRefused" and why in a.get("Reason"), (move, a.attrib)
+    v.send('<MoveBody Id="1" X="25" Y="6.1" DIR="0"/>')  # the scenario's chair is no body
+    a = answer()
+    assert a.tag == "BodyRefused" and "not a body a viewer added" in a.get("Reason")
+    for bad in ('<MoveBody Id="%d" X="nan" Y="6" DIR="0"/>' % body, '<MoveBody Id="1.5" X="1" Y="6" DIR="0"/>',
+                '<MoveBody Id="%d" X="14" Y="6"/>' % body):
+        v.send(bad)
+    v.send('<Robot Id="%d" Removed="Yes"/>' % body)
+    time.sleep(0.3)
+    v.send('<MoveBody Id="%d" X="14" Y="6.1" DIR="0"/>' % body)  # gone: no longer a body
+    a = answer()
+    assert a.tag == "BodyRefused" and "not a body a viewer added" in a.get("Reason")
+    p.send_signal(15)
+    out, _ = p.communicate(timeout=20)
+    s = json.loads(out)
+    assert s["bodies_added"] == 1 and s["bodies_moved"] == 1 and s["malformed"] == 3

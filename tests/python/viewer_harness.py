@@ -31,6 +31,8 @@ def iwsimd(*args):
     port = iwsimd_harness.free_port()
     p = iwsimd_harness.spawn([os.environ["IWSIMD"], "--port", port, *args])
     line = p.stderr.readline()
+    while line.startswith("t="):  # a scenario's firmware speaks first
+        line = p.stderr.readline()
     assert "listening on 127.0.0.1:%d" % port in line, line
     return p, ("127.0.0.1", port)
 

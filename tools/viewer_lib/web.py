@@ -65,6 +65,8 @@ class Viewer:
             if len(self.placed) > MAX_PLACED:  # bodies removed by others are never said gone
                 self.placed.pop(next(iter(self.placed)))
             self.broadcast({"type": "body_added", "id": payload["id"], "kind": req.get("kind")})
+        elif kind == "body_moved":
+            self.broadcast({"type": "body_moved", "id": payload["id"]})
         elif kind == "body_refused":
             self.broadcast({"type": "refused", "message": "the server refused the body: %s" % payload["reason"]})
         elif kind == "manual":
@@ -202,13 +204,10 @@ class Viewer:
         elif t == "add_body":
             self.link.add_body(c["kind"], c["width"], c["height"], c["x"], c["y"], c["dir"], c["kind"])
         elif t == "move_body":
-            # The protocol has no move: the body goes and comes back at the new pose (a new Id).
-            r = self.link.robots.get(c["id"])
-            if r is None or c["id"] not in self.placed:
+            # iwsimd's MoveBody: the body keeps its Id; the server refuses a pose that is not free.
+            if c["id"] not in self.placed:
                 return self.answer_refusal(page, "move_body: %d is not a body placed from a page" % c["id"])
-            kind = self.placed.pop(c["id"]).get("kind", "box")
-            self.link.remove(c["id"])
-            self.link.add_body(kind, r["width"], r["height"], c["x"], c["y"], c["dir"], kind)
+            self.link.move_body(c["id"], c["x"], c["y"], c["dir"])
         elif t == "drive":
             if self.manual is None:
                 return self.answer_refusal(page, "drive: there is no manual chair (place one first)")

@@ -105,6 +105,9 @@ class WorldLink(asyncio.DatagramProtocol):
         elif tag == "BodyAdded":
             req = self.pending_bodies.pop(0) if self.pending_bodies else None
             self.on_event("body_added", {"id": status.integer(root, "Id", 1, 2**31 - 1), "request": req})
+        elif tag == "BodyMoved":
+            req = self.pending_bodies.pop(0) if self.pending_bodies else None
+            self.on_event("body_moved", {"id": status.integer(root, "Id", 1, 2**31 - 1), "request": req})
         elif tag == "BodyRefused":
             req = self.pending_bodies.pop(0) if self.pending_bodies else None
             self.on_event("body_refused", {"reason": root.get("Reason", "")[:400], "request": req})
@@ -161,6 +164,12 @@ class WorldLink(asyncio.DatagramProtocol):
         self.pending_bodies = (self.pending_bodies + [{"name": name, "kind": kind}])[-256:]
         self.send("<AddBody><Robot Name=%s Width=\"%r\" Height=\"%r\" X=\"%r\" Y=\"%r\" DIR=\"%r\"/></AddBody>"
                   % (quoteattr(name), width, height, x, y, dir_deg))
+
+    def move_body(self, robot_id, x, y, dir_deg):
+        """Moves a body a viewer added (iwsimd's <MoveBody>): it keeps its Id; answered by
+        BodyMoved, or BodyRefused when the pose is not free."""
+        self.pending_bodies = (self.pending_bodies + [{"move": robot_id}])[-256:]
+        self.send('<MoveBody Id="%d" X="%r" Y="%r" DIR="%r"/>' % (robot_id, x, y, dir_deg))
 
     def snapshot(self):
         return sorted(self.robots.values(), key=lambda r: r["id"])

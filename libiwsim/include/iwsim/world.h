@@ -159,6 +159,11 @@ IWS_API int iws_world_messages(const iws_world* world, int id, iws_message* out,
  *  placing robots; it is not used by the step. */
 IWS_API int iws_world_pose_is_free(const iws_world* world, const iws_robot_def* def, double x,
                                    double y, double dir);
+/** Whether robot `id`'s body at pose (x, y, dir) (m, m, rad) would be free of the walls, the lab's
+ *  limits and every other robot's current body (its own is not counted): 1 free, 0 touching, -1
+ *  on bad arguments or an unknown id. For moving a robot with iws_world_place. */
+IWS_API int iws_world_pose_is_free_for(const iws_world* world, int id, double x, double y,
+                                       double dir);
 
 /** Corner k (0..3, seed Table 4.1 order) of robot `id`'s body in the world frame, m (for a disc,
  *  of the square around it). */
