@@ -121,8 +121,11 @@ def main(argv):
         if a.address:
             ray.init(address=a.address, log_to_driver=False)
         else:  # this machine, loopback only, no dashboard
+            # Ray runs its workers at nice 15 by default: beside any other load on the machine they
+            # would get almost no CPU, and a campaign would crawl. They run at the campaign's own
+            # priority instead (a cluster keeps its own setting).
             ray.init(num_cpus=a.workers, include_dashboard=False, log_to_driver=False,
-                     _node_ip_address="127.0.0.1")
+                     _node_ip_address="127.0.0.1", _system_config={"worker_niceness": 0})
         startup = time.monotonic() - t_ray
         workers = int(ray.cluster_resources().get("CPU", 1))
         batch = a.batch or max(1, min(200, len(todo) // (8 * workers) or 1))
