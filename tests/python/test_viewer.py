@@ -306,7 +306,7 @@ def test_the_keyboard_drives_a_chair_through_iwsimd(browser, root, tmp_path):
     assert (s1["x"], s1["y"]) == (s2["x"], s2["y"])
     rows = log.read_text().splitlines()
     assert rows[0].startswith("cycle,stick_x,stick_y,left,right") and len(rows) > 20
-    assert any(",1.000," in r.split(",", 1)[1] or r.split(",")[2] == "1.000" for r in rows[1:])
+    assert any(r.split(",")[2] == "1.000" for r in rows[1:])  # stick_y: forward, full
 
 
 def test_replay_of_a_run_log_shows_the_logged_pose_at_the_scrubbed_time(browser, root, tmp_path, iwsim):
