@@ -479,3 +479,23 @@ def test_iwsimd_moves_a_viewers_body_to_a_free_pose_only(root):
     out, _ = p.communicate(timeout=20)
     s = json.loads(out)
     assert s["bodies_added"] == 1 and s["bodies_moved"] == 1 and s["malformed"] == 3
+
+
+def test_a_door_leaf_placed_from_the_page_is_drawn_as_a_door_in_3d(browser, root):
+    _, server = vh.iwsimd("--lab", root / LIACC, "--realtime", "--autostart")
+    _, url = vh.viewer("--server", "%s:%d" % server)
+    page = Page(browser, url + "?view=2d")
+    page.wait("iwsimViewer.world.lab !== null")
+    page.page.check("input[name=tool][value=door]")
+    assert page.page.input_value("#body-w") == "0.9" and page.page.input_value("#body-h") == "0.05"
+    page.page.fill("#body-dir", "90")
+    click_world(page, 15.0, 6.1)
+    page.wait("iwsimViewer.world.robots.size === 1")
+    r = page.js("[...iwsimViewer.world.robots.values()][0]")
+    assert (r["width"], r["height"], r["dir"]) == (0.9, 0.05, 90)
+    page.js("iwsimViewer.setView('3d')")
+    page.wait("iwsimViewer.view3d !== null && [...iwsimViewer.view3d.batches.values()].some(b => b.mesh.count > 0)")
+    page.page.wait_for_timeout(500)  # the door model loads
+    kinds = page.js("[...iwsimViewer.view3d.batches.entries()].filter(([k, b]) => b.mesh.count > 0).map(([k]) => k)")
+    assert len(kinds) == 1 and kinds[0].startswith("/models/door_hi.stl|") and kinds[0].endswith("|door"), kinds
+    page.close()

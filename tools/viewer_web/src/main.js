@@ -68,7 +68,7 @@ function onMessage(m) {
       }
       if (panel.selected == null && world.robots.size) panel.select(wantRobot != null && world.robots.has(wantRobot) ? wantRobot : [...world.robots.keys()].sort((a, b) => a - b)[0]);
       break;
-    case "body_added": view2d.placed.add(m.id); say(`body ${m.id} placed (${m.kind})`); world.version++; break;
+    case "body_added": view2d.placed.set(m.id, m.kind || "box"); say(`body ${m.id} placed (${m.kind})`); world.version++; break;
     case "body_moved": say(`body ${m.id} moved`); break;
     case "manual": world.manual = m.id; say(`manual chair ${m.id}: drive with the arrows, WASD or a gamepad`); panel.select(m.id); break;
     case "refused": say("refused: " + m.message, true); break;

@@ -19,7 +19,7 @@ export class View2D {
     this.fitted = false;
     this.drawn = -1;
     this.selected = null;
-    this.placed = new Set();
+    this.placed = new Map();   // body id -> its kind (box, table, door), for the bodies placed from pages
     this.drag = null;
     this.onClick = null;      // (x, y, event) in world metres
     this.onDragBody = null;   // (id, x, y) when a drag of a body ends

@@ -56,7 +56,7 @@ export class View3D {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.mode = "free";
     this.target = null;         // the robot id the first and third person cameras follow
-    this.placed = new Set();
+    this.placed = new Map();   // shared with the 2D view: placed body id -> kind
     this.bodies = new Map();    // id -> {group, label}: what follows each robot
     this.batches = new Map();   // body kind -> {mesh: InstancedMesh, capacity}
     this.geoms = new Map();     // model url -> BufferGeometry (or null while loading / failed)
@@ -143,16 +143,16 @@ export class View3D {
   // A robot's body as a unit geometry and the local transform that fits it to the robot (its
   // Width, Height and centre of movement), so that robots alike share one instanced mesh.
   bodyShape(r) {
-    const placed = this.placed.has(r.id);
+    const placed = this.placed.get(r.id);  // a placed door leaf is drawn as a door, a box or table as a box
     if (r.shape === "Disc") return { key: "disc", geo: () => unitDisc(), local: new THREE.Matrix4().makeScale(r.width, r.width, 0.4) };
-    const url = placed ? null : this.modelFor(r);
+    const url = placed === "door" ? this.modelUrls["door_" + this.lod] : (placed ? null : this.modelFor(r));
     const geo = url ? this.geometry(url) : null;
     const back = new THREE.Matrix4().makeTranslation(-(1 - r.com) * r.width, 0, 0);
     if (geo) {
       const zs = url.includes("/user/") ? (r.width + r.height) / 2 : 1;
       return { key: url, geo: () => geo, local: back.multiply(new THREE.Matrix4().makeScale(r.width, r.height, zs)) };
     }
-    const h = r.type === "Door" ? 2.0 : (placed ? 0.75 : 1.0);
+    const h = r.type === "Door" || placed === "door" ? 2.0 : (placed === "table" ? 0.75 : 1.0);
     return { key: "box", geo: () => unitBox(), local: back.multiply(new THREE.Matrix4().makeScale(r.width, r.height, h)) };
   }
 
@@ -174,7 +174,7 @@ export class View3D {
       b.group.rotation.z = r.dir * Math.PI / 180;
       b.label.visible = !(this.mode === "first" && this.target === r.id);
       const shape = this.bodyShape(r);
-      const key = [shape.key, r.width, r.height, r.com, r.type, this.placed.has(r.id)].join("|");
+      const key = [shape.key, r.width, r.height, r.com, r.type, this.placed.get(r.id) || ""].join("|");
       let g = groups.get(key);
       if (!g) groups.set(key, g = { shape, robots: [] });
       g.robots.push(r);
