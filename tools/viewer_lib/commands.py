@@ -33,6 +33,11 @@ class Refused(ValueError):
     pass
 
 
+def _no_constant(name):
+    """json's NaN, Infinity and -Infinity are not JSON numbers: refused where they are read."""
+    raise Refused("%s is not a number" % name)
+
+
 def parse(text):
     """The checked command as a dict, or Refused saying what is wrong."""
     if isinstance(text, bytes):
@@ -40,7 +45,7 @@ def parse(text):
     if len(text) > MAX_MESSAGE:
         raise Refused("a message of %d bytes (at most %d)" % (len(text), MAX_MESSAGE))
     try:
-        msg = json.loads(text, parse_constant=lambda c: (_ for _ in ()).throw(Refused("%s is not a number" % c)))
+        msg = json.loads(text, parse_constant=_no_constant)
     except ValueError as e:
         if isinstance(e, Refused):
             raise

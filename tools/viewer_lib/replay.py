@@ -149,7 +149,7 @@ def load_lcm(path):
                 values = prox.get(m.robot, [])
                 by_time.setdefault(m.utime, {})[m.robot] = [
                     m.robot, m.x, m.y, math.degrees(m.dir), m.v, ml, mr, bool(m.collision), m.collisions,
-                    values, [None if v is None else v for v in values]]
+                    values, list(values)]  # the board reports what it measured: value and distance alike
             elif parts[2] == "MOTORS":
                 m = types.motor_cmd_t.decode(ev.data)
                 if math.isfinite(m.left) and math.isfinite(m.right):

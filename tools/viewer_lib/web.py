@@ -33,6 +33,7 @@ class Viewer:
         self.http_host, self.http_port = http_host, http_port
         self.server = server
         self.replay = replay
+        self.replay_json = None
         self.scenario = scenario
         self.user_models = dict(user_models or {})
         self.drive_at = drive
@@ -135,7 +136,9 @@ class Viewer:
     async def replay_data(self, request):
         if not self.replay:
             raise web.HTTPNotFound(text="not a replay\n")
-        return web.json_response(self.replay)
+        if self.replay_json is None:  # made once: a log of millions of rows takes seconds to write
+            self.replay_json = json.dumps(self.replay).encode()
+        return web.Response(body=self.replay_json, content_type="application/json")
 
     async def user_model(self, request):
         try:
