@@ -8,7 +8,10 @@
  *   3. keeps a way to the waypoint over the map (avoid_nav.h) and a manoeuvre along it, a few
  *      metres of short arcs forwards and backwards found by a search with the chair's true
  *      rectangle (avoid_search.h), which it drives step by step and plans again when it ends, is
- *      blocked by what the sonars show, or strays;
+ *      blocked by what the sonars show, or strays. Unconfirmed echoes count only near the chair
+ *      and `ahead` m straight ahead of it; when that finds no manoeuvre, it plans again with them
+ *      counted only `ahead_near` m ahead and creeps (a gap beside a box cannot be seen empty
+ *      until the chair is in it: the wide cones read the box's corner across it);
  *   4. when no manoeuvre is found, backs off along the backward arc that leaves the best way on,
  *      then plans again;
  *   5. when it has come no nearer the waypoint for `give_up` s, or the run's time is nearly out,
@@ -18,10 +21,14 @@
  * dir0 (start pose), wheel_radius, ticks_per_rev, track, length, com, sensors and sK_x sK_y sK_dir
  * sK_cone (the sonar layout; without them the seed's prototype of Fig 5.12); waypoints, wpK_x,
  * wpK_y; time_limit (s); speed (fraction of full power, default 0.6); reach (m, default 0.4: a
- * waypoint counts as reached within it); margin (m, default 0.04: the least room it keeps);
- * give_up (s, default 30); debug (1: every cycle's state in the log).
+ * waypoint counts as reached within it); margin (m, default 0.03: the least room it keeps);
+ * ahead (m, default 0.4), ahead_near (m, default 0.3) and creep (fraction of speed, default 0.5),
+ * as in 3.; field_margin (m, default -0.08: the field's obstacles are grown by the half width
+ * plus this, less than the chair needs, so that the field only guides and the rectangle
+ * judges); give_up (s, default 30); debug (1: every cycle's state in the log; 2: also the
+ * obstacle points the planner saw whenever it found no manoeuvre).
  *
- * Memory, all static: the map (100 KB), the field (400 KB), the planner (350 KB), the cycle's
+ * Memory, all static: the map (360 KB), the field (400 KB), the planner (350 KB), the cycle's
  * obstacle points (30 KB). CPU: see firmware_shim/README.md. */
 #include <math.h>
 #include <stdio.h>
@@ -37,6 +44,7 @@
 #define MAX_WAYPOINTS 32
 #define MAX_SONARS 16
 #define LOOK_TURN 0.3 /* rad: a look's turn in place */
+#define EXPLAIN_TOL 0.06 /* m: an echo this near a confirmed cell is that cell's */
 #define SONAR_FAR 2.0 /* m: a reading beyond this (or none) clears this far and marks nothing */
 
 typedef struct sonar {
@@ -144,8 +152,11 @@ void iwfw_avoid_main(void) {
   const double reach = iwh_param("reach", 0.4f);
   const double give_up = iwh_param("give_up", 30.0f);
   const double time_limit = iwh_param("time_limit", 1e9f);
-  const double margin = param_in("margin", 0.04, 0, 0.5);
-  const int debug = iwh_param("debug", 0) != 0;
+  const double margin = param_in("margin", 0.03, 0, 0.5);
+  const double ahead_far = param_in("ahead", 0.4, 0, 2), ahead_near = param_in("ahead_near", 0.3, 0, 2);
+  const double creep = param_in("creep", 0.5, 0.1, 1);
+  const double field_margin = param_in("field_margin", -0.08, -0.3, 0.5);
+  const int debug = (int)clamp(iwh_param("debug", 0), 0, 2);
   const double dt = iwh_cycle_us() * 1e-6;
   const avs_settings plan_set = {margin, fmax(0.0, body.front - body.half), 2.5, reach, 6000};
   sonar sonars[MAX_SONARS];
@@ -160,6 +171,7 @@ void iwfw_avoid_main(void) {
   int32_t last_l = iwh_encoder(0), last_r = iwh_encoder(1);
   int next = 0, stopped = 0, lost = 0, recoveries = 0, nav_for = -1;
   int step = 0, planned = 0, plan_age = 0; /* the plan being driven: its step, its age (cycles) */
+  int creeping = 0; /* the plan was found with unconfirmed echoes ahead taken as real only near */
   int looks = 0, last_look = 0;            /* looks since the last plan; the side of the last */
   double look_left = 0, look_from = 0;     /* a look's turn to make (rad) and where it began */
   avp_pose step_from = pose;               /* where the current step began */
@@ -224,7 +236,10 @@ void iwfw_avoid_main(void) {
         double wx, wy;
         const int wall = !sideways && range[k] >= 0 &&
                          avw_explains(&g_walls, sx, sy, dir, so->cone, range[k], 0.06, &wx, &wy);
-        avm_reading(&g_map, wall ? AVM_CLEAR_ONLY : how, sx, sy, dir, so->cone, range[k], SONAR_FAR);
+        const int known = !wall && !sideways &&
+                          avm_explains(&g_map, sx, sy, dir, so->cone, range[k], EXPLAIN_TOL, 300);
+        avm_reading(&g_map, wall || known ? AVM_CLEAR_ONLY : how, sx, sy, dir, so->cone, range[k],
+                    SONAR_FAR);
         /* The wall where the cone met it, ahead of the chair; only a long line's (a box's side,
          * under a metre, must not be drawn on beyond the box). */
         if (wall && avw_long(&g_walls, wx, wy)) avm_mark(&g_map, wx, wy);
@@ -270,10 +285,12 @@ void iwfw_avoid_main(void) {
 
     /* 3. The way on and the manoeuvre. */
     if (g_map.cycle % 3 == 1 || nav_for != next) {
-      avn_compute(&g_nav, &g_map, wp[next].x, wp[next].y, body.half + margin, 0.2, 2.0, 300);
+      avn_compute(&g_nav, &g_map, wp[next].x, wp[next].y, body.half + field_margin, 0.2, 2.0, 300);
       nav_for = next;
     }
-    avp_gather(&g_map, &body, pose, 3.4, 0.3, 300, &g_points);
+    /* A plan found with the nearer look ahead (creeping) is checked against that view too. */
+    if (!planned) creeping = 0;
+    avp_gather(&g_map, &body, pose, 3.4, 0.3, creeping ? ahead_near : ahead_far, 300, &g_points);
     if (planned) {
       ++plan_age;
       const double now = avp_clearance(&body, &g_points, pose, margin);
@@ -284,7 +301,21 @@ void iwfw_avoid_main(void) {
       if (plan_age > 40) planned = 0; /* plan again from where the chair really is */
     }
     if (!planned && back_left <= 0 && look_left == 0) {
-      if (avs_search(&body, &g_points, &g_nav, pose, wp[next], &plan_set, &g_plan) && g_plan.n > 0) {
+      int found =
+          avs_search(&body, &g_points, &g_nav, pose, wp[next], &plan_set, &g_plan) && g_plan.n > 0;
+      if (!found) {
+        /* What blocks may be only the wings of echoes ahead (a gap beside a box cannot be seen
+         * empty from afar): try again taking those as real only near, and creep. */
+        avp_gather(&g_map, &body, pose, 3.4, 0.3, ahead_near, 300, &g_points);
+        found = avs_search(&body, &g_points, &g_nav, pose, wp[next], &plan_set, &g_plan) &&
+                g_plan.n > 0;
+        creeping = found;
+        if (found && debug) iwh_log("avoid: creeping from (%.2f, %.2f)", pose.x, pose.y);
+      }
+      if (!found && debug >= 2)
+        for (int i = 0; i < g_points.n; ++i)
+          iwh_log("avoid: point %.3f %.3f", g_points.x[i], g_points.y[i]);
+      if (found) {
         planned = 1, step = 0, plan_age = 0, step_from = pose, step_done = 0, looks = 0;
         if (debug) iwh_log("avoid: plan of %d steps (%d states)", g_plan.n, g_plan.expanded);
       } else if (looks < 2) {
@@ -356,7 +387,8 @@ void iwfw_avoid_main(void) {
       const double w = st->turn > 0 ? 0.25 : -0.25;
       iwh_motors((float)-w, (float)w);
     } else {
-      const double v = (st->direction > 0 ? speed : -0.5 * speed) * clamp(room / 0.25, 0.5, 1.0);
+      const double v = (st->direction > 0 ? speed : -0.5 * speed) * clamp(room / 0.25, 0.5, 1.0) *
+                       (creeping ? creep : 1.0);
       drive_arc(v, st->curvature, track);
     }
     if (debug)

@@ -50,6 +50,27 @@ void avm_follow(avm_map* m, double x, double y) {
 
 #define CONFIRMED 0x80u /* in avm_cell.sonars */
 
+/* Keeps (x, y) as the cell's echo point, clamped to the cell (and a little past its edge). */
+static void set_point(const avm_map* m, avm_cell* c, int ix, int iy, double x, double y) {
+  const double cx = m->x0 + (ix + 0.5) * AVM_CELL, cy = m->y0 + (iy + 0.5) * AVM_CELL;
+  const double ox = fmax(-125.0, fmin(125.0, (x - cx) / AVM_OFFSET));
+  const double oy = fmax(-125.0, fmin(125.0, (y - cy) / AVM_OFFSET));
+  c->ox = (int8_t)lround(ox), c->oy = (int8_t)lround(oy);
+}
+
+void avm_point(const avm_map* m, int ix, int iy, double* x, double* y) {
+  const avm_cell* c = &m->cell[iy][ix];
+  *x = m->x0 + (ix + 0.5) * AVM_CELL + c->ox * AVM_OFFSET;
+  *y = m->y0 + (iy + 0.5) * AVM_CELL + c->oy * AVM_OFFSET;
+}
+
+/* A cell in a cone's view this cycle that the reading did not mark. */
+static void miss(const avm_map* m, avm_cell* c) {
+  if (c->viewed == m->cycle) return;
+  c->viewed = m->cycle;
+  if (c->last != m->cycle && c->misses < 255) ++c->misses;
+}
+
 void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double cone, double range,
                  double far) {
   const int echo = range >= 0, mark = echo && how != AVM_CLEAR_ONLY;
@@ -68,6 +89,25 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
   const int iy0 = (int)fmax(0, floor((sy - r - m->y0) / AVM_CELL));
   const int ix1 = (int)fmin(AVM_CELLS - 1, floor((sx + r - m->x0) / AVM_CELL));
   const int iy1 = (int)fmin(AVM_CELLS - 1, floor((sy + r - m->y0) / AVM_CELL));
+  /* Explaining away: the echo's source is on the arc every cycle, from wherever the chair is, so
+   * its cells gather marks while the wings of the moving arcs sweep over open floor and gather
+   * few. Where part of the arc is already well supported, only that part is marked again. */
+  int floor_hits = 0;
+  if (mark && how != AVM_MARK_TRUSTED) {
+    int strongest = 0;
+    for (int iy = iy0; iy <= iy1; ++iy) {
+      const double dy = m->y0 + (iy + 0.5) * AVM_CELL - sy;
+      for (int ix = ix0; ix <= ix1; ++ix) {
+        const double dx = m->x0 + (ix + 0.5) * AVM_CELL - sx;
+        const double d = sqrt(dx * dx + dy * dy);
+        const avm_cell* c = &m->cell[iy][ix];
+        if (fabs(d - range) > band || dx * ux + dy * uy < d * cos_arc || !c->hits) continue;
+        const int support = (c->sonars & 0x80u) ? 255 : c->hits;
+        if (support > strongest) strongest = support;
+      }
+    }
+    if (strongest >= AVM_EXPLAIN_HITS) floor_hits = strongest / 2;
+  }
   for (int iy = iy0; iy <= iy1; ++iy) {
     const double dy = m->y0 + (iy + 0.5) * AVM_CELL - sy;
     for (int ix = ix0; ix <= ix1; ++ix) {
@@ -75,6 +115,11 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
       const double d = sqrt(dx * dx + dy * dy);
       const double along = dx * ux + dy * uy; /* d * cos(angle off the axis) */
       avm_cell* c = &m->cell[iy][ix];
+      const int on_arc = fabs(d - range) <= band && along >= d * cos_arc;
+      if (floor_hits && on_arc && ((c->sonars & 0x80u) ? 255 : c->hits) < floor_hits) {
+        miss(m, c); /* explained by the arc's strong part: in view, not marked */
+        continue;
+      }
       if (d < clear_r && along >= d * cos_clear) {
         c->hits = 0, c->sonars = 0;
         /* Only an echo shows the floor empty for sure; no echo may be one lost. */
@@ -85,6 +130,11 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
         if (c->hits < 255) ++c->hits;
         if (how == AVM_MARK_TRUSTED) c->sonars |= CONFIRMED;
         c->last = m->cycle;
+        /* On the arc, straight out from the sonar through the cell's centre. */
+        c->misses = 0;
+        if (d > 1e-6) set_point(m, c, ix, iy, sx + dx * range / d, sy + dy * range / d);
+      } else if (echo && c->hits && d <= range + band && along >= d * cos_clear) {
+        miss(m, c); /* in view, short of the echo or on its arc, and not marked */
       }
     }
   }
@@ -97,6 +147,8 @@ void avm_mark(avm_map* m, double x, double y) {
   if (c->hits < 255) ++c->hits;
   c->sonars |= CONFIRMED;
   c->last = m->cycle;
+  c->misses = 0;
+  set_point(m, c, ix, iy, x, y);
 }
 
 void avm_crossing(avm_map* m, double x, double y, int needed) {
@@ -110,6 +162,8 @@ void avm_crossing(avm_map* m, double x, double y, int needed) {
   if (n < 0x7fu) ++n;
   c->sonars = (uint8_t)((c->sonars & CONFIRMED) | n | (n >= (unsigned)needed ? CONFIRMED : 0u));
   c->last = m->cycle;
+  c->misses = 0;
+  set_point(m, c, ix, iy, x, y);
 }
 
 int avm_state(const avm_map* m, int ix, int iy, int max_age) {
@@ -119,5 +173,30 @@ int avm_state(const avm_map* m, int ix, int iy, int max_age) {
   if (c->sonars & CONFIRMED) return age <= (uint16_t)max_age ? AVM_CONFIRMED : AVM_FREE;
   /* An unconfirmed mark lasts only while readings keep making it: a real thing in view is marked
    * again every cycle, the wings of an old arc are not. */
-  return age <= AVM_UNCONFIRMED_AGE ? AVM_UNCONFIRMED : AVM_FREE;
+  return age <= (uint16_t)max_age && c->misses <= AVM_UNCONFIRMED_MISSES ? AVM_UNCONFIRMED : AVM_FREE;
+}
+
+int avm_explains(const avm_map* m, double sx, double sy, double dir, double cone, double range,
+                 double tol, int max_age) {
+  if (range < 0) return 0;
+  const double ux = cos(dir), uy = sin(dir);
+  const double r = range + tol + AVM_CELL;
+  const int ix0 = (int)fmax(0, floor((sx - r - m->x0) / AVM_CELL));
+  const int iy0 = (int)fmax(0, floor((sy - r - m->y0) / AVM_CELL));
+  const int ix1 = (int)fmin(AVM_CELLS - 1, floor((sx + r - m->x0) / AVM_CELL));
+  const int iy1 = (int)fmin(AVM_CELLS - 1, floor((sy + r - m->y0) / AVM_CELL));
+  const double half = 0.5 * cone;
+  for (int iy = iy0; iy <= iy1; ++iy) {
+    const double dy = m->y0 + (iy + 0.5) * AVM_CELL - sy;
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const double dx = m->x0 + (ix + 0.5) * AVM_CELL - sx;
+      const double d = sqrt(dx * dx + dy * dy);
+      if (fabs(d - range) > tol || d < AVM_CELL) continue;
+      /* Inside the cone, allowing for the cell's half-diagonal. */
+      const double off = acos(fmax(-1.0, fmin(1.0, (dx * ux + dy * uy) / d)));
+      if (off > half + 0.71 * AVM_CELL / d) continue;
+      if (avm_state(m, ix, iy, max_age) == AVM_CONFIRMED) return 1;
+    }
+  }
+  return 0;
 }

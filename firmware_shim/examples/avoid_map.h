@@ -18,7 +18,7 @@
  * that part is known empty). The cost: something that moves in where the floor was seen empty
  * (a person, a door) is taken for an obstacle only once it is confirmed, or AVM_FRESH cycles on.
  *
- * Memory: AVM_CELLS^2 cells of 8 bytes (about 200 KB at 160 x 160), static; no allocation. */
+ * Memory: AVM_CELLS^2 cells of 14 bytes (about 360 KB at 160 x 160), static; no allocation. */
 #ifndef IWFW_AVOID_MAP_H
 #define IWFW_AVOID_MAP_H
 #include <stdint.h>
@@ -26,7 +26,8 @@
 #define AVM_CELLS 160   /* cells a side */
 #define AVM_CELL 0.05   /* m a cell: the map covers 8 m x 8 m */
 #define AVM_FRESH 40    /* cycles an empty cell stays known empty to ambiguous arcs */
-#define AVM_UNCONFIRMED_AGE 12 /* cycles an unconfirmed mark lasts unless marked again */
+#define AVM_EXPLAIN_HITS 6 /* marks an arc cell needs before the rest of its arc is explained away */
+#define AVM_UNCONFIRMED_MISSES 12 /* cycles in view an unconfirmed mark lasts unless marked again */
 
 typedef struct avm_cell {
   uint8_t hits;     /* arc marks since the cell was last cleared (saturating) */
@@ -34,7 +35,14 @@ typedef struct avm_cell {
   uint16_t last;    /* the cycle of the last mark, modulo 2^16 */
   uint16_t cleared; /* the cycle it was last cleared, modulo 2^16 (0: never) */
   uint16_t crossed; /* the cycle of the last crossing counted here */
+  int8_t ox, oy;    /* where in the cell the last mark put the echo, from its centre, in
+                       AVM_OFFSET units: obstacles are placed closer than a cell's size */
+  uint8_t misses;   /* cycles the cell was in a cone's view, short of its echo, and not marked
+                       since its last mark (saturating) */
+  uint16_t viewed;  /* the cycle of the last miss counted */
 } avm_cell;
+
+#define AVM_OFFSET (AVM_CELL / 250.0) /* m an offset unit: +-127 reaches past the cell's edge */
 
 enum { AVM_FREE = 0, AVM_UNCONFIRMED = 1, AVM_CONFIRMED = 2 };
 
@@ -62,10 +70,18 @@ void avm_mark(avm_map* m, double x, double y);
  * come from two things (one each). A point found again in `needed` cycles (the firmware calls
  * this only from places apart) is confirmed; a false one moves with the chair. */
 void avm_crossing(avm_map* m, double x, double y, int needed);
-/* AVM_FREE, AVM_UNCONFIRMED or AVM_CONFIRMED. Confirmed marks older than `max_age` cycles are
- * forgotten (odometry drifts; a box out of view is remembered for a while), unconfirmed ones
- * older than AVM_UNCONFIRMED_AGE. */
+/* AVM_FREE, AVM_UNCONFIRMED or AVM_CONFIRMED. Marks older than `max_age` cycles are forgotten
+ * (odometry drifts; a box out of view is remembered for a while); an unconfirmed one also once it
+ * has been in view AVM_UNCONFIRMED_MISSES cycles without being marked again (the wing of an old
+ * arc), but not while no sonar sees it (a box's corner the chair has turned away from). */
 int avm_state(const avm_map* m, int ix, int iy, int max_age);
+/* Whether a confirmed cell (avm_state with max_age) lies in the cone of a reading (sonar at
+ * (sx, sy), axis `dir`, aperture `cone`, range `range`) within `tol` m of its arc: the echo is
+ * then what is already known, and its arc says nothing new. */
+int avm_explains(const avm_map* m, double sx, double sy, double dir, double cone, double range,
+                 double tol, int max_age);
+/* Where the echo that marked cell (ix, iy) lies (odometry frame, m). */
+void avm_point(const avm_map* m, int ix, int iy, double* x, double* y);
 /* The cell holding (x, y), or 0 when it is outside the map. */
 int avm_index(const avm_map* m, double x, double y, int* ix, int* iy);
 

@@ -12,7 +12,7 @@ static int bucket_of(const avp_points* pts, double x, double y) {
 }
 
 void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, double near,
-                int max_age, avp_points* out) {
+                double ahead_len, int max_age, avp_points* out) {
   static float tx[AVP_MAX_POINTS], ty[AVP_MAX_POINTS];
   static int16_t tb[AVP_MAX_POINTS];
   int n = 0;
@@ -29,7 +29,8 @@ void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, 
     for (int ix = ix0; ix <= ix1 && n < AVP_MAX_POINTS; ++ix) {
       const int st = avm_state(m, ix, iy, max_age);
       if (st == AVM_FREE) continue;
-      const double px = m->x0 + (ix + 0.5) * AVM_CELL, py = m->y0 + (iy + 0.5) * AVM_CELL;
+      double px, py;
+      avm_point(m, ix, iy, &px, &py);
       const double dx = px - p.x, dy = py - p.y;
       if (dx * dx + dy * dy > r2) continue;
       if (st == AVM_UNCONFIRMED) {
@@ -38,7 +39,7 @@ void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, 
         const double ol = fabs(l) > b->half ? fabs(l) - b->half : 0.0;
         /* Near the body, or straight ahead of it within twice that: what the chair would drive
          * into is taken as real until a reading shows it is not. */
-        const int ahead = a > b->front && a < b->front + 2 * near && fabs(l) <= b->half + 0.05;
+        const int ahead = a > b->front && a < b->front + ahead_len && fabs(l) <= b->half + 0.05;
         if (oa * oa + ol * ol > near * near && !ahead) continue;
       }
       const int k = bucket_of(out, px, py);

@@ -33,9 +33,9 @@ typedef struct avp_goal {
 } avp_goal;
 
 /* The obstacles: confirmed cells within `radius` m of the chair's centre, and unconfirmed ones
- * within `near` m of its body or `2 near` straight ahead of it (avm_state with max_age). */
+ * within `near` m of its body or `ahead` m straight ahead of it (avm_state with max_age). */
 void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, double near,
-                int max_age, avp_points* out);
+                double ahead, int max_age, avp_points* out);
 /* m: the distance from the body at `p` to the nearest point (0 inside), at most `cap`. */
 double avp_clearance(const avp_body* b, const avp_points* pts, avp_pose p, double cap);
 /* Whether the body at `p` keeps `margin` m from every point. */

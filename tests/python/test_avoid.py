@@ -30,9 +30,12 @@ def test_with_no_way_through_it_stops_in_time_says_so_and_touches_nothing(iwsim,
     assert stop < 120 - 2  # before the time limit
     rows = list(csv.DictReader(log.open()))
     assert max(int(r["collisions"]) for r in rows) == 0
-    # From then on it holds still: the pose does not change after the motors have run down.
+    # From then on it holds still: once the motors have run down (their output decays towards the
+    # zero commanded, never quite reaching it), the pose moves by less than a millimetre.
     after = [(float(r["x"]), float(r["y"]), float(r["dir_deg"])) for r in rows if float(r["t"]) >= stop + 2]
-    assert after and all(a == after[0] for a in after)
+    assert len(after) > 10
+    assert all(abs(a[0] - after[0][0]) < 1e-3 and abs(a[1] - after[0][1]) < 1e-3 and
+               abs(a[2] - after[0][2]) < 0.05 for a in after), (after[0], after[-1])
 
 
 def test_blocked_it_backs_off_and_gets_round(iwsim, root, tmp_path):

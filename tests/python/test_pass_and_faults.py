@@ -104,9 +104,12 @@ def test_each_hal_fault_changes_the_run_as_it_says(iwsim, root, tmp_path):
     # The front-left sonar stuck at 0.2 m from 5 s on: it stops short, touching nothing.
     stuck = with_fault("kind=stuck,robot=1,channel=0,value=200,from=5", 1)["robots"][0]
     assert stuck["collisions"] == 0 and not stuck["reached_all"] and stuck["final"]["x"] < 17.0 - 0.84
-    # ... only from 5 s to 20 s (as it meets box A): it goes on afterwards and arrives later.
+    # ... only from 5 s to 20 s (while it nears box A): it goes on afterwards and arrives, touching
+    # nothing, on a course of its own (a phantom over floor the other sonars see empty is not
+    # believed, so it need not arrive later).
     blip = with_fault("kind=stuck,robot=1,channel=0,value=200,from=5,to=20", 0)["robots"][0]
-    assert blip["reached_all"] and blip["checkpoints"][1] > chair["checkpoints"][1]
+    assert blip["reached_all"] and blip["collisions"] == 0
+    assert blip["checkpoints"][1] != chair["checkpoints"][1] and blip["final"] != chair["final"]
     # 300 mm of noise on a front sonar: it misjudges the boxes and touches.
     noisy = with_fault("kind=noise,robot=1,channel=0,value=300", 1)
     assert noisy["hash"] != base["hash"] and noisy["robots"][0]["collisions"] > 0
