@@ -26,7 +26,7 @@
  * as in 3.; field_margin (m, default -0.08: the field's obstacles are grown by the half width
  * plus this, less than the chair needs, so that the field only guides and the rectangle
  * judges); give_up (s, default 30); debug (1: every cycle's state in the log; 2: also the
- * obstacle points the planner saw whenever it found no manoeuvre).
+ * obstacle points the planner saw each time it planned).
  *
  * Memory, all static: the map (360 KB), the field (400 KB), the planner (350 KB), the cycle's
  * obstacle points (30 KB). CPU: see firmware_shim/README.md. */
@@ -156,6 +156,8 @@ void iwfw_avoid_main(void) {
   const double ahead_far = param_in("ahead", 0.4, 0, 2), ahead_near = param_in("ahead_near", 0.3, 0, 2);
   const double creep = param_in("creep", 0.5, 0.1, 1);
   const double field_margin = param_in("field_margin", -0.08, -0.3, 0.5);
+  const double wall_reach = param_in("wall_reach", 2.0, 0, 3);
+  const double cross_step = param_in("cross_step", 0.1, 0.01, 1);
   const int debug = (int)clamp(iwh_param("debug", 0), 0, 2);
   const double dt = iwh_cycle_us() * 1e-6;
   const avs_settings plan_set = {margin, fmax(0.0, body.front - body.half), 2.5, reach, 6000};
@@ -248,10 +250,11 @@ void iwfw_avoid_main(void) {
     }
     /* Where two echoes of this cycle can both have come from: their circles' crossing inside both
      * cones (a box's corner, or its face between two sonars that both see it); counted only from
-     * places 3 cm or 3 degrees apart, so that a false crossing, which moves with the chair, is
-     * not counted again while the chair stands. */
-    const int moved = hypot(pose.x - cross_from.x, pose.y - cross_from.y) > 0.03 ||
-                      fabs(iwfw_wrap(pose.dir - cross_from.dir)) > 0.05;
+     * places `cross_step` m or rad apart (0.1), so that a false crossing (two sonars reading two
+     * things, as in a gap between a box and a wall), which moves with the chair, falls in another
+     * cell each time it is counted. */
+    const int moved = hypot(pose.x - cross_from.x, pose.y - cross_from.y) > cross_step ||
+                      fabs(iwfw_wrap(pose.dir - cross_from.dir)) > cross_step;
     if (moved) cross_from = pose;
     for (int a = 0; a < ns && moved; ++a)
       for (int b = a + 1; b < ns; ++b) {
@@ -290,7 +293,13 @@ void iwfw_avoid_main(void) {
     }
     /* A plan found with the nearer look ahead (creeping) is checked against that view too. */
     if (!planned) creeping = 0;
-    avp_gather(&g_map, &body, pose, 3.4, 0.3, creeping ? ahead_near : ahead_far, 300, &g_points);
+    avp_line lines[2];
+    int n_lines = 0;
+    for (int k = 0; k < 2; ++k)
+      n_lines += avw_segment(&g_walls, k, pose.x, pose.y, wall_reach, &lines[n_lines].x0,
+                             &lines[n_lines].y0, &lines[n_lines].x1, &lines[n_lines].y1);
+    avp_gather(&g_map, &body, pose, 3.4, 0.3, creeping ? ahead_near : ahead_far, 300, lines,
+               n_lines, &g_points);
     if (planned) {
       ++plan_age;
       const double now = avp_clearance(&body, &g_points, pose, margin);
@@ -306,13 +315,13 @@ void iwfw_avoid_main(void) {
       if (!found) {
         /* What blocks may be only the wings of echoes ahead (a gap beside a box cannot be seen
          * empty from afar): try again taking those as real only near, and creep. */
-        avp_gather(&g_map, &body, pose, 3.4, 0.3, ahead_near, 300, &g_points);
+        avp_gather(&g_map, &body, pose, 3.4, 0.3, ahead_near, 300, lines, n_lines, &g_points);
         found = avs_search(&body, &g_points, &g_nav, pose, wp[next], &plan_set, &g_plan) &&
                 g_plan.n > 0;
         creeping = found;
         if (found && debug) iwh_log("avoid: creeping from (%.2f, %.2f)", pose.x, pose.y);
       }
-      if (!found && debug >= 2)
+      if (debug >= 2)
         for (int i = 0; i < g_points.n; ++i)
           iwh_log("avoid: point %.3f %.3f", g_points.x[i], g_points.y[i]);
       if (found) {

@@ -200,3 +200,10 @@ int avm_explains(const avm_map* m, double sx, double sy, double dir, double cone
   }
   return 0;
 }
+
+int avm_seen_empty(const avm_map* m, double x, double y) {
+  int ix, iy;
+  if (!avm_index(m, x, y, &ix, &iy)) return 0;
+  const avm_cell* c = &m->cell[iy][ix];
+  return c->cleared && (uint16_t)(m->cycle - c->cleared) <= AVM_FRESH;
+}

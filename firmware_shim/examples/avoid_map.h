@@ -80,6 +80,8 @@ int avm_state(const avm_map* m, int ix, int iy, int max_age);
  * then what is already known, and its arc says nothing new. */
 int avm_explains(const avm_map* m, double sx, double sy, double dir, double cone, double range,
                  double tol, int max_age);
+/* Whether a reading has shown the floor at (x, y) empty in the last AVM_FRESH cycles. */
+int avm_seen_empty(const avm_map* m, double x, double y);
 /* Where the echo that marked cell (ix, iy) lies (odometry frame, m). */
 void avm_point(const avm_map* m, int ix, int iy, double* x, double* y);
 /* The cell holding (x, y), or 0 when it is outside the map. */

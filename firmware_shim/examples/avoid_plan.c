@@ -12,7 +12,8 @@ static int bucket_of(const avp_points* pts, double x, double y) {
 }
 
 void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, double near,
-                double ahead_len, int max_age, avp_points* out) {
+                double ahead_len, int max_age, const avp_line* lines, int n_lines,
+                avp_points* out) {
   static float tx[AVP_MAX_POINTS], ty[AVP_MAX_POINTS];
   static int16_t tb[AVP_MAX_POINTS];
   int n = 0;
@@ -47,6 +48,23 @@ void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, 
       tx[n] = (float)px, ty[n] = (float)py, tb[n] = (int16_t)k;
       ++n;
     }
+  /* The traced walls, every cell's width along them, except where the floor has been seen
+   * empty lately (an opening in the wall). */
+  for (int k = 0; k < n_lines; ++k) {
+    const avp_line* ln = &lines[k];
+    const double len = hypot(ln->x1 - ln->x0, ln->y1 - ln->y0);
+    const int steps = (int)fmin(400.0, ceil(len / AVM_CELL));
+    for (int i = 0; i <= steps && n < AVP_MAX_POINTS; ++i) {
+      const double f = steps ? (double)i / steps : 0.0;
+      const double px = ln->x0 + f * (ln->x1 - ln->x0), py = ln->y0 + f * (ln->y1 - ln->y0);
+      if ((px - p.x) * (px - p.x) + (py - p.y) * (py - p.y) > radius * radius) continue;
+      if (avm_seen_empty(m, px, py)) continue;
+      const int bk = bucket_of(out, px, py);
+      if (bk < 0) continue;
+      tx[n] = (float)px, ty[n] = (float)py, tb[n] = (int16_t)bk;
+      ++n;
+    }
+  }
   /* A counting sort into the buckets. */
   for (int k = 0; k <= AVP_BUCKETS * AVP_BUCKETS; ++k) out->start[k] = 0;
   for (int i = 0; i < n; ++i) ++out->start[tb[i] + 1];

@@ -32,10 +32,16 @@ typedef struct avp_goal {
   double x, y;
 } avp_goal;
 
-/* The obstacles: confirmed cells within `radius` m of the chair's centre, and unconfirmed ones
- * within `near` m of its body or `ahead` m straight ahead of it (avm_state with max_age). */
+/* A straight wall the sonars have traced, from (x0, y0) to (x1, y1) (m). */
+typedef struct avp_line {
+  double x0, y0, x1, y1;
+} avp_line;
+
+/* The obstacles: confirmed cells within `radius` m of the chair's centre, unconfirmed ones
+ * within `near` m of its body or `ahead` m straight ahead of it (avm_state with max_age), and
+ * points along `lines` within `radius` except where the map has seen the floor empty lately. */
 void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, double near,
-                double ahead, int max_age, avp_points* out);
+                double ahead, int max_age, const avp_line* lines, int n_lines, avp_points* out);
 /* m: the distance from the body at `p` to the nearest point (0 inside), at most `cap`. */
 double avp_clearance(const avp_body* b, const avp_points* pts, avp_pose p, double cap);
 /* Whether the body at `p` keeps `margin` m from every point. */

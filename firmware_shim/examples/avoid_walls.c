@@ -90,3 +90,14 @@ int avw_explains(const avw_walls* w, double sx, double sy, double dir, double co
   }
   return 0;
 }
+
+int avw_segment(const avw_walls* w, int side, double x, double y, double reach, double* x0,
+                double* y0, double* x1, double* y1) {
+  const avw_side* s = &w->side[side];
+  if (!s->valid || !s->long_line) return 0;
+  const double t = (x - s->cx) * s->ux + (y - s->cy) * s->uy;
+  const double px = s->cx + t * s->ux, py = s->cy + t * s->uy;
+  *x0 = px - reach * s->ux, *y0 = py - reach * s->uy;
+  *x1 = px + reach * s->ux, *y1 = py + reach * s->uy;
+  return 1;
+}

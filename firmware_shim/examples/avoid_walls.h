@@ -26,6 +26,10 @@ void avw_reset(avw_walls* w);
 void avw_add(avw_walls* w, int side, double x, double y);
 /* Refits both sides with the echoes within `radius` of the chair at (x, y). */
 void avw_fit(avw_walls* w, double x, double y, double radius);
+/* Side `side`'s line as a segment `reach` m either side of the point on it nearest (x, y): 1 when
+ * that side has a long line (a wall, not a box's side), else 0. */
+int avw_segment(const avw_walls* w, int side, double x, double y, double reach, double* x0,
+                double* y0, double* x1, double* y1);
 /* Whether the side whose line passes nearest (x, y) has a long line (a wall, not a box). */
 int avw_long(const avw_walls* w, double x, double y);
 /* The distance of (x, y) from side `side`'s line, or -1 when that side has none. */
