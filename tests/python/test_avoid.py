@@ -52,13 +52,15 @@ def test_blocked_it_backs_off_and_gets_round(iwsim, root, tmp_path):
 
 def test_parameters_that_make_no_sense_are_refused_and_it_touches_nothing(iwsim, root, tmp_path):
     text = (root / SLALOM).read_text().replace('Map="../IW_LIACC.xml"', f'Map="{root}/maps/IW_LIACC.xml"')
-    bad = ('<Param Name="waypoints" Value="1e30"/><Param Name="s3_cone" Value="-1"/>'
+    # (A rear sonar's: without a side sonar the chair is blind along that flank and may brush a
+    # box it passed, which is not what this test is about.)
+    bad = ('<Param Name="waypoints" Value="1e30"/><Param Name="s6_cone" Value="-1"/>'
            '<Param Name="track" Value="1e30"/>')
     p = tmp_path / "bad.xml"
     p.write_text(text.replace("</Robot>", bad + "</Robot>"))
     r = iwsim("run", p)  # the firmware's log on stderr (--json keeps it quiet)
     assert r.returncode in (0, 1), r.stderr
-    assert "avoid: sonar 3's layout makes no sense: not used" in r.stderr
+    assert "avoid: sonar 6's layout makes no sense: not used" in r.stderr
     assert "avoid: parameter track out of [0.05, 10]: 0.66 used" in r.stderr
     assert json.loads(iwsim("run", p, "--json").stdout)["robots"][0]["collisions"] == 0
     # Wheels 1e6 times too big: the odometry leaves any sane range at once and it holds still.
