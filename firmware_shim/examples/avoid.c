@@ -177,7 +177,6 @@ void iwfw_avoid_main(void) {
   int looks = 0, last_look = 0;            /* looks since the last plan; the side of the last */
   double look_left = 0, look_from = 0;     /* a look's turn to make (rad) and where it began */
   avp_pose step_from = pose;               /* where the current step began */
-  avp_pose plan_from = pose;               /* where the plan began */
   avp_pose cross_from = pose;              /* where crossings were last counted */
   double step_done = 0, back_left = 0, best_dist = 1e9, since_best = 0, t = 0;
   iwh_log("avoid: %d waypoint(s), %d sonar(s)", n, ns);
@@ -305,20 +304,9 @@ void iwfw_avoid_main(void) {
       ++plan_age;
       const double now = avp_clearance(&body, &g_points, pose, margin);
       const double keep = fmin(margin * 0.75, fmax(0.0, now - 0.01));
-      /* Every step left must stay free of what the sonars show now, along its way as well as
-       * where it ends (a tight arc swings the front corners far between the two). */
-      for (int k = step; k < g_plan.n && planned; ++k) {
-        const avs_step* sk = &g_plan.step[k];
-        const avp_pose from = k > 0 ? g_plan.step[k - 1].to : plan_from;
-        for (int i = 1; i <= 3 && planned; ++i) {
-          avp_pose q = sk->to;
-          if (i < 3 && sk->direction != 0)
-            q = avp_along(from, sk->curvature, sk->direction * sk->length * i / 3.0);
-          else if (i < 3)
-            q.x = from.x, q.y = from.y, q.dir = iwfw_wrap(from.dir + sk->turn * i / 3.0);
-          if (!avp_free(&body, &g_points, q, keep)) planned = 0;
-        }
-      }
+      /* Every step left must stay free of what the sonars show now. */
+      for (int k = step; k < g_plan.n && planned; ++k)
+        if (!avp_free(&body, &g_points, g_plan.step[k].to, keep)) planned = 0;
       if (plan_age > 40) planned = 0; /* plan again from where the chair really is */
     }
     if (!planned && back_left <= 0 && look_left == 0) {
@@ -338,7 +326,6 @@ void iwfw_avoid_main(void) {
           iwh_log("avoid: point %.3f %.3f", g_points.x[i], g_points.y[i]);
       if (found) {
         planned = 1, step = 0, plan_age = 0, step_from = pose, step_done = 0, looks = 0;
-        plan_from = pose;
         if (debug) iwh_log("avoid: plan of %d steps (%d states)", g_plan.n, g_plan.expanded);
       } else if (looks < 2) {
         /* Look first: a turn in place sweeps the front cones over what they could not tell from

@@ -84,9 +84,7 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
   const double cos_clear = cos(0.5 * cone);
   const double cos_arc = cos(how == AVM_MARK_TRUSTED ? fmin(0.5 * cone, 0.35) : 0.5 * cone);
   const double band = 0.6 * AVM_CELL;
-  /* Cells up to AVM_SHADOW beyond an echo are visited too: in the cone but hidden behind the
-   * echo, an unconfirmed mark there (the wing of an earlier arc) ages as one in view does. */
-  const double r = reach + (echo ? AVM_SHADOW : AVM_CELL);
+  const double r = reach + AVM_CELL;
   const int ix0 = (int)fmax(0, floor((sx - r - m->x0) / AVM_CELL));
   const int iy0 = (int)fmax(0, floor((sy - r - m->y0) / AVM_CELL));
   const int ix1 = (int)fmin(AVM_CELLS - 1, floor((sx + r - m->x0) / AVM_CELL));
@@ -135,8 +133,8 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
         /* On the arc, straight out from the sonar through the cell's centre. */
         c->misses = 0;
         if (d > 1e-6) set_point(m, c, ix, iy, sx + dx * range / d, sy + dy * range / d);
-      } else if (echo && c->hits && d <= range + AVM_SHADOW && along >= d * cos_clear) {
-        miss(m, c); /* in the cone, in view or just behind the echo, and not marked */
+      } else if (echo && c->hits && d <= range + band && along >= d * cos_clear) {
+        miss(m, c); /* in view, short of the echo or on its arc, and not marked */
       }
     }
   }

@@ -27,7 +27,6 @@
 #define AVM_CELL 0.05   /* m a cell: the map covers 8 m x 8 m */
 #define AVM_FRESH 40    /* cycles an empty cell stays known empty to ambiguous arcs */
 #define AVM_EXPLAIN_HITS 6 /* marks an arc cell needs before the rest of its arc is explained away */
-#define AVM_SHADOW 0.25 /* m behind an echo within which a cone's unconfirmed marks still age */
 #define AVM_UNCONFIRMED_MISSES 12 /* cycles in view an unconfirmed mark lasts unless marked again */
 
 typedef struct avm_cell {
@@ -73,9 +72,8 @@ void avm_mark(avm_map* m, double x, double y);
 void avm_crossing(avm_map* m, double x, double y, int needed);
 /* AVM_FREE, AVM_UNCONFIRMED or AVM_CONFIRMED. Marks older than `max_age` cycles are forgotten
  * (odometry drifts; a box out of view is remembered for a while); an unconfirmed one also once it
- * has been in a cone (nearer than the echo, on its arc or up to AVM_SHADOW behind it) in
- * AVM_UNCONFIRMED_MISSES cycles without being marked again (the wing of an old arc), but not
- * while it is in no cone (a box's corner the chair has turned away from). */
+ * has been in view AVM_UNCONFIRMED_MISSES cycles without being marked again (the wing of an old
+ * arc), but not while no sonar sees it (a box's corner the chair has turned away from). */
 int avm_state(const avm_map* m, int ix, int iy, int max_age);
 /* Whether a confirmed cell (avm_state with max_age) lies in the cone of a reading (sonar at
  * (sx, sy), axis `dir`, aperture `cone`, range `range`) within `tol` m of its arc: the echo is
