@@ -18,6 +18,16 @@
  * that part is known empty). The cost: something that moves in where the floor was seen empty
  * (a person, a door) is taken for an obstacle only once it is confirmed, or AVM_FRESH cycles on.
  *
+ * Three more rules keep the wide cones' arcs from closing gaps the chair could pass:
+ *  - each marked cell keeps where in it the echo lay (avm_point), so an obstacle is placed to a
+ *    fraction of a millimetre, not to a cell: in a gap 0.2 m wider than the chair, 5 cm cells
+ *    would take half the room;
+ *  - where part of an arc already has AVM_EXPLAIN_HITS marks (the echo's source is on every arc,
+ *    wherever the chair is), only that part is marked again and the rest is explained away;
+ *  - an unconfirmed mark in a cone that goes unmarked for AVM_UNCONFIRMED_MISSES cycles is
+ *    forgotten (an old arc's wing), one in no cone is kept (a corner in the blind gap between a
+ *    front and a side cone as the chair turns past it).
+ *
  * Memory: AVM_CELLS^2 cells of 14 bytes (about 360 KB at 160 x 160), static; no allocation. */
 #ifndef IWFW_AVOID_MAP_H
 #define IWFW_AVOID_MAP_H
