@@ -319,7 +319,8 @@ def test_replay_of_a_run_log_shows_the_logged_pose_at_the_scrubbed_time(browser,
     page = Page(browser, url + "?view=2d")
     page.wait("iwsimViewer.timeline !== null && iwsimViewer.world.robots.size === 1")
     colors = page.js("iwsimViewer.COLORS")
-    for t in (0.0, 12.34, 30.0, 57.4):
+    end = float(rows[-1][col["t"]])  # the run's last logged time (the firmware's, not fixed here)
+    for t in (0.0, 12.34, 30.0, end):
         page.js("(t) => iwsimViewer.seek(t)", t)
         row = [r for r in rows if float(r[col["t"]]) <= t + 1e-9][-1]
         r = page.js("iwsimViewer.world.robots.get(1)")
@@ -329,7 +330,7 @@ def test_replay_of_a_run_log_shows_the_logged_pose_at_the_scrubbed_time(browser,
         assert hexcolor(page.js("([x, y]) => iwsimViewer.pixel2d(x, y)", list(p))) == colors["body"]["Simulated"]
     # the slider scrubs too; play moves on at the chosen speed
     page.js("() => { const s = document.getElementById('scrub'); s.value = '500'; s.dispatchEvent(new Event('input')); }")
-    assert abs(page.js("iwsimViewer.timeline.t") - 57.4 / 2) < 0.1
+    assert abs(page.js("iwsimViewer.timeline.t") - end / 2) < 0.1
     page.page.select_option("#speed", "10")
     t0 = page.js("iwsimViewer.timeline.t")
     page.page.click("#play")
