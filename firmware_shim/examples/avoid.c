@@ -25,8 +25,10 @@
  * ahead (m, default 0.4), ahead_near (m, default 0.3) and creep (fraction of speed, default 0.5),
  * as in 3.; field_margin (m, default -0.08: the field's obstacles are grown by the half width
  * plus this, less than the chair needs, so that the field only guides and the rectangle
- * judges); give_up (s, default 30); debug (1: every cycle's state in the log; 2: also the
- * obstacle points the planner saw each time it planned).
+ * judges); wall_reach (m, default 2: how much of a traced side wall, either side of the chair,
+ * is an obstacle); cross_step (m or rad, default 0.1: how far apart the places a crossing is
+ * counted from must be); give_up (s, default 30); debug (1: every cycle's state in the log; 2:
+ * also the obstacle points the planner saw each time it planned).
  *
  * Memory, all static, about 2.55 MB (`size` of the objects): the map (360 KB), the field (100 KB
  * and 330 KB of working arrays), the planner (1.7 MB), the cycle's obstacle points (45 KB). CPU:
@@ -159,7 +161,8 @@ void iwfw_avoid_main(void) {
   const double field_margin = param_in("field_margin", -0.08, -0.3, 0.5);
   const double wall_reach = param_in("wall_reach", 2.0, 0, 3);
   const double cross_step = param_in("cross_step", 0.1, 0.01, 1);
-  const int debug = (int)clamp(iwh_param("debug", 0), 0, 2);
+  const float debug_level = iwh_param("debug", 0); /* compared, never cast: it may be NaN */
+  const int debug = debug_level >= 2 ? 2 : (debug_level >= 1 ? 1 : 0);
   const double dt = iwh_cycle_us() * 1e-6;
   const avs_settings plan_set = {margin, fmax(0.0, body.front - body.half), 2.5, reach, 6000};
   sonar sonars[MAX_SONARS];
