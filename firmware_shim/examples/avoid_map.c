@@ -50,6 +50,17 @@ void avm_follow(avm_map* m, double x, double y) {
 
 #define CONFIRMED 0x80u /* in avm_cell.sonars */
 
+void avm_cells_near(const avm_map* m, double x, double y, double r, int* ix0, int* iy0, int* ix1,
+                    int* iy1) {
+  *ix0 = (int)fmax(0, floor((x - r - m->x0) / AVM_CELL));
+  *iy0 = (int)fmax(0, floor((y - r - m->y0) / AVM_CELL));
+  *ix1 = (int)fmin(AVM_CELLS - 1, floor((x + r - m->x0) / AVM_CELL));
+  *iy1 = (int)fmin(AVM_CELLS - 1, floor((y + r - m->y0) / AVM_CELL));
+}
+
+/* How well a cell is supported as an echo's source: its marks, or the most for a confirmed one. */
+static int support(const avm_cell* c) { return (c->sonars & CONFIRMED) ? 255 : c->hits; }
+
 /* Keeps (x, y) as the cell's echo point, clamped to the cell (and a little past its edge). */
 static void set_point(const avm_map* m, avm_cell* c, int ix, int iy, double x, double y) {
   const double cx = m->x0 + (ix + 0.5) * AVM_CELL, cy = m->y0 + (iy + 0.5) * AVM_CELL;
@@ -85,10 +96,8 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
   const double cos_arc = cos(how == AVM_MARK_TRUSTED ? fmin(0.5 * cone, 0.35) : 0.5 * cone);
   const double band = 0.6 * AVM_CELL;
   const double r = reach + AVM_CELL;
-  const int ix0 = (int)fmax(0, floor((sx - r - m->x0) / AVM_CELL));
-  const int iy0 = (int)fmax(0, floor((sy - r - m->y0) / AVM_CELL));
-  const int ix1 = (int)fmin(AVM_CELLS - 1, floor((sx + r - m->x0) / AVM_CELL));
-  const int iy1 = (int)fmin(AVM_CELLS - 1, floor((sy + r - m->y0) / AVM_CELL));
+  int ix0, iy0, ix1, iy1;
+  avm_cells_near(m, sx, sy, r, &ix0, &iy0, &ix1, &iy1);
   /* Explaining away: the echo's source is on the arc every cycle, from wherever the chair is, so
    * its cells gather marks while the wings of the moving arcs sweep over open floor and gather
    * few. Where part of the arc is already well supported, only that part is marked again. */
@@ -102,8 +111,7 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
         const double d = sqrt(dx * dx + dy * dy);
         const avm_cell* c = &m->cell[iy][ix];
         if (fabs(d - range) > band || dx * ux + dy * uy < d * cos_arc || !c->hits) continue;
-        const int support = (c->sonars & 0x80u) ? 255 : c->hits;
-        if (support > strongest) strongest = support;
+        if (support(c) > strongest) strongest = support(c);
       }
     }
     if (strongest >= AVM_EXPLAIN_HITS) floor_hits = strongest / 2;
@@ -116,7 +124,7 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
       const double along = dx * ux + dy * uy; /* d * cos(angle off the axis) */
       avm_cell* c = &m->cell[iy][ix];
       const int on_arc = fabs(d - range) <= band && along >= d * cos_arc;
-      if (floor_hits && on_arc && ((c->sonars & 0x80u) ? 255 : c->hits) < floor_hits) {
+      if (floor_hits && on_arc && support(c) < floor_hits) {
         miss(m, c); /* explained by the arc's strong part: in view, not marked */
         continue;
       }
@@ -171,8 +179,9 @@ int avm_state(const avm_map* m, int ix, int iy, int max_age) {
   if (!c->hits) return AVM_FREE;
   const uint16_t age = (uint16_t)(m->cycle - c->last);
   if (c->sonars & CONFIRMED) return age <= (uint16_t)max_age ? AVM_CONFIRMED : AVM_FREE;
-  /* An unconfirmed mark lasts only while readings keep making it: a real thing in view is marked
-   * again every cycle, the wings of an old arc are not. */
+  /* An unconfirmed mark lasts while readings keep making it: a real thing in view is marked again
+   * every cycle, the wings of an old arc are not (they gather misses). Out of every cone, it is
+   * kept (up to max_age). */
   return age <= (uint16_t)max_age && c->misses <= AVM_UNCONFIRMED_MISSES ? AVM_UNCONFIRMED : AVM_FREE;
 }
 
@@ -181,10 +190,8 @@ int avm_explains(const avm_map* m, double sx, double sy, double dir, double cone
   if (range < 0) return 0;
   const double ux = cos(dir), uy = sin(dir);
   const double r = range + tol + AVM_CELL;
-  const int ix0 = (int)fmax(0, floor((sx - r - m->x0) / AVM_CELL));
-  const int iy0 = (int)fmax(0, floor((sy - r - m->y0) / AVM_CELL));
-  const int ix1 = (int)fmin(AVM_CELLS - 1, floor((sx + r - m->x0) / AVM_CELL));
-  const int iy1 = (int)fmin(AVM_CELLS - 1, floor((sy + r - m->y0) / AVM_CELL));
+  int ix0, iy0, ix1, iy1;
+  avm_cells_near(m, sx, sy, r, &ix0, &iy0, &ix1, &iy1);
   const double half = 0.5 * cone;
   for (int iy = iy0; iy <= iy1; ++iy) {
     const double dy = m->y0 + (iy + 0.5) * AVM_CELL - sy;

@@ -94,6 +94,9 @@ int avm_explains(const avm_map* m, double sx, double sy, double dir, double cone
 int avm_seen_empty(const avm_map* m, double x, double y);
 /* Where the echo that marked cell (ix, iy) lies (odometry frame, m). */
 void avm_point(const avm_map* m, int ix, int iy, double* x, double* y);
+/* The cells (clamped to the map) of the square of half-side r (m) about (x, y). */
+void avm_cells_near(const avm_map* m, double x, double y, double r, int* ix0, int* iy0, int* ix1,
+                    int* iy1);
 /* The cell holding (x, y), or 0 when it is outside the map. */
 int avm_index(const avm_map* m, double x, double y, int* ix, int* iy);
 

@@ -20,10 +20,8 @@ void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, 
   out->bx0 = p.x - 0.5 * AVP_BUCKETS * AVP_BUCKET;
   out->by0 = p.y - 0.5 * AVP_BUCKETS * AVP_BUCKET;
   if (radius > 0.5 * AVP_BUCKETS * AVP_BUCKET) radius = 0.5 * AVP_BUCKETS * AVP_BUCKET;
-  const int ix0 = (int)fmax(0, floor((p.x - radius - m->x0) / AVM_CELL));
-  const int iy0 = (int)fmax(0, floor((p.y - radius - m->y0) / AVM_CELL));
-  const int ix1 = (int)fmin(AVM_CELLS - 1, floor((p.x + radius - m->x0) / AVM_CELL));
-  const int iy1 = (int)fmin(AVM_CELLS - 1, floor((p.y + radius - m->y0) / AVM_CELL));
+  int ix0, iy0, ix1, iy1;
+  avm_cells_near(m, p.x, p.y, radius, &ix0, &iy0, &ix1, &iy1);
   const double r2 = radius * radius;
   const double c = cos(p.dir), s = sin(p.dir);
   for (int iy = iy0; iy <= iy1 && n < AVP_MAX_POINTS; ++iy)
@@ -38,7 +36,7 @@ void avp_gather(const avm_map* m, const avp_body* b, avp_pose p, double radius, 
         const double a = dx * c + dy * s, l = -dx * s + dy * c;
         const double oa = a > b->front ? a - b->front : (a < -b->back ? -b->back - a : 0.0);
         const double ol = fabs(l) > b->half ? fabs(l) - b->half : 0.0;
-        /* Near the body, or straight ahead of it within twice that: what the chair would drive
+        /* Near the body, or straight ahead of it within `ahead_len`: what the chair would drive
          * into is taken as real until a reading shows it is not. */
         const int ahead = a > b->front && a < b->front + ahead_len && fabs(l) <= b->half + 0.05;
         if (oa * oa + ol * ol > near * near && !ahead) continue;
