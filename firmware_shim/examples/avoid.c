@@ -30,8 +30,8 @@
  * counted from must be); give_up (s, default 30); debug (1: every cycle's state in the log; 2:
  * also the obstacle points the planner saw each time it planned).
  *
- * Memory, all static, about 2.55 MB (`size` of the objects): the map (360 KB), the field (100 KB
- * and 330 KB of working arrays), the planner (1.7 MB), the cycle's obstacle points (45 KB). CPU:
+ * Memory, all static, about 2.56 MB (`size` of the objects): the map (360 KB), the field (105 KB
+ * and 345 KB of working arrays), the planner (1.7 MB), the cycle's obstacle points (45 KB). CPU:
  * see firmware_shim/README.md. */
 #include <math.h>
 #include <stdio.h>

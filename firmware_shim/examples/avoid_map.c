@@ -48,7 +48,6 @@ void avm_follow(avm_map* m, double x, double y) {
   m->y0 += sy * AVM_CELL;
 }
 
-#define CONFIRMED 0x80u /* in avm_cell.sonars */
 
 void avm_cells_near(const avm_map* m, double x, double y, double r, int* ix0, int* iy0, int* ix1,
                     int* iy1) {
@@ -58,8 +57,32 @@ void avm_cells_near(const avm_map* m, double x, double y, double r, int* ix0, in
   *iy1 = (int)fmin(AVM_CELLS - 1, floor((y + r - m->y0) / AVM_CELL));
 }
 
+/* The cells (clamped to the map) of the bounding box of the sector about (x, y) of radius r along
+ * the unit vector (ux, uy), within the half angle whose cosine is cos_half, and one cell more: a
+ * superset of the cells whose centres lie in the sector. */
+static void sector_cells(const avm_map* m, double x, double y, double ux, double uy, double cos_half,
+                         double r, int* ix0, int* iy0, int* ix1, int* iy1) {
+  const double sin_half = sqrt(fmax(0.0, 1.0 - cos_half * cos_half));
+  double lo_x = x, hi_x = x, lo_y = y, hi_y = y;
+  const double ends[2][2] = {{ux * cos_half - uy * sin_half, uy * cos_half + ux * sin_half},
+                             {ux * cos_half + uy * sin_half, uy * cos_half - ux * sin_half}};
+  for (int e = 0; e < 2; ++e) {
+    lo_x = fmin(lo_x, x + r * ends[e][0]), hi_x = fmax(hi_x, x + r * ends[e][0]);
+    lo_y = fmin(lo_y, y + r * ends[e][1]), hi_y = fmax(hi_y, y + r * ends[e][1]);
+  }
+  /* Where the arc passes an axis direction, it reaches r along it. */
+  if (ux >= cos_half) hi_x = x + r;
+  if (-ux >= cos_half) lo_x = x - r;
+  if (uy >= cos_half) hi_y = y + r;
+  if (-uy >= cos_half) lo_y = y - r;
+  *ix0 = (int)fmax(0, floor((lo_x - AVM_CELL - m->x0) / AVM_CELL));
+  *iy0 = (int)fmax(0, floor((lo_y - AVM_CELL - m->y0) / AVM_CELL));
+  *ix1 = (int)fmin(AVM_CELLS - 1, floor((hi_x + AVM_CELL - m->x0) / AVM_CELL));
+  *iy1 = (int)fmin(AVM_CELLS - 1, floor((hi_y + AVM_CELL - m->y0) / AVM_CELL));
+}
+
 /* How well a cell is supported as an echo's source: its marks, or the most for a confirmed one. */
-static int support(const avm_cell* c) { return (c->sonars & CONFIRMED) ? 255 : c->hits; }
+static int support(const avm_cell* c) { return (c->sonars & AVM_CONFIRMED_BIT) ? 255 : c->hits; }
 
 /* Keeps (x, y) as the cell's echo point, clamped to the cell (and a little past its edge). */
 static void set_point(const avm_map* m, avm_cell* c, int ix, int iy, double x, double y) {
@@ -95,9 +118,9 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
   const double cos_clear = cos(0.5 * cone);
   const double cos_arc = cos(how == AVM_MARK_TRUSTED ? fmin(0.5 * cone, 0.35) : 0.5 * cone);
   const double band = 0.6 * AVM_CELL;
-  const double r = reach + AVM_CELL;
+  /* Every cell the reading changes has its centre within the cone and reach + band. */
   int ix0, iy0, ix1, iy1;
-  avm_cells_near(m, sx, sy, r, &ix0, &iy0, &ix1, &iy1);
+  sector_cells(m, sx, sy, ux, uy, cos_clear, reach + band, &ix0, &iy0, &ix1, &iy1);
   /* Explaining away: the echo's source is on the arc every cycle, from wherever the chair is, so
    * its cells gather marks while the wings of the moving arcs sweep over open floor and gather
    * few. Where part of the arc is already well supported, only that part is marked again. */
@@ -136,7 +159,7 @@ void avm_reading(avm_map* m, int how, double sx, double sy, double dir, double c
                  (how == AVM_MARK_TRUSTED || !c->cleared ||
                   (uint16_t)(m->cycle - c->cleared) > AVM_FRESH)) {
         if (c->hits < 255) ++c->hits;
-        if (how == AVM_MARK_TRUSTED) c->sonars |= CONFIRMED;
+        if (how == AVM_MARK_TRUSTED) c->sonars |= AVM_CONFIRMED_BIT;
         c->last = m->cycle;
         /* On the arc, straight out from the sonar through the cell's centre. */
         c->misses = 0;
@@ -153,7 +176,7 @@ void avm_mark(avm_map* m, double x, double y) {
   if (!avm_index(m, x, y, &ix, &iy)) return;
   avm_cell* c = &m->cell[iy][ix];
   if (c->hits < 255) ++c->hits;
-  c->sonars |= CONFIRMED;
+  c->sonars |= AVM_CONFIRMED_BIT;
   c->last = m->cycle;
   c->misses = 0;
   set_point(m, c, ix, iy, x, y);
@@ -168,21 +191,10 @@ void avm_crossing(avm_map* m, double x, double y, int needed) {
   if (c->crossed == m->cycle && n) return; /* one a cycle */
   c->crossed = m->cycle;
   if (n < 0x7fu) ++n;
-  c->sonars = (uint8_t)((c->sonars & CONFIRMED) | n | (n >= (unsigned)needed ? CONFIRMED : 0u));
+  c->sonars = (uint8_t)((c->sonars & AVM_CONFIRMED_BIT) | n | (n >= (unsigned)needed ? AVM_CONFIRMED_BIT : 0u));
   c->last = m->cycle;
   c->misses = 0;
   set_point(m, c, ix, iy, x, y);
-}
-
-int avm_state(const avm_map* m, int ix, int iy, int max_age) {
-  const avm_cell* c = &m->cell[iy][ix];
-  if (!c->hits) return AVM_FREE;
-  const uint16_t age = (uint16_t)(m->cycle - c->last);
-  if (c->sonars & CONFIRMED) return age <= (uint16_t)max_age ? AVM_CONFIRMED : AVM_FREE;
-  /* An unconfirmed mark lasts while readings keep making it: a real thing in view is marked again
-   * every cycle, the wings of an old arc are not (they gather misses). Out of every cone, it is
-   * kept (up to max_age). */
-  return age <= (uint16_t)max_age && c->misses <= AVM_UNCONFIRMED_MISSES ? AVM_UNCONFIRMED : AVM_FREE;
 }
 
 int avm_explains(const avm_map* m, double sx, double sy, double dir, double cone, double range,

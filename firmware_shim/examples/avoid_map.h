@@ -41,7 +41,8 @@
 
 typedef struct avm_cell {
   uint8_t hits;     /* arc marks since the cell was last cleared (saturating) */
-  uint8_t sonars;   /* bits 0-6: crossings of two arcs found here (saturating); bit 7: confirmed */
+  uint8_t sonars;   /* bits 0-6: crossings of two arcs found here (saturating); bit 7
+                       (AVM_CONFIRMED_BIT): confirmed */
   uint16_t last;    /* the cycle of the last mark, modulo 2^16 */
   uint16_t cleared; /* the cycle it was last cleared, modulo 2^16 (0: never) */
   uint16_t crossed; /* the cycle of the last crossing counted here */
@@ -52,6 +53,7 @@ typedef struct avm_cell {
   uint16_t viewed;  /* the cycle of the last miss counted */
 } avm_cell;
 
+#define AVM_CONFIRMED_BIT 0x80u /* in avm_cell.sonars */
 #define AVM_OFFSET (AVM_CELL / 250.0) /* m an offset unit: +-127 reaches past the cell's edge */
 
 enum { AVM_FREE = 0, AVM_UNCONFIRMED = 1, AVM_CONFIRMED = 2 };
@@ -84,7 +86,16 @@ void avm_crossing(avm_map* m, double x, double y, int needed);
  * (odometry drifts; a box out of view is remembered for a while); an unconfirmed one also once it
  * has been in view AVM_UNCONFIRMED_MISSES cycles without being marked again (the wing of an old
  * arc), but not while no sonar sees it (a box's corner the chair has turned away from). */
-int avm_state(const avm_map* m, int ix, int iy, int max_age);
+static inline int avm_state(const avm_map* m, int ix, int iy, int max_age) {
+  const avm_cell* c = &m->cell[iy][ix];
+  if (!c->hits) return AVM_FREE;
+  const uint16_t age = (uint16_t)(m->cycle - c->last);
+  if (c->sonars & AVM_CONFIRMED_BIT) return age <= (uint16_t)max_age ? AVM_CONFIRMED : AVM_FREE;
+  /* An unconfirmed mark lasts while readings keep making it: a real thing in view is marked again
+   * every cycle, the wings of an old arc are not (they gather misses). Out of every cone, it is
+   * kept (up to max_age). */
+  return age <= (uint16_t)max_age && c->misses <= AVM_UNCONFIRMED_MISSES ? AVM_UNCONFIRMED : AVM_FREE;
+}
 /* Whether a confirmed cell (avm_state with max_age) lies in the cone of a reading (sonar at
  * (sx, sy), axis `dir`, aperture `cone`, range `range`) within `tol` m of its arc: the echo is
  * then what is already known, and its arc says nothing new. */
