@@ -149,6 +149,7 @@ void refit_indexes(iws_world* w, bool rebuild) {
     while ((double)dyn.nx * dyn.ny > iws::StaticIndex::kMaxCells)
       dyn = iws::GridShape::over(w->width, w->height, cell *= 2);
     w->bodies.reset(dyn);
+    w->visit_cells.assign((size_t)dyn.ncells() + 1, 0);
     w->placement.valid = false;
   }
   w->body_items = 0;
@@ -290,6 +291,7 @@ iws_status iws_world_create(const iws_world_def* def, const iws_map* map, iws_wo
       t.robot_seen.resize((size_t)def->max_robots);
     }
     w->speakers.reserve((size_t)def->max_robots);
+    w->visits.reserve((size_t)def->max_robots);
     if (def->threads > 1) w->pool.reset(new iws::StepPool(def->threads));
     *out = owner.release();
     return IWS_OK;
@@ -369,6 +371,7 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     w->state.inboxes.insert(w->state.inboxes.begin() + (long)at, empty);
     w->scratch.resize(w->models.size());
     w->views.resize(w->models.size());
+    w->visits.resize(w->models.size());
     w->bodies_valid = false;
     if (w->placement.valid) place(w, d.id, standing_body(w, at).box);
   } catch (const std::bad_alloc&) {
@@ -440,6 +443,7 @@ iws_status iws_world_remove_robot(iws_world* w, int id) {
   w->state.inboxes.erase(w->state.inboxes.begin() + i);
   w->scratch.resize(w->models.size());
   w->views.resize(w->models.size());
+  w->visits.resize(w->models.size());
   w->bodies_valid = false;
   w->placement.valid = false;
   return IWS_OK;

@@ -134,6 +134,10 @@ struct iws_world {
   std::vector<iws::ThreadScratch> per_thread;
   std::unique_ptr<iws::StepPool> pool;
   std::vector<int32_t> speakers;
+  // The order the step's passes visit robots in (a permutation of their indexes, by where they
+  // stand: see order_visits in world_step.cpp), and its counting sort's cell starts (one more
+  // than the dynamic index's cells). Sized outside the step.
+  std::vector<int32_t> visits, visit_cells;
 
   // iws_world_pose_is_free's index of the robots' bodies where they stand: cells of robot ids,
   // built on the first query after a change that moves bodies (a step, a pose set, a removal,

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // One step of the world: motors, next poses, simultaneous collision decisions, commit, sensors,
 // messages. Nothing here allocates: every buffer was sized when robots were added.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -289,7 +290,8 @@ void read_navigation(iws_world& w, const RobotModel& m, RobotState& rs, const Ob
 
 // Robots [b, e)'s readings from their bodies in scratch.next and the views.
 void sense_range(iws_world& w, ThreadScratch& ts, size_t b, size_t e) {
-  for (size_t i = b; i < e; ++i) {
+  for (size_t j = b; j < e; ++j) {
+    const size_t i = (size_t)w.visits[j];
     RobotState& rs = w.state.robots[i];
     const RobotModel& m = w.models[i];
     const Vec pos(rs.pub.x, rs.pub.y);
@@ -351,7 +353,9 @@ void deliver_messages(iws_world& w) {
 }
 
 // The step's per-robot passes. Each reads the world as the previous pass left it and writes only
-// robot i's slots (and its thread's scratch), so splitting robots over threads changes nothing.
+// robot i's slots (and its thread's scratch), so neither splitting robots over threads nor the
+// order they are visited in changes anything. The passes that read only a robot's own slots take
+// robots [b, e) in index order; those that look at its neighbours, the robots w.visits[b, e).
 void pass_next(iws_world& w, size_t b, size_t e) {
   for (size_t i = b; i < e; ++i) {
     const RobotModel& d = w.models[i];
@@ -368,7 +372,8 @@ void pass_next(iws_world& w, size_t b, size_t e) {
 // Every decision reads only the current and next bodies, never a committed pose: the result is
 // the same whatever order robots were added in.
 void pass_touch(iws_world& w, ThreadScratch& ts, size_t b, size_t e) {
-  for (size_t i = b; i < e; ++i) {
+  for (size_t j = b; j < e; ++j) {
+    const size_t i = (size_t)w.visits[j];
     RobotScratch& sc = w.scratch[i];
     // Both kinds are looked for, so a referee knows what was hit. Before, a robot touching a wall
     // skipped the bodies' test; that case is rare, so asking both costs next to nothing.
@@ -428,6 +433,27 @@ void gather_counters(iws_world& w) {
 
 void sense_all(iws_world& w) { for_robots(w, Pass::kSense); }
 
+// The passes' order: robots by the dynamic index's cell of where they stand, row by row, and by
+// index within a cell (a counting sort, O(robots + cells)). Robots near each other gather the
+// same neighbours, whose bodies are then still in the cache; in index order, when robots were
+// added in no spatial order, every scan fetched its neighbours from memory (crowd-100k).
+void order_visits(iws_world& w) {
+  const size_t n = w.models.size();
+  const GridShape& g = w.bodies.shape();
+  int32_t* start = w.visit_cells.data();
+  const size_t cells = w.visit_cells.size() - 1;
+  auto cell_of = [&](size_t i) {
+    const iws_robot_state& s = w.state.robots[i].pub;
+    int ix0, iy0, ix1, iy1;
+    g.range(Aabb{s.x, s.y, s.x, s.y}, &ix0, &iy0, &ix1, &iy1);
+    return (size_t)iy0 * (size_t)g.nx + (size_t)ix0;
+  };
+  std::fill(start, start + cells + 1, 0);
+  for (size_t i = 0; i < n; ++i) ++start[cell_of(i) + 1];
+  for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  for (size_t i = 0; i < n; ++i) w.visits[(size_t)start[cell_of(i)]++] = (int32_t)i;
+}
+
 }  // namespace
 }  // namespace iws
 
@@ -435,6 +461,7 @@ extern "C" void iws_world_step(iws_world* w) {
   using namespace iws;
   if (!w) return;
   w->placement.valid = false;  // bodies move: iws_world_pose_is_free indexes them again
+  order_visits(*w);
   for_robots(*w, Pass::kNext);
   index_bodies(*w, w->models.size());
   for_robots(*w, Pass::kTouch);
@@ -466,6 +493,7 @@ extern "C" void iws_world_sense(iws_world* w) {
   std::vector<Rng>& saved = w->sense_rngs;
   saved.resize(n);
   for (size_t i = 0; i < n; ++i) saved[i] = w->state.robots[i].rng;
+  order_visits(*w);
   sense_all(*w);
   for (size_t i = 0; i < n; ++i) w->state.robots[i].rng = saved[i];
   w->bodies_valid = true;
