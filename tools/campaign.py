@@ -23,7 +23,7 @@ import sys
 import time
 
 import iwversion
-from campaign_lib import report, runner, scenarios, spec as specmod, trajectories, variants
+from campaign_lib import boxes as boxmod, report, runner, scenarios, spec as specmod, trajectories, variants
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -114,6 +114,8 @@ def main(argv):
         if spec["boxes"]:
             meta["values"] = {**v["values"], "boxes.count": len(boxes)}
             meta["boxes"] = boxes
+            band = spec["boxes"]["band"]
+            meta["passage"] = boxmod.passage(boxes, (band["min"], band["max"]))
         todo.append((i, str(path), meta))
     if todo:
         import ray

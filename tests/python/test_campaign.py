@@ -3,12 +3,15 @@
 same table with 1 worker or 2, a resume after an interruption runs only what is missing, Wilson
 intervals, and bad SPECs refused."""
 import csv
+import itertools
 import json
 import math
 import os
 import pathlib
-import xml.etree.ElementTree as ET
 import subprocess
+import xml.etree.ElementTree as ET
+
+import pytest
 
 SPEC = "maps/campaigns/slalom_small.toml"
 
@@ -148,6 +151,25 @@ replace_obstacles = true
             spans = sorted((b[1], b[3]) for b in boxes if b[0] <= x <= b[2])
             edges = [5.1304] + [v for s in spans for v in s] + [6.91]
             assert max(edges[i + 1] - edges[i] for i in range(0, len(edges), 2)) >= 0.66 + 0.2 - 1e-9
+        # Gaps between boxes count too: every chain of boxes from one wall to the other has a gap
+        # of at least the chair's width + 0.2 m, and the row's passage is the least such gap.
+        assert float(r["passage"]) == pytest.approx(chain_passage(boxes, 5.1304, 6.91), abs=1e-12)
+        assert float(r["passage"]) >= 0.66 + 0.2 - 1e-9
+    summary = (out / "summary.md").read_text()
+    assert "## By passage width" in summary and (out / "plots" / "pass_passage.png").exists()
+
+
+def chain_passage(boxes, low, high):
+    """The widest disc that passes between the boxes along the band (low, high), by brute force:
+    the least, over every chain wall - boxes in some order - wall, of its widest gap."""
+    def apart(a, b):
+        return math.hypot(max(0.0, b[0] - a[2], a[0] - b[2]), max(0.0, b[1] - a[3], a[1] - b[3]))
+    best = high - low  # the walls alone
+    for n in range(1, len(boxes) + 1):
+        for chain in itertools.permutations(boxes, n):
+            gaps = [chain[0][1] - low, high - chain[-1][3]] + [apart(a, b) for a, b in zip(chain, chain[1:])]
+            best = min(best, max(gaps))
+    return max(0.0, best)
 
 
 def test_infeasible_courses_are_counted_apart_and_failures_get_a_witness_and_a_trace(root, tmp_path):

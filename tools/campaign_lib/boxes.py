@@ -2,9 +2,13 @@
 """Boxes added at random to a course (a SPEC's [boxes] table): `count` boxes of sides within
 `size`, standing in the band `band` (y, m) between the course's first and last checkpoint (the
 course runs along x), kept `clear_start` and `clear_end` m from them along the way driven, not
-overlapping each other, and leaving at every x a gap across the band at least `min_gap` m wide
-(or `gap_over_chair` m wider than the chair's width across, its Height). Drawn by rejection from
-the run's own stream, so a run's boxes depend on the campaign seed and its index only.
+overlapping each other, and leaving a way through whose every gap is at least `min_gap` m wide
+(or `gap_over_chair` m wider than the chair's width across, its Height): no chain of boxes, each
+nearer the next than that, joins one side of the band to the other. (So a gap between two boxes
+counts as well as a gap between a box and a wall: two boxes set one above the other a little
+apart along x leave a wide stretch at every x, but the chair must pass diagonally between them.)
+Drawn by rejection from the run's own stream, so a run's boxes depend on the campaign seed and
+its index only.
 
     [boxes]
     count = [2, 3]
@@ -22,25 +26,42 @@ class BoxError(ValueError):
     pass
 
 
-def _largest_gap(intervals, lo, hi):
-    """The widest free stretch of [lo, hi] outside the (y0, y1) intervals."""
-    best, at = 0.0, lo
-    for y0, y1 in sorted(intervals):
-        best = max(best, y0 - at)
-        at = max(at, y1)
-    return max(best, hi - at)
+def _distance(a, b):
+    """The least distance between two boxes (x0, y0, x1, y1), 0 where they meet."""
+    dx = max(0.0, b[0] - a[2], a[0] - b[2])
+    dy = max(0.0, b[1] - a[3], a[1] - b[3])
+    return (dx * dx + dy * dy) ** 0.5
+
+
+def passage(boxes, band):
+    """m: the widest disc that can pass along the band between the boxes, the course's passage
+    width: the least, over the chains of obstacles (the band's two sides and the boxes) that join
+    one side to the other, of the chain's widest gap (found by joining the nearest pairs first)."""
+    n = len(boxes)
+    low, high = n, n + 1  # the band's sides
+    pairs = [(band[1] - band[0], low, high)]
+    for i, a in enumerate(boxes):
+        pairs += [(a[1] - band[0], i, low), (band[1] - a[3], i, high)]
+        pairs += [(_distance(a, boxes[j]), i, j) for j in range(i + 1, n)]
+    parent = list(range(n + 2))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for gap, i, j in sorted(pairs):
+        parent[root(i)] = root(j)
+        if root(low) == root(high):
+            return max(0.0, gap)
+    return band[1] - band[0]  # not reached: the sides' own pair joins them
 
 
 def gaps_ok(boxes, band, min_gap):
-    """At every x a box covers, the band keeps a free stretch of min_gap: checked at each box
-    edge (the free stretches change only there) and between edges."""
-    xs = sorted({b[0] for b in boxes} | {b[2] for b in boxes})
-    probes = xs + [(a + b) / 2 for a, b in zip(xs, xs[1:])]
-    for x in probes:
-        covering = [(b[1], b[3]) for b in boxes if b[0] <= x <= b[2]]
-        if covering and _largest_gap(covering, band[0], band[1]) < min_gap:
-            return False
-    return True
+    """Whether every gap on the way through is at least min_gap wide: no chain of obstacles, each
+    less than min_gap from the next, joins the band's sides."""
+    return passage(boxes, band) >= min_gap
 
 
 def draw(spec, stream, x_start, x_end, chair_width):

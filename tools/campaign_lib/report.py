@@ -24,7 +24,7 @@ def wilson(k, n):
 
 COLUMNS_FIRST = ["run", "seed", "reached", "passed", "collisions", "checkpoint_times", "min_clearance",
                  "path_length", "final_x", "final_y", "final_dir", "sim_time", "hash", "exit", "error",
-                 "reason", "feasible", "feasibility", "witness", "trace", "boxes", "robot", "wall_time",
+                 "reason", "feasible", "feasibility", "witness", "trace", "boxes", "passage", "robot", "wall_time",
                  "check_time", "scenario", "command"]
 
 
@@ -60,6 +60,30 @@ def _bins(rows, key):
     return groups
 
 
+PASSAGE_BIN = 0.05  # m: the summary's and the plot's bins of passage width
+
+
+def _passage_bins(rows):
+    """(label, rows) groups by passage width (random boxes only), PASSAGE_BIN m a bin."""
+    if not any(r.get("passage") is not None for r in rows):
+        return []
+    keyed = {}
+    for r in rows:
+        if r.get("passage") is not None:
+            keyed.setdefault(math.floor(r["passage"] / PASSAGE_BIN), []).append(r)
+    return [(f"{b * PASSAGE_BIN:.2f} .. {(b + 1) * PASSAGE_BIN:.2f} m", keyed[b]) for b in sorted(keyed)]
+
+
+def _groups(rows):
+    """(title, [(label, rows)]) of every varied key, then of the passage width."""
+    out = [(f"`{key[2:]}`", _bins(rows, key))
+           for key in sorted({c for r in rows for c in r if c.startswith("v.")})]
+    passage = _passage_bins(rows)
+    if passage:
+        out.append(("passage width (the widest disc that passes between the boxes)", passage))
+    return out
+
+
 def counted(rows):
     """The runs that count against the firmware: all but the courses shown to have no way through
     (an undecided search counts against it)."""
@@ -91,10 +115,10 @@ def summary(spec, rows, out_dir):
              f"{sum(1 for r in rows if r['exit'] not in (0, 1))}"
              + (f"; minimum clearance: lowest {min(clear):.3f} m, median {sorted(clear)[len(clear) // 2]:.3f} m"
                 if clear else "") + ".", ""]
-    for key in sorted({c for r in rows for c in r if c.startswith("v.")}):
-        lines += [f"## By `{key[2:]}`", "", "| value | runs | passed | rate | 95% interval |",
+    for title, groups in _groups(rows):
+        lines += [f"## By {title}", "", "| value | runs | passed | rate | 95% interval |",
                   "| --- | --- | --- | --- | --- |"]
-        for label, group in _bins(rows, key):
+        for label, group in groups:
             gk = sum(1 for r in group if r["passed"])
             glo, ghi = wilson(gk, len(group))
             lines.append(f"| {label} | {len(group)} | {gk} | {100 * gk / len(group):.1f}% | "
@@ -121,6 +145,13 @@ def summary(spec, rows, out_dir):
     return k, n, lo, hi
 
 
+def _plot_names(rows):
+    """The file names of _groups' plots, in the same order."""
+    names = ["pass_" + key[2:].replace(".", "_") + ".png"
+             for key in sorted({c for r in rows for c in r if c.startswith("v.")})]
+    return names + (["pass_passage.png"] if _passage_bins(rows) else [])
+
+
 def plots(rows, out_dir, walls=None):
     """walls: [[(x, y), ...]] of the map, for the failing runs' trajectories (none: not drawn)."""
     import matplotlib
@@ -129,8 +160,7 @@ def plots(rows, out_dir, walls=None):
     os.makedirs(os.path.join(out_dir, "plots"), exist_ok=True)
     rows = counted(rows)
     written = []
-    for key in sorted({c for r in rows for c in r if c.startswith("v.")}):
-        groups = _bins(rows, key)
+    for (title, groups), name in zip(_groups(rows), _plot_names(rows)):
         rates = [sum(1 for r in g if r["passed"]) / len(g) for _, g in groups]
         errs = [wilson(sum(1 for r in g if r["passed"]), len(g)) for _, g in groups]
         fig, ax = plt.subplots(figsize=(7, 4))
@@ -142,9 +172,9 @@ def plots(rows, out_dir, walls=None):
         ax.set_xticks(list(x), [label for label, _ in groups], rotation=20, fontsize=8)
         ax.set_ylim(0, 1.05)
         ax.set_ylabel("pass rate (95% Wilson)")
-        ax.set_title(key[2:])
+        ax.set_title(title.replace("`", ""))
         fig.tight_layout()
-        name = os.path.join(out_dir, "plots", "pass_" + key[2:].replace(".", "_") + ".png")
+        name = os.path.join(out_dir, "plots", name)
         fig.savefig(name, dpi=80)
         plt.close(fig)
         written.append(name)

@@ -37,6 +37,7 @@ def run_one(iwsim, index, path, meta, out_dir=None):
            "robot": meta["robot"], "scenario": path, "command": f"{iwsim} run {path}"}
     if "boxes" in meta:
         row["boxes"] = json.dumps(meta["boxes"])
+        row["passage"] = meta["passage"]
 
     def failed(code, why):
         row.update(exit=code, wall_time=time.monotonic() - t0, error=why[:500], reached=False,
