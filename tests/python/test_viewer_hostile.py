@@ -196,6 +196,9 @@ def test_a_server_sending_broken_statuses_and_unknown_types_is_shown_not_fatal(b
     _, url = vh.viewer("--server", "127.0.0.1:%d" % fake.port)
     page = Page(browser, url + "?view=2d")
     fake.send(LAB)
+    # The page is told of the server's errors as they come, so it must be connected first: on a
+    # busy machine it used to connect after they were sent (and its hello carries only the lab).
+    page.wait("iwsimViewer.world.lab !== null && iwsimViewer.world.lab.name === 'fake'")
     fake.send(ROBOT.format(id=1, type="Simulated", t=1, x="10").encode())
     fake.send(ROBOT.format(id=2, type="Hovercraft", t=1, x="14").encode())
     for bad in BAD_FROM_SERVER:
