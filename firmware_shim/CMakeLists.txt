@@ -25,7 +25,7 @@ add_library(iwsim::hal_serial ALIAS iwhal_serial)
 # Example firmware: C99 against the HAL header only, as a microcontroller's compiler would take it.
 add_library(iwfw_examples STATIC examples/joystick.c examples/avoid.c examples/avoid_map.c
   examples/avoid_plan.c examples/avoid_walls.c
-  examples/avoid_nav.c examples/avoid_search.c examples/door.c)
+  examples/avoid_nav.c examples/avoid_search.c examples/avoid_edges.c examples/door.c)
 target_include_directories(iwfw_examples PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/examples)
 set_target_properties(iwfw_examples PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

@@ -28,7 +28,7 @@
  * judges); wall_reach (m, default 2: how much of a traced side wall, either side of the chair,
  * is an obstacle); cross_step (m or rad, default 0.1: how far apart the places a crossing is
  * counted from must be); give_up (s, default 30); debug (1: every cycle's state in the log; 2:
- * also the obstacle points the planner saw each time it planned).
+ * also the traced wall lines and the obstacle points the planner saw each time it planned).
  *
  * Memory, all static, about 2.56 MB (`size` of the objects): the map (360 KB), the field (105 KB
  * and 345 KB of working arrays), the planner (1.7 MB), the cycle's obstacle points (45 KB). CPU:
@@ -36,6 +36,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "avoid_edges.h"
 #include "avoid_map.h"
 #include "avoid_nav.h"
 #include "avoid_plan.h"
@@ -66,6 +67,7 @@ static avw_walls g_walls;
 static avn_field g_nav;
 static avs_plan g_plan;
 static avp_points g_points;
+static ave_track g_edges[MAX_SONARS];
 
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
@@ -153,14 +155,19 @@ void iwfw_avoid_main(void) {
   const avp_body body = {com * length, (1 - com) * length, track / 2};
   const double speed = iwh_param("speed", 0.6f);
   const double reach = iwh_param("reach", 0.4f);
-  const double give_up = iwh_param("give_up", 30.0f);
+  const double give_up = iwh_param("give_up", 60.0f);
   const double time_limit = iwh_param("time_limit", 1e9f);
   const double margin = param_in("margin", 0.03, 0, 0.5);
   const double ahead_far = param_in("ahead", 0.4, 0, 2), ahead_near = param_in("ahead_near", 0.3, 0, 2);
-  const double creep = param_in("creep", 0.5, 0.1, 1);
+  const double creep = param_in("creep", 1.0, 0.1, 1);
   const double field_margin = param_in("field_margin", -0.08, -0.3, 0.5);
   const double wall_reach = param_in("wall_reach", 2.0, 0, 3);
   const double cross_step = param_in("cross_step", 0.1, 0.01, 1);
+  const double edge_travel = param_in("edge_travel", 0.08, 0, 2);
+  const double edge_tol = param_in("edge_tol", 0.04, 0, 0.5);
+  const double edge_reach = param_in("edge_reach", 0.8, 0, 6);
+  const double guard = param_in("guard", 0.02, 0, 0.2);
+  const double slow_floor = param_in("slow_floor", 1.0, 0.1, 1);
   const float debug_level = iwh_param("debug", 0); /* compared, never cast: it may be NaN */
   const int debug = debug_level >= 2 ? 2 : (debug_level >= 1 ? 1 : 0);
   const double dt = iwh_cycle_us() * 1e-6;
@@ -173,6 +180,7 @@ void iwfw_avoid_main(void) {
     wp[k].x = param_k("wp%d_x", k, (float)pose.x), wp[k].y = param_k("wp%d_y", k, (float)pose.y);
 
   avm_reset(&g_map, pose.x, pose.y);
+  for (int k = 0; k < MAX_SONARS; ++k) ave_reset(&g_edges[k]);
   avw_reset(&g_walls);
   int32_t last_l = iwh_encoder(0), last_r = iwh_encoder(1);
   int next = 0, stopped = 0, lost = 0, recoveries = 0, nav_for = -1;
@@ -242,6 +250,24 @@ void iwfw_avoid_main(void) {
         double wx, wy;
         const int wall = !sideways && range[k] >= 0 &&
                          avw_explains(&g_walls, sx, sy, dir, so->cone, range[k], 0.06, &wx, &wy);
+        if (!sideways) ave_add(&g_edges[k], sx, sy, dir, range[k]);
+        if (!wall && !sideways && range[k] >= 0 && range[k] <= edge_reach && edge_travel > 0 &&
+            ave_steady(&g_edges[k], edge_travel, edge_tol)) {
+          /* The echo is at one edge of the cone: the one beside the chair's way, if only one is
+           * (a surface along the way, a thin one in it, is not how walls and boxes stand). */
+          int outside = 0;
+          for (int e = -1; e <= 1; e += 2) {
+            const double a = dir + e * 0.5 * so->cone;
+            const double ex = sx + range[k] * cos(a), ey = sy + range[k] * sin(a);
+            const double lat = -(ex - pose.x) * s + (ey - pose.y) * c;
+            if (fabs(lat) > body.half + 0.02) ++outside;
+          }
+          if (outside == 1) {
+            avm_reading(&g_map, AVM_CLEAR_ONLY, sx, sy, dir, so->cone, range[k], SONAR_FAR);
+            explained[k] = 1;
+            continue;
+          }
+        }
         const int known = !wall && !sideways &&
                           avm_explains(&g_map, sx, sy, dir, so->cone, range[k], EXPLAIN_TOL, 300);
         avm_reading(&g_map, wall || known ? AVM_CLEAR_ONLY : how, sx, sy, dir, so->cone, range[k],
@@ -325,9 +351,13 @@ void iwfw_avoid_main(void) {
         creeping = found;
         if (found && debug) iwh_log("avoid: creeping from (%.2f, %.2f)", pose.x, pose.y);
       }
-      if (debug >= 2)
+      if (debug >= 2) {
+        for (int k = 0; k < n_lines; ++k)
+          iwh_log("avoid: line %.3f %.3f %.3f %.3f", lines[k].x0, lines[k].y0, lines[k].x1,
+                  lines[k].y1);
         for (int i = 0; i < g_points.n; ++i)
           iwh_log("avoid: point %.3f %.3f", g_points.x[i], g_points.y[i]);
+      }
       if (found) {
         planned = 1, step = 0, plan_age = 0, step_from = pose, step_done = 0, looks = 0;
         if (debug) iwh_log("avoid: plan of %d steps (%d states)", g_plan.n, g_plan.expanded);
@@ -396,12 +426,26 @@ void iwfw_avoid_main(void) {
       step_from = pose;
     }
     const double room = avp_clearance(&body, &g_points, pose, 0.3);
+    /* The guard: never go on nearer than `guard` m to what the sonars show, whatever the plan
+     * (it was made from an older view, and the chair follows its arcs only roughly). */
+    if (guard > 0 && room < 2 * guard) {
+      const avp_pose ahead = st->direction == 0
+                                 ? (avp_pose){pose.x, pose.y, iwfw_wrap(pose.dir + (st->turn > 0 ? 0.05 : -0.05))}
+                                 : avp_along(pose, st->curvature, st->direction * 0.04);
+      const double next_room = avp_clearance(&body, &g_points, ahead, 0.3);
+      if (next_room < guard && next_room < room) {
+        if (debug) iwh_log("avoid: guard at (%.2f, %.2f): room %.3f, %.3f ahead", pose.x, pose.y, room, next_room);
+        planned = 0;
+        iwh_motors(0, 0);
+        continue;
+      }
+    }
     if (st->direction == 0) {
       const double w = st->turn > 0 ? 0.25 : -0.25;
       iwh_motors((float)-w, (float)w);
     } else {
-      const double v = (st->direction > 0 ? speed : -0.5 * speed) * clamp(room / 0.25, 0.5, 1.0) *
-                       (creeping ? creep : 1.0);
+      const double v = (st->direction > 0 ? speed : -0.5 * speed) *
+                       clamp(room / 0.25, slow_floor, 1.0) * (creeping ? creep : 1.0);
       drive_arc(v, st->curvature, track);
     }
     if (debug)
