@@ -3,15 +3,17 @@
  * sonars (no GPS, no map given). Each cycle it
  *   1. integrates odometry (midpoint heading);
  *   2. adds every sonar reading to a small local map (avoid_map.h: the sector nearer than the echo
- *      is cleared, the arc at the echo marked; echoes the side walls explain, avoid_walls.h, mark
+ *      is cleared, the arc at the echo marked; echoes the side walls explain, avoid_walls.h, and
+ *      edge echoes, avoid_edges.h, that keep their range while the sonar comes nearer, mark
  *      nothing);
  *   3. keeps a way to the waypoint over the map (avoid_nav.h) and a manoeuvre along it, a few
  *      metres of short arcs forwards and backwards found by a search with the chair's true
  *      rectangle (avoid_search.h), which it drives step by step and plans again when it ends, is
- *      blocked by what the sonars show, or strays. Unconfirmed echoes count only near the chair
- *      and `ahead` m straight ahead of it; when that finds no manoeuvre, it plans again with them
- *      counted only `ahead_near` m ahead and creeps (a gap beside a box cannot be seen empty
- *      until the chair is in it: the wide cones read the box's corner across it);
+ *      blocked by what the sonars show, strays, or would take the chair on nearer than `guard`
+ *      m to anything. Unconfirmed echoes count only near the chair and `ahead` m straight ahead
+ *      of it; when that finds no manoeuvre, it plans again with them counted only `ahead_near` m
+ *      ahead (a gap beside a box cannot be seen empty until the chair is in it: the wide cones
+ *      read the box's corner across it);
  *   4. when no manoeuvre is found, backs off along the backward arc that leaves the best way on,
  *      then plans again;
  *   5. when it has come no nearer the waypoint for `give_up` s, or the run's time is nearly out,
@@ -22,17 +24,22 @@
  * sK_cone (the sonar layout; without them the seed's prototype of Fig 5.12); waypoints, wpK_x,
  * wpK_y; time_limit (s); speed (fraction of full power, default 0.6); reach (m, default 0.4: a
  * waypoint counts as reached within it); margin (m, default 0.03: the least room it keeps);
- * ahead (m, default 0.4), ahead_near (m, default 0.3) and creep (fraction of speed, default 0.5),
- * as in 3.; field_margin (m, default -0.08: the field's obstacles are grown by the half width
- * plus this, less than the chair needs, so that the field only guides and the rectangle
- * judges); wall_reach (m, default 2: how much of a traced side wall, either side of the chair,
- * is an obstacle); cross_step (m or rad, default 0.1: how far apart the places a crossing is
- * counted from must be); give_up (s, default 30); debug (1: every cycle's state in the log; 2:
- * also the traced wall lines and the obstacle points the planner saw each time it planned).
+ * guard (m, default 0.02, as in 3.); ahead (m, default 0.4) and ahead_near (m, default 0.3), as
+ * in 3.; creep (fraction of speed for a plan found with ahead_near, default 1) and slow_floor
+ * (the least fraction of speed kept when the room is under 0.25 m, default 1): at 1 neither
+ * slows it, which passes most courses (firmware_shim/README.md); field_margin (m, default
+ * -0.08: the field's obstacles are grown by the half width plus this, less than the chair
+ * needs, so that the field only guides and the rectangle judges); wall_reach (m, default 2: how
+ * much of a traced side wall, either side of the chair, is an obstacle); cross_step (m or rad,
+ * default 0.1: how far apart the places a crossing is counted from must be); edge_travel (m,
+ * default 0.08; 0: no edge echoes), edge_tol (m, default 0.04) and edge_reach (m, default 0.8):
+ * an echo within edge_reach that stays within edge_tol while the sonar comes edge_travel nearer
+ * is an edge echo; give_up (s, default 60); debug (1: every cycle's state in the log; 2: also the
+ * traced wall lines and the obstacle points the planner saw each time it planned).
  *
- * Memory, all static, about 2.56 MB (`size` of the objects): the map (360 KB), the field (105 KB
- * and 345 KB of working arrays), the planner (1.7 MB), the cycle's obstacle points (45 KB). CPU:
- * see firmware_shim/README.md. */
+ * Memory, all static, about 2.57 MB (`size` of the objects): the map (360 KB), the field (105 KB
+ * and 345 KB of working arrays), the planner (1.7 MB), the cycle's obstacle points (45 KB), the
+ * sonars' edge tracks (4 KB). CPU: see firmware_shim/README.md. */
 #include <math.h>
 #include <stdio.h>
 

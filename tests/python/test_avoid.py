@@ -50,6 +50,20 @@ def test_blocked_it_backs_off_and_gets_round(iwsim, root, tmp_path):
     assert out["reached_all"] and out["collisions"] == 0 and out["checkpoints"][-1] > max(backed)
 
 
+def test_the_guard_stops_a_plan_that_would_take_it_into_a_wall(iwsim, root, tmp_path):
+    """A course where a plan made from an older view turns the chair's front corner into the
+    wall: with the guard (default 2 cm) it stops that plan and gets through; without it
+    (guard=0), the same course, seed and noise, it touches the wall."""
+    path = root / "tests/data/avoid/guard_wall.xml"
+    out = json.loads(iwsim("run", path, "--json", "--quiet", check=0).stdout)["robots"][0]
+    assert out["reached_all"] and out["collisions"] == 0, out
+    off = tmp_path / "no_guard.xml"
+    off.write_text(path.read_text().replace('Map="../../../maps/', f'Map="{root}/maps/')
+                   .replace("<Encoder", '<Param Name="guard" Value="0"/><Encoder', 1))
+    out = json.loads(iwsim("run", off, "--json", "--quiet", check=1).stdout)["robots"][0]
+    assert out["collisions"] > 0, out
+
+
 def test_parameters_that_make_no_sense_are_refused_and_it_touches_nothing(iwsim, root, tmp_path):
     text = (root / SLALOM).read_text().replace('Map="../IW_LIACC.xml"', f'Map="{root}/maps/IW_LIACC.xml"')
     # (A rear sonar's: without a side sonar the chair is blind along that flank and may brush a
