@@ -16,8 +16,9 @@
  *      read the box's corner across it);
  *   4. when no manoeuvre is found, backs off along the backward arc that leaves the best way on,
  *      then plans again;
- *   5. when it has come no nearer the waypoint for `give_up` s, or the run's time is nearly out,
- *      stops, says so in its log and holds still (it never drives into what it has seen).
+ *   5. when it has come no nearer the waypoint for `give_up` s or backed off more than
+ *      `max_backs` times since it last did, or the run's time is nearly out, stops, says so in
+ *      its log and holds still (it never drives into what it has seen).
  *
  * Parameters (the scenario gives the chair's configuration, see maps/scenarios/README.md): x0 y0
  * dir0 (start pose), wheel_radius, ticks_per_rev, track, length, com, sensors and sK_x sK_y sK_dir
@@ -34,7 +35,7 @@
  * default 0.1: how far apart the places a crossing is counted from must be); edge_travel (m,
  * default 0.08; 0: no edge echoes), edge_tol (m, default 0.04) and edge_reach (m, default 0.8):
  * an echo within edge_reach that stays within edge_tol while the sonar comes edge_travel nearer
- * is an edge echo; give_up (s, default 60); debug (1: every cycle's state in the log; 2: also the
+ * is an edge echo; give_up (s, default 60); max_backs (default 20); debug (1: every cycle's state in the log; 2: also the
  * traced wall lines and the obstacle points the planner saw each time it planned).
  *
  * Memory, all static, about 2.57 MB (`size` of the objects): the map (360 KB), the field (105 KB
@@ -175,6 +176,7 @@ void iwfw_avoid_main(void) {
   const double edge_reach = param_in("edge_reach", 0.8, 0, 6);
   const double guard = param_in("guard", 0.02, 0, 0.2);
   const double slow_floor = param_in("slow_floor", 1.0, 0.1, 1);
+  const int max_backs = (int)param_in("max_backs", 20, 0, 1e6);
   const float debug_level = iwh_param("debug", 0); /* compared, never cast: it may be NaN */
   const int debug = debug_level >= 2 ? 2 : (debug_level >= 1 ? 1 : 0);
   const double dt = iwh_cycle_us() * 1e-6;
@@ -190,7 +192,7 @@ void iwfw_avoid_main(void) {
   for (int k = 0; k < MAX_SONARS; ++k) ave_reset(&g_edges[k]);
   avw_reset(&g_walls);
   int32_t last_l = iwh_encoder(0), last_r = iwh_encoder(1);
-  int next = 0, stopped = 0, lost = 0, recoveries = 0, nav_for = -1;
+  int next = 0, stopped = 0, lost = 0, recoveries = 0, backs_since_best = 0, nav_for = -1;
   int step = 0, planned = 0, plan_age = 0; /* the plan being driven: its step, its age (cycles) */
   int creeping = 0; /* the plan was found with unconfirmed echoes ahead taken as real only near */
   int looks = 0, last_look = 0;            /* looks since the last plan; the side of the last */
@@ -312,11 +314,11 @@ void iwfw_avoid_main(void) {
     }
     /* 5. Giving up. */
     const double dist = hypot(wp[next].x - pose.x, wp[next].y - pose.y);
-    if (dist < best_dist - 0.2) best_dist = dist, since_best = 0;
+    if (dist < best_dist - 0.2) best_dist = dist, since_best = 0, backs_since_best = 0;
     else since_best += dt;
-    if (since_best > give_up || t > time_limit - 2.0) {
+    if (since_best > give_up || backs_since_best > max_backs || t > time_limit - 2.0) {
       iwh_log("avoid: %s to waypoint %d: stopped at (%.2f, %.2f) after %d back-off(s)",
-              since_best > give_up ? "no way through found" : "out of time", next, pose.x, pose.y,
+              t > time_limit - 2.0 ? "out of time" : "no way through found", next, pose.x, pose.y,
               recoveries);
       stopped = 1;
       iwh_motors(0, 0);
@@ -391,7 +393,7 @@ void iwfw_avoid_main(void) {
                   side > 0 ? "left" : "right");
         }
       } else {
-        back_left = 0.3, ++recoveries, looks = 0, last_look = 0;
+        back_left = 0.3, ++recoveries, ++backs_since_best, looks = 0, last_look = 0;
         iwh_log("avoid: no manoeuvre from (%.2f, %.2f) (%d states): backing off", pose.x, pose.y,
                 g_plan.expanded);
       }

@@ -128,7 +128,8 @@ def test_run_slalom_reports_checkpoints_collisions_and_hash(iwsim, root):
     (chair,) = out["robots"]
     assert chair["firmware"] == "avoid" and chair["reached_all"] is True
     assert chair["checkpoints"][0] == 0 and 30 < chair["checkpoints"][1] < 120
-    assert chair["collisions"] == 0 and 9.5 < chair["path_length"] < 12
+    # At least the 9.5 m to the last checkpoint's circle; a slalom with a back-off is longer.
+    assert chair["collisions"] == 0 and 9.5 < chair["path_length"] < 13
     assert abs(chair["final"]["x"] - 20) < 0.5 and abs(chair["final"]["y"] - 6.1) < 0.5
     text = iwsim("run", root / SLALOM, "--quiet", check=0).stdout
     assert "checkpoints 1@0.0s 2@" in text and "collisions 0" in text
