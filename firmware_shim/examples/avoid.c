@@ -34,11 +34,12 @@
  * much of a traced side wall, either side of the chair, is an obstacle); cross_step (m or rad,
  * default 0.1: how far apart the places a crossing is counted from must be); edge_travel (m,
  * default 0.08; 0: no edge echoes), edge_tol (m, default 0.04) and edge_reach (m, default 0.8):
- * an echo within edge_reach that stays within edge_tol while the sonar comes edge_travel nearer
- * is an edge echo; give_up (s, default 60); max_backs (default 20); debug (1: every cycle's state in the log; 2: also the
- * traced wall lines and the obstacle points the planner saw each time it planned).
+ * an echo within edge_reach that stays within edge_tol while the sonar comes edge_travel nearer is
+ * an edge echo; give_up (s, default 60); max_backs (default 20); debug (1: every cycle's state in
+ * the log; 2: also the traced wall lines and the obstacle points the planner saw each time it
+ * planned).
  *
- * Memory, all static, about 2.57 MB (`size` of the objects): the map (360 KB), the field (105 KB
+ * Memory, all static, about 2.61 MB (`size` of the objects): the map (360 KB), the field (105 KB
  * and 345 KB of working arrays), the planner (1.7 MB), the cycle's obstacle points (45 KB), the
  * sonars' edge tracks (4 KB). CPU: see firmware_shim/README.md. */
 #include <math.h>
@@ -438,12 +439,14 @@ void iwfw_avoid_main(void) {
     /* The guard: never go on nearer than `guard` m to what the sonars show, whatever the plan
      * (it was made from an older view, and the chair follows its arcs only roughly). */
     if (guard > 0 && room < 2 * guard) {
-      const avp_pose ahead = st->direction == 0
-                                 ? (avp_pose){pose.x, pose.y, iwfw_wrap(pose.dir + (st->turn > 0 ? 0.05 : -0.05))}
-                                 : avp_along(pose, st->curvature, st->direction * 0.04);
+      const double turn = st->turn > 0 ? 0.05 : -0.05;
+      const avp_pose ahead = st->direction == 0 ? (avp_pose){pose.x, pose.y, iwfw_wrap(pose.dir + turn)}
+                                                : avp_along(pose, st->curvature, st->direction * 0.04);
       const double next_room = avp_clearance(&body, &g_points, ahead, 0.3);
       if (next_room < guard && next_room < room) {
-        if (debug) iwh_log("avoid: guard at (%.2f, %.2f): room %.3f, %.3f ahead", pose.x, pose.y, room, next_room);
+        if (debug)
+          iwh_log("avoid: guard at (%.2f, %.2f): room %.3f, %.3f ahead", pose.x, pose.y, room,
+                  next_room);
         planned = 0;
         iwh_motors(0, 0);
         continue;
