@@ -2,9 +2,10 @@
 # SPDX-License-Identifier: MIT
 """What Ray costs a campaign: N slalom runs (maps/campaigns/slalom_small.toml's variants without
 its stuck sonar, N of them) made three ways over the same scenario files, in one sitting so that
-the machine's load is the same for all: a plain loop of `iwsim run` one after another, tools/campaign with 1 worker and
-with 2 (no feasibility searches, which only failed runs get and which are not Ray's cost). Prints
-runs per second for each and Ray's start-up time. A benchmark, not a test.
+the machine's load is the same for all: a plain loop of `iwsim run` one after another,
+tools/campaign with 1 worker and with 2 (no feasibility searches, which only failed runs get and
+which are not Ray's cost). Prints runs per second for each and Ray's start-up time. A benchmark,
+not a test.
 
     tools/campaign_bench.py [--runs 10000] [--out DIR] [--iwsim PATH]
 """
