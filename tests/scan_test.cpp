@@ -3,10 +3,12 @@
 // readings bit for bit, every step, in worlds that use every path of the scan: rectangles, discs,
 // Ciber-Rato's geometry, its long-range two-pass scan, more than eight sensors, counts that are
 // not multiples of four.
+#include <cmath>
 #include <cstring>
 #include <vector>
 
 #include "cases.hpp"
+#include "scan_kernels.hpp"
 #include "support.hpp"
 #include "world_impl.hpp"
 
@@ -99,7 +101,79 @@ void mixed(iwcli::Case* c) {
   REQUIRE(c->ids.size() >= 12);
 }
 
+// Checks every cone sensor's distance of robots `check` (indexes) against the minimum over every
+// wall edge and every other body in the world, taken exhaustively: the scan's gathering, its
+// passes and its bounds may only ever skip what cannot be nearest. Returns the readings that saw
+// something.
+long compare_exhaustive(const iws_world* w, const std::vector<size_t>& check) {
+  long seen = 0;
+  for (size_t i : check) {
+    const iws::RobotModel& m = w->models[i];
+    const iws_robot_state& s = w->state.robots[i].pub;
+    const iws::Obb& body = w->scratch[i].next;
+    iws::scan::SensorColumns c;
+    c.groups = (m.sensor_count + 3) / 4;
+    iws::scan::place_plain(m, iws::Vec(s.x, s.y), body.u, body.v, &c);
+    for (int k = 0; k < m.sensor_count; ++k) {
+      if (m.lanes.geometry[k] != IWS_GEOMETRY_CONE) continue;
+      const iws::Wedge wedge = c.wedge(k);
+      double best2 = INFINITY;
+      for (const iws::Edge& e : w->statics.edges)
+        best2 = std::fmin(best2, iws::wedge_segment_distance2(wedge, e.a, e.b));
+      for (size_t r = 0; r < w->views.size(); ++r) {
+        if (r == i) continue;
+        const iws::BodyView& o = w->views[r];
+        if (o.radius > 0) {
+          best2 = std::fmin(best2, iws::wedge_disc_distance2(wedge, o.centre, o.radius));
+          continue;
+        }
+        for (int e = 0; e < 4; ++e)
+          best2 = std::fmin(best2, iws::wedge_segment_distance2(wedge, o.ring[e], o.ring[(e + 1) & 3]));
+      }
+      const double dist = std::sqrt(best2);
+      const double want = dist <= m.lanes.at(iws::SensorLanes::kRange, k) ? dist : -1;
+      INFO("robot " << s.id << " sensor " << k << " exhaustive " << want << " scan "
+                    << s.proximity[k].distance);
+      REQUIRE(std::memcmp(&want, &s.proximity[k].distance, sizeof want) == 0);
+      seen += want >= 0;
+    }
+  }
+  return seen;
+}
+
 }  // namespace
+
+TEST_CASE("scan: every cone reading is the exhaustive nearest of all walls and bodies",
+          "[scan][oracle]") {
+  SECTION("mixed: discs, more than eight sensors, odd counts") {
+    iwcli::Case c;
+    mixed(&c);
+    std::vector<size_t> all(c.ids.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+    long seen = 0;
+    for (int s = 0; s < 200; ++s) {
+      iwcli::wander(c.world, c.ids);
+      iws_world_step(c.world);
+      seen += compare_exhaustive(c.world, all);
+    }
+    CHECK(seen > 2000);
+  }
+  SECTION("crowd-10k: a dense crowd, where the first pass cuts each sensor's reach") {
+    iwcli::Case c;
+    std::string err;
+    REQUIRE(iwcli::build_case("crowd-10k", maps_dir(), 3, &c, &err));
+    // Every 97th robot: spread over the hall, a hundred of them.
+    std::vector<size_t> some;
+    for (size_t i = 0; i < c.ids.size(); i += 97) some.push_back(i);
+    long seen = 0;
+    for (int s = 0; s < 24; ++s) {
+      iwcli::wander(c.world, c.ids);
+      iws_world_step(c.world);
+      if (s % 3 == 2) seen += compare_exhaustive(c.world, some);
+    }
+    CHECK(seen > 2000);
+  }
+}
 
 TEST_CASE("scan: the wide and the plain scans read the crowd alike, bit for bit", "[scan]") {
   if (iws::NearSet::widest() == iws::NearSet::kPlain)

@@ -7,6 +7,7 @@
 #include "sensor_scan.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "scan_kernels.hpp"
 #include "world_impl.hpp"
@@ -16,9 +17,12 @@ namespace {
 
 using namespace scan;
 
-// m: added to the last readings' reach for the first pass's radius (bodies move a few cm a step;
-// a little more keeps a sensor whose nearest thing moved off from needing another pass).
+// m: added to a sensor's last reading for its reach in the first pass (bodies move a few cm a
+// step; a little more keeps a sensor whose nearest thing moved off from needing another pass).
 constexpr double kPredictionMargin = 0.35;
+// The most, as a share of the area the pass over the whole reach would gather over, that the
+// first pass (each sensor cut at its predicted reach) may gather over to be made at all.
+constexpr double kCutShare = 0.6;
 
 // Gathers the wall edges and the edges of other bodies that any sensor of robot i could see:
 // everything whose box meets the square of side 2 * radius around its centre, and `within` (the
@@ -345,53 +349,118 @@ void NearSet::reserve(size_t segments, size_t discs) {
   disc_box.resize(discs);
 }
 
-// Every sensor's nearest distance, exact, in up to three passes of growing radius: each settles the
-// sensors whose answer d has d <= radius - |mount| (anything not gathered lies wholly outside the
-// square of half-side radius, hence farther than d from the apex, so it cannot be nearer), and
-// the next scans the others again over more. A minimum over a superset holding every candidate
-// that could win is the same minimum, bit for bit.
+// The first pass's cut: each sensor's sector cut at a reach predicted from its last reading (where
+// its nearest thing was a step ago, plus what a step can move; its whole range when it saw
+// nothing), never beyond the robot's first gathering radius.
+struct CutPass {
+  double reach[IWS_MAX_SENSORS];  // m from the apex; +inf: the sensor's whole range
+  double box[5][IWS_MAX_SENSORS];  // the cut sectors' x0, y0, x1, y1 and squared reach
+  double radius;                   // m from the centre: the farthest reach
+
+  // Whether the pass is worth making for robot m, whose sensors c holds at their whole ranges
+  // and `last` read a step ago: only when it gathers over clearly less than the pass after it
+  // would. Where many sensors saw nothing (a sparse crowd) it would gather nearly as much, and
+  // the sensors it cannot settle would then be gathered for again; there even the choosing
+  // costs more than the pass saves (crowd-1000 ran 5% slower with the gate at half).
+  bool plan(const RobotModel& m, const SensorColumns& c, const iws_robot_state& last) {
+    using L = SensorLanes;
+    int blind = 0;
+    for (int k = 0; k < m.sensor_count; ++k) blind += last.proximity[k].distance < 0;
+    if (3 * blind > m.sensor_count) return false;
+    int cut = 0;
+    radius = 0;
+    for (int k = 0; k < m.sensor_count; ++k) {
+      const double range = m.lanes.at(L::kRange, k), mount = m.lanes.at(L::kMountDistance, k);
+      const double d = last.proximity[k].distance;
+      double r = d >= 0 ? min2(range, d + kPredictionMargin) : range;
+      r = min2(r, m.near_radius - mount);
+      reach[k] = r;
+      cut += r < range;
+      radius = max2(radius, r + mount);
+    }
+    if (cut == 0) return false;
+    Aabb whole{INFINITY, INFINITY, -INFINITY, -INFINITY}, within = whole;
+    auto grow = [](Aabb* b, const Aabb& o) {
+      *b = Aabb{min2(b->x0, o.x0), min2(b->y0, o.y0), max2(b->x1, o.x1), max2(b->y1, o.y1)};
+    };
+    for (int k = 0; k < m.sensor_count; ++k) {
+      Aabb sector = c.reach(k);
+      grow(&whole, sector);
+      const double range = m.lanes.at(L::kRange, k);
+      if (reach[k] < range) {
+        // The whole sector's box shrunk about the apex holds the cut sector (to within rounding,
+        // which the settling margin dwarfs): cheaper than sector_box, and a box only ever
+        // chooses candidates.
+        const double f = reach[k] / range, ax = c.px[k], ay = c.py[k];
+        sector = Aabb{ax + (sector.x0 - ax) * f, ay + (sector.y0 - ay) * f,
+                      ax + (sector.x1 - ax) * f, ay + (sector.y1 - ay) * f};
+        box[4][k] = reach[k] * reach[k];
+      } else {
+        reach[k] = INFINITY;  // its whole range is looked at: its answer is final
+        box[4][k] = c.range2[k];
+      }
+      box[0][k] = sector.x0, box[1][k] = sector.y0, box[2][k] = sector.x1, box[3][k] = sector.y1;
+      grow(&within, sector);
+    }
+    auto area = [](const Aabb& b) { return max2(b.x1 - b.x0, 0.0) * max2(b.y1 - b.y0, 0.0); };
+    return area(within) <= kCutShare * area(whole);
+  }
+
+  // Exchanges the cut sectors' boxes and reaches with the columns' (twice: back as they were).
+  void swap_into(int count, SensorColumns* c) {
+    double* cols[5] = {c->x0, c->y0, c->x1, c->y1, c->range2};
+    for (int f = 0; f < 5; ++f)
+      for (int k = 0; k < count; ++k) std::swap(cols[f][k], box[f][k]);
+  }
+};
+
+// Every sensor's nearest distance, exact, in up to three passes. Each pass gathers what lies near
+// the robot and takes the exact distances of the sensors not yet settled; a sensor is settled
+// once nothing left ungathered could be nearer than its answer. A minimum over a superset holding
+// every candidate that could win is the same minimum, bit for bit, so the passes choose only how
+// much is gathered, never the answer.
+//
+//  - First, when worth it, each sensor over its sector cut at a predicted reach (CutPass). A
+//    candidate whose box misses the cut sector's box, or lies farther than the reach, has no
+//    point of the sector within the reach: an answer below the reach is final. So a dense crowd
+//    costs about what a sparse one does: each sensor looks only as far as its own nearest thing.
+//  - Then, for robots that see far (long-range IRs), all unsettled sensors over the square of the
+//    first gathering radius about the centre; last, over the whole reach. An answer d with
+//    d <= radius - |mount| is final: anything not gathered lies wholly outside the square of
+//    half-side radius, hence farther than d from the apex.
 void sensor_distances(iws_world& w, ThreadScratch& ts, size_t i, const RobotModel& m, const Vec& pos,
                       const Vec& u, const Vec& v, double* dist2) {
   SensorColumns c;
   place(m, ts.near.width, pos, u, v, &c);
   bool settled[IWS_MAX_SENSORS] = {};
-  // What the sensors' sectors cover: nothing outside can be a candidate of any of them.
-  auto sectors = [&](const bool* skip) {
-    Aabb u{INFINITY, INFINITY, -INFINITY, -INFINITY};
-    for (int k = 0; k < m.sensor_count; ++k)
-      if (!skip || !skip[k])
-        u = Aabb{min2(u.x0, c.x0[k]), min2(u.y0, c.y0[k]), max2(u.x1, c.x1[k]), max2(u.y1, c.y1[k])};
-    return u;
-  };
-  // The passes' radii, ascending, the last the whole reach. A first radius predicted from the
-  // last readings (where the nearest things were a step ago, plus what a step can move) makes a
-  // dense crowd cost about what a sparse one does: most sensors settle on the few bodies nearest.
-  // The radii choose only how much is gathered, never the answer.
+  CutPass cut;
+  const bool cut_first = cut.plan(m, c, w.state.robots[i].pub);
   double radii[3];
   int passes = 0;
-  const iws_robot_state& last = w.state.robots[i].pub;
-  double predicted = 0;
-  for (int k = 0; k < m.sensor_count && predicted >= 0; ++k) {
-    const double d = last.proximity[k].distance;
-    predicted = d >= 0 ? max2(predicted, d + m.lanes.at(SensorLanes::kMountDistance, k)) : -1;
-  }
-  predicted += kPredictionMargin;
-  if (predicted > kPredictionMargin && predicted < 0.75 * m.near_radius) radii[passes++] = predicted;
+  if (cut_first) radii[passes++] = cut.radius + 1e-9;
   if (m.near_radius < m.sense_radius) radii[passes++] = m.near_radius;
   radii[passes++] = m.sense_radius;
   for (int p = 0; p < passes; ++p) {
+    const bool cutting = cut_first && p == 0;
     const bool* skip = p > 0 ? settled : nullptr;
-    gather_near(w, ts, i, pos, radii[p], sectors(skip));
+    if (cutting) cut.swap_into(m.sensor_count, &c);
+    // What the sensors' sectors cover: nothing outside can be a candidate of any of them.
+    Aabb within{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (int k = 0; k < m.sensor_count; ++k)
+      if (!skip || !skip[k])
+        within = Aabb{min2(within.x0, c.x0[k]), min2(within.y0, c.y0[k]), max2(within.x1, c.x1[k]),
+                      max2(within.y1, c.y1[k])};
+    gather_near(w, ts, i, pos, radii[p], within);
     scan_all(ts.near, m, c, u, v, skip, dist2);
+    if (cutting) cut.swap_into(m.sensor_count, &c);
     if (p + 1 == passes) break;
-    // Settled: an answer d with d <= radius - |mount|. Anything not gathered lies wholly outside
-    // the square of half-side `radius`, hence farther than d from the apex: it cannot be nearer.
     bool all = true;
     for (int k = 0; k < m.sensor_count; ++k) {
-      if (settled[k]) continue;
+      const double reach =
+          cutting ? cut.reach[k] : radii[p] - m.lanes.at(SensorLanes::kMountDistance, k);
       // A nanometre of margin for the rounding of the rotated mount and of the boxes.
-      const double sure = radii[p] - m.lanes.at(SensorLanes::kMountDistance, k) - 1e-9;
-      settled[k] = sure > 0 && dist2[k] <= sure * sure;
+      const double sure = reach - 1e-9;
+      settled[k] = settled[k] || (sure > 0 && dist2[k] <= sure * sure);
       all = all && settled[k];
     }
     if (all) return;
