@@ -30,10 +30,10 @@ SimPtr make_sim(const iws_map* map, const std::vector<iws_robot_def>& robots, bo
 }
 
 void attach(iwh_sim* sim, int id, iwh_firmware_main fw, const char* params = nullptr) {
-  iws_error err;
-  err.message[0] = 0;
+  iws_error err{};
+  const iws_status st = iwh_sim_attach(sim, id, fw, params, &err);
   INFO(err.message);
-  REQUIRE(iwh_sim_attach(sim, id, fw, params, &err) == IWS_OK);
+  REQUIRE(st == IWS_OK);
 }
 
 std::vector<uint64_t> g_times;

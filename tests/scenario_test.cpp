@@ -244,7 +244,7 @@ TEST_CASE("scenario: a run's script leaves alone the joystick of a robot it has 
       "<Scenario Map=\"IW_LIACC.xml\" Noise=\"Off\" TimeLimit=\"10\">"
       "<Robot Name=\"C\" Id=\"1\" Height=\"0.66\" Width=\"1.04\" COM=\"0.81\" MaxSpeed=\"0.5\" "
       "AccelerationCurve=\"0.2\" X=\"10.0\" Y=\"6.1\" DIR=\"0\" Firmware=\"joystick\"/></Scenario>";
-  iws_error err;
+  iws_error err{};
   iws_scenario* sc = iws_scenario_load_buffer(xml.data(), xml.size(), "mem", maps_dir().c_str(), &err);
   INFO(err.message);
   REQUIRE(sc != nullptr);

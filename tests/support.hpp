@@ -44,9 +44,10 @@ inline WorldPtr make_world(const iws_map* map, bool noise = false, uint64_t seed
   def.seed = seed;
   def.max_robots = max_robots;
   iws_world* w = nullptr;
-  iws_error err;
-  INFO(err.message);
-  REQUIRE(iws_world_create(&def, map, &w, &err) == IWS_OK);
+  iws_error err{};
+  const iws_status st = iws_world_create(&def, map, &w, &err);
+  INFO(err.message);  // INFO reads its message here: after the call, not before
+  REQUIRE(st == IWS_OK);
   return WorldPtr(w);
 }
 
@@ -90,10 +91,10 @@ inline iws_robot_def ciber_robot(double x, double y, double dir) {
 
 inline int add(iws_world* w, const iws_robot_def& d) {
   int id = 0;
-  iws_error err;
-  err.message[0] = 0;
+  iws_error err{};
+  const iws_status st = iws_world_add_robot(w, &d, &id, &err);
   INFO(err.message);
-  REQUIRE(iws_world_add_robot(w, &d, &id, &err) == IWS_OK);
+  REQUIRE(st == IWS_OK);
   return id;
 }
 
