@@ -24,6 +24,7 @@ set(IWSIM_SOURCES
   src/world.cpp
   src/world_step.cpp
   src/sensor_scan.cpp
+  src/lane_pool.cpp
   src/scan_avx2.cpp
   src/scan_avx512.cpp
   src/world_state_io.cpp

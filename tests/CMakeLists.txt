@@ -10,7 +10,7 @@ set(IWSIM_TEST_DEFS
 add_executable(iwsim_tests
   motion_test.cpp body_test.cpp collision_test.cpp sensor_test.cpp map_test.cpp
   determinism_test.cpp message_test.cpp firmware_test.cpp scenario_test.cpp protocol_test.cpp
-  build_test.cpp serial_port_test.cpp disc_test.cpp scan_test.cpp referee_test.cpp text_out_test.cpp measures_test.cpp actions_test.cpp limits_test.cpp lcm_checked_test.cpp avoid_map_test.cpp avoid_nav_test.cpp avoid_edges_test.cpp ${PROJECT_SOURCE_DIR}/bridge/src/serial_port.cpp)
+  build_test.cpp serial_port_test.cpp disc_test.cpp scan_test.cpp referee_test.cpp text_out_test.cpp measures_test.cpp actions_test.cpp limits_test.cpp lcm_checked_test.cpp avoid_map_test.cpp avoid_nav_test.cpp avoid_edges_test.cpp lane_pool_test.cpp ${PROJECT_SOURCE_DIR}/bridge/src/serial_port.cpp)
 target_include_directories(iwsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/bridge/src)
 target_link_libraries(iwsim_tests PRIVATE iwsim_internal)  # scan_test reads the scan's width
 target_compile_options(iwsim_tests PRIVATE ${IWSIM_FP_FLAGS})

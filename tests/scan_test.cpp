@@ -115,7 +115,7 @@ long compare_exhaustive(const iws_world* w, const std::vector<size_t>& check) {
     c.groups = (m.sensor_count + 3) / 4;
     iws::scan::place_plain(m, iws::Vec(s.x, s.y), body.u, body.v, &c);
     for (int k = 0; k < m.sensor_count; ++k) {
-      if (m.lanes.geometry[k] != IWS_GEOMETRY_CONE) continue;
+      if (m.lanes->geometry[k] != IWS_GEOMETRY_CONE) continue;
       const iws::Wedge wedge = c.wedge(k);
       double best2 = INFINITY;
       for (const iws::Edge& e : w->statics.edges)
@@ -131,7 +131,7 @@ long compare_exhaustive(const iws_world* w, const std::vector<size_t>& check) {
           best2 = std::fmin(best2, iws::wedge_segment_distance2(wedge, o.ring[e], o.ring[(e + 1) & 3]));
       }
       const double dist = std::sqrt(best2);
-      const double want = dist <= m.lanes.at(iws::SensorLanes::kRange, k) ? dist : -1;
+      const double want = dist <= m.lanes->at(iws::SensorLanes::kRange, k) ? dist : -1;
       INFO("robot " << s.id << " sensor " << k << " exhaustive " << want << " scan "
                     << s.proximity[k].distance);
       REQUIRE(std::memcmp(&want, &s.proximity[k].distance, sizeof want) == 0);

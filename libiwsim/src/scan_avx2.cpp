@@ -22,7 +22,7 @@ IWS_AVX2 __m256d lt(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_LT_O
 
 __attribute__((target("avx2"))) void place_avx2(const RobotModel& m, const Vec& pos, const Vec& u,
                                                 const Vec& v, SensorColumns* c) {
-  const SensorLanes& s = m.lanes;
+  const SensorLanes& s = *m.lanes;
   const __m256d ux = _mm256_set1_pd(u.x()), uy = _mm256_set1_pd(u.y());
   const __m256d vx = _mm256_set1_pd(v.x()), vy = _mm256_set1_pd(v.y());
   const __m256d ox = _mm256_set1_pd(pos.x()), oy = _mm256_set1_pd(pos.y());

@@ -28,7 +28,7 @@ IWS_AVX512 __mmask8 le8(__m512d a, __m512d b) { return _mm512_cmp_pd_mask(a, b, 
 
 __attribute__((target("avx512f"))) void place_avx512(const RobotModel& m, const Vec& pos,
                                                     const Vec& u, const Vec& v, SensorColumns* c) {
-  const SensorLanes& s = m.lanes;
+  const SensorLanes& s = *m.lanes;
   const __m512d ux = splat8(u.x()), uy = splat8(u.y());
   const __m512d vx = splat8(v.x()), vy = splat8(v.y());
   const __m512d ox = splat8(pos.x()), oy = splat8(pos.y());

@@ -142,7 +142,7 @@ Aabb sector_box(const Wedge& wg, double R) {
 // exact distances are the same bits either way.
 void place_plain(const RobotModel& m, const Vec& pos, const Vec& u, const Vec& v,
                  SensorColumns* c) {
-  const SensorLanes& s = m.lanes;
+  const SensorLanes& s = *m.lanes;
   auto to_world = [&](double x, double y) { return Vec(u * x + v * y); };
   for (int k = 0; k < m.sensor_count; ++k) {
     const Vec p = pos + to_world(s.at(SensorLanes::kMx, k), s.at(SensorLanes::kMy, k));
@@ -313,7 +313,7 @@ void scan_all(NearSet& ns, const RobotModel& m, SensorColumns& c, const Vec& u, 
   else list_plain(ns, c);
   if (wide) {
     for (int k = 0; k < count; ++k) best2[k] = INFINITY;
-    cone_segments_wide(ns, c, m.lanes, count, skip, ns.width, best2);
+    cone_segments_wide(ns, c, *m.lanes, count, skip, ns.width, best2);
   }
 #else
   list_plain(ns, c);
@@ -321,8 +321,8 @@ void scan_all(NearSet& ns, const RobotModel& m, SensorColumns& c, const Vec& u, 
   for (int k = 0; k < count; ++k) {
     if (skip && skip[k]) continue;
     // The wide pass did the cone sensors' segments; Ciber-Rato's rays are done here.
-    if (!wide || m.lanes.geometry[k] != IWS_GEOMETRY_CONE)
-      best2[k] = nearest_segment2(ns, c, k, m.lanes, u, v);
+    if (!wide || m.lanes->geometry[k] != IWS_GEOMETRY_CONE)
+      best2[k] = nearest_segment2(ns, c, k, *m.lanes, u, v);
     dist2[k] = ns.disc_count > 0 ? nearest_disc2(ns, c, k, best2[k]) : best2[k];
   }
 }
@@ -370,7 +370,7 @@ struct CutPass {
     int cut = 0;
     radius = 0;
     for (int k = 0; k < m.sensor_count; ++k) {
-      const double range = m.lanes.at(L::kRange, k), mount = m.lanes.at(L::kMountDistance, k);
+      const double range = m.lanes->at(L::kRange, k), mount = m.lanes->at(L::kMountDistance, k);
       const double d = last.proximity[k].distance;
       double r = d >= 0 ? min2(range, d + kPredictionMargin) : range;
       r = min2(r, m.near_radius - mount);
@@ -386,7 +386,7 @@ struct CutPass {
     for (int k = 0; k < m.sensor_count; ++k) {
       Aabb sector = c.reach(k);
       grow(&whole, sector);
-      const double range = m.lanes.at(L::kRange, k);
+      const double range = m.lanes->at(L::kRange, k);
       if (reach[k] < range) {
         // The whole sector's box shrunk about the apex holds the cut sector (to within rounding,
         // which the settling margin dwarfs): cheaper than sector_box, and a box only ever
@@ -457,7 +457,7 @@ void sensor_distances(iws_world& w, ThreadScratch& ts, size_t i, const RobotMode
     bool all = true;
     for (int k = 0; k < m.sensor_count; ++k) {
       const double reach =
-          cutting ? cut.reach[k] : radii[p] - m.lanes.at(SensorLanes::kMountDistance, k);
+          cutting ? cut.reach[k] : radii[p] - m.lanes->at(SensorLanes::kMountDistance, k);
       // A nanometre of margin for the rounding of the rotated mount and of the boxes.
       const double sure = reach - 1e-9;
       settled[k] = settled[k] || (sure > 0 && dist2[k] <= sure * sure);
@@ -467,8 +467,8 @@ void sensor_distances(iws_world& w, ThreadScratch& ts, size_t i, const RobotMode
   }
 }
 
-void set_lanes(RobotModel* m, const iws_robot_def& d) {
-  SensorLanes& s = m->lanes;
+void set_lanes(SensorLanes* out, const iws_robot_def& d) {
+  SensorLanes& s = *out;
   s = SensorLanes{};
   using L = SensorLanes;
   for (int k = 0; k < d.sensor_count; ++k) {

@@ -82,9 +82,8 @@ struct NearSet {
   void reserve(size_t segments, size_t discs);
 };
 
-// Fills m->lanes from the definition's sensors (all but the model pointers, which the world sets
-// once the definition sits at its final address).
-void set_lanes(RobotModel* m, const iws_robot_def& d);
+// Fills s from the definition's sensors, all but the model pointers (LanePool sets them).
+void set_lanes(SensorLanes* s, const iws_robot_def& d);
 
 // Every sensor's squared exact distance (+inf: nothing in its cone) of robot i, at pose `pos`
 // with unit axes u (heading) and v (left), written to dist2[0 .. sensor_count).

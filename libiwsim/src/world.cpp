@@ -90,17 +90,10 @@ size_t cells_bound(double extent, double cell, const iws::GridShape& grid) {
   return n < (double)grid.ncells() ? (size_t)n : (size_t)grid.ncells();
 }
 
-// SensorLanes::model points into defs, whose elements move when one is inserted or erased; ids
-// follows models.
-// Points each model at its definition's sensor models, from index `from` on (the vectors are
-// reserved for max_robots at creation, so nothing before an insertion moves).
+// ids follows models, from index `from` on.
 void relink_models(iws_world* w, size_t from = 0) {
   w->ids.resize(w->models.size());
-  for (size_t i = from; i < w->models.size(); ++i) {
-    iws::RobotModel& m = w->models[i];
-    w->ids[i] = m.id;
-    for (int k = 0; k < m.sensor_count; ++k) m.lanes.model[k] = &w->defs[i].sensors[k].model;
-  }
+  for (size_t i = from; i < w->models.size(); ++i) w->ids[i] = w->models[i].id;
 }
 
 // One robot's share of the dynamic index: its indexed box and the list entries it may need.
@@ -341,12 +334,13 @@ iws_status iws_world_add_robot(iws_world* w, const iws_robot_def* def, int* out_
     m.encoder = d.encoder;
     m.nav = d.nav;
     m.sense_radius = sense_radius(d);
-    iws::set_lanes(&m, d);
+    m.lane_slot = w->lane_pool.acquire(d);
+    m.lanes = w->lane_pool.lanes(m.lane_slot);
     // Long-range sensors (Ciber-Rato's IR sees 20 m) mostly find something near: a first scan
     // gathers only what lies within 2 m beyond the farthest mount (see RobotModel::near_radius).
     double mount = 0;
     for (int k = 0; k < d.sensor_count; ++k)
-      mount = std::fmax(mount, m.lanes.at(iws::SensorLanes::kMountDistance, k));
+      mount = std::fmax(mount, m.lanes->at(iws::SensorLanes::kMountDistance, k));
     m.near_radius = mount + 2.0 < 0.5 * m.sense_radius ? mount + 2.0 : m.sense_radius;
 
     iws::RobotState s;
@@ -435,6 +429,7 @@ iws_status iws_world_add_robots(iws_world* w, const iws_robot_def* defs, int n, 
 iws_status iws_world_remove_robot(iws_world* w, int id) {
   int i = w ? w->index_of(id) : -1;
   if (i < 0) return IWS_ERR_ARGUMENT;
+  w->lane_pool.release(w->models[i].lane_slot);
   w->models.erase(w->models.begin() + i);
   w->defs.erase(w->defs.begin() + i);
   relink_models(w);

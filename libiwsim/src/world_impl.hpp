@@ -9,6 +9,7 @@
 
 #include "big_alloc.hpp"
 #include "iwgeom/geometry.hpp"
+#include "lane_pool.hpp"
 #include "iwsim/world.h"
 #include "rng.hpp"
 #include "sensor_scan.hpp"
@@ -36,7 +37,10 @@ struct RobotModel {
   double near_radius;
   double union_extent;   // m: largest side of the one box indexed around both bodies of a step
   size_t cells_bound;    // most grid cells one indexed box can overlap
-  SensorLanes lanes;  // the sensors: cones and output models, as columns
+  // The sensors (cones and output models, as columns), shared by every robot with the same
+  // layout: owned by iws_world::lane_pool, slot lane_slot.
+  const SensorLanes* lanes;
+  uint32_t lane_slot;
 };
 
 // A robot's body at a pose, of its shape.
@@ -115,6 +119,7 @@ struct iws_world {
   iws::SenseIndex near_sensing;         // the same within the largest first gathering radius
   double near_reach = -1;               // m: the largest near_radius the dynamic index is sized for
   std::vector<iws_robot_def> defs;      // ascending id: the definitions as added
+  iws::LanePool lane_pool;              // the models' sensor layouts
   iws::BigVector<iws::RobotModel> models;  // parallel to defs: the step's compact copy
   std::vector<int32_t> ids;  // models[i].id, compactly: index_of searches it
   iws::WorldState state;

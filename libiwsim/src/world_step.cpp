@@ -176,10 +176,10 @@ double quantise(double v, double q, double q_inverse) {
 // Sensor k's output model for a true distance (iws_proximity_model_output, without its call for
 // the common kinds, whose parameters are all in the lanes).
 double output(const RobotModel& m, int k, double d) {
-  const iws_output_kind kind = m.lanes.kind[k];
+  const iws_output_kind kind = m.lanes->kind[k];
   if (kind == IWS_OUTPUT_DISTANCE) return d;
   if (kind == IWS_OUTPUT_CIBERRATO) return d <= 0.01 ? 100.0 : 1.0 / d;
-  return iws_proximity_model_output(m.lanes.model[k], d);
+  return iws_proximity_model_output(m.lanes->model[k], d);
 }
 
 // The readings (model output, noise, quantisation, status) for the distances, in sensor order:
@@ -187,7 +187,7 @@ double output(const RobotModel& m, int k, double d) {
 void read_proximity(iws_world& w, const RobotModel& m, RobotState& rs, const double* dist2) {
   iws_robot_state& s = rs.pub;
   const bool noise = w.def.noise != 0;
-  const SensorLanes& lanes = m.lanes;  // everything a reading needs but a curve's table
+  const SensorLanes& lanes = *m.lanes;  // everything a reading needs but a curve's table
   // Every sensor first as if it saw nothing, without branches (which ones did is a coin toss to
   // the branch predictor); then the ones that did, in sensor order.
   uint32_t seen = 0;
