@@ -33,6 +33,7 @@ class LanePool {
     uint64_t users = 0;
   };
   std::vector<std::unique_ptr<Entry>> entries_;
+  std::unique_ptr<Entry> spare_;  // where acquire builds its candidate
   std::vector<uint32_t> free_;
   std::unordered_multimap<uint64_t, uint32_t> by_key_;
 };
