@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   const iws_robot_state* s = iws_world_robot_state(world, id);
   printf("iwsim %s: x=%.3f hash=%016llx\n", iws_version(), s->x,
          (unsigned long long)iws_world_hash(world));
-  iws_world_destroy(world);
-  return s->x > 10.5 ? 0 : 1;
+  const int moved = s->x > 10.5;
+  iws_world_destroy(world); /* s pointed into the world: read before */
+  return moved ? 0 : 1;
 }
