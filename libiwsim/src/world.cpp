@@ -432,7 +432,7 @@ iws_status iws_world_remove_robot(iws_world* w, int id) {
   w->lane_pool.release(w->models[i].lane_slot);
   w->models.erase(w->models.begin() + i);
   w->defs.erase(w->defs.begin() + i);
-  relink_models(w);
+  relink_models(w, (size_t)i);  // the ids before i did not move
   refit_indexes(w, false);
   w->state.robots.erase(w->state.robots.begin() + i);
   w->state.inboxes.erase(w->state.inboxes.begin() + i);
